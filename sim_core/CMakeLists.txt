@@ -22,6 +22,11 @@ add_library(sim_core
   analysis/trim.cpp
   analysis/averaged_dynamics.cpp
   analysis/modes.cpp
+  config/sensor_config.cpp
+  sensors/gnss.cpp
+  sensors/sensor_suite.cpp
+  sim/scenario.cpp
+  sim/simulation.cpp
 )
 target_include_directories(sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_core
@@ -31,3 +36,10 @@ target_link_libraries(sim_core
 add_executable(evtol_analyze apps/evtol_analyze.cpp apps/analysis_table.cpp apps/rotor_analysis.cpp
   apps/wing_analysis.cpp)
 target_link_libraries(evtol_analyze PRIVATE sim_core evtol_warnings)
+
+# The simulation node (DDS side). Only this layer links Fast DDS.
+add_library(evtol_node node/conversions.cpp node/sim_node.cpp)
+target_link_libraries(evtol_node PUBLIC sim_core evtol_dds PRIVATE evtol_warnings)
+
+add_executable(evtol_sim node/evtol_sim.cpp)
+target_link_libraries(evtol_sim PRIVATE evtol_node evtol_warnings)

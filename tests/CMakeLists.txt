@@ -50,3 +50,7 @@ evtol_gtest(validation_tests
 add_executable(rotor_benchmark benchmarks/rotor_benchmark.cpp)
 target_link_libraries(rotor_benchmark PRIVATE sim_core evtol_warnings benchmark::benchmark)
 target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
+
+# Tools the integration tests start as processes.
+add_executable(evtol_echo_controller tools/evtol_echo_controller.cpp)
+target_link_libraries(evtol_echo_controller PRIVATE evtol_node evtol_warnings)

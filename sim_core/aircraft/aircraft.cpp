@@ -34,6 +34,7 @@ Aircraft::Aircraft(AircraftParams p)
 
 Aircraft::Workspace Aircraft::make_workspace() const {
   Workspace w;
+  w.rotor_thrust_n.assign(rotors_.size(), 0.0);
   if (lattice_) {
     w.lattice = lattice_->make_workspace();
     w.lattice_out = lattice_->make_output();
@@ -59,11 +60,16 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   }
   const RigidBodyState s = RigidBody::read(body_slice_.data(x));
   const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
-  const double altitude = std::clamp(-s.pos_ned_m.z(), -2000.0, 32000.0);
+  const double altitude = std::clamp(env.origin_altitude_m - s.pos_ned_m.z(), -2000.0, 32000.0);
   const AtmosphereSample air = isa(altitude, env.temperature_offset_k);
   const Vec3 wind_body = R_ned_body.transpose() * env.wind_ned_mps;
   const Vec3 vel_air_body = wind_body - s.vel_body_mps;  // air relative to the CG
   AircraftLoads loads;
+  if (ws.rotor_thrust_n.size() != rotors_.size()) {
+    throw std::invalid_argument("aircraft '" + params_.name + "': workspace made for another aircraft");
+  }
+  DerivativeProfiler* const prof = ws.profiler;
+  if (prof) prof->enter(ModelPart::kRotorAero);
 
   for (std::size_t i = 0; i < rotors_.size(); ++i) {
     TiltJointOutput j;
@@ -80,11 +86,13 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     in.speed_of_sound_mps = air.speed_of_sound_mps;
     RotorOutput o;
     rotors_[i].evaluate(in, rotor_slices_[i].data(x), o, rotor_slices_[i].data(xdot));
+    ws.rotor_thrust_n[i] = -o.force_hub_n.z();
     const Vec3 f = R_body_hub * o.force_hub_n;
     loads.rotors.force_body_n += f;
     loads.rotors.moment_body_nm += R_body_hub * o.moment_hub_nm + j.hub_pos_body_m.cross(f);
   }
   if (lattice_) {
+    if (prof) prof->enter(ModelPart::kLattice);
     VortexLatticeInput in;
     in.vel_air_body_mps = vel_air_body;
     in.omega_body_radps = s.omega_body_radps;
@@ -95,6 +103,7 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     loads.surfaces.force_body_n = ws.lattice_out.force_body_n;
     loads.surfaces.moment_body_nm = ws.lattice_out.moment_body_nm;
   }
+  if (prof) prof->enter(ModelPart::kModelSolution);
   for (const Fuselage& f : fuselages_) {
     FuselageOutput o;
     f.evaluate(vel_air_body, air.density_kgpm3, o);

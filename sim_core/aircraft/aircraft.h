@@ -46,6 +46,16 @@ struct AircraftParams {
   double scheduled_tilt_rad(double airspeed_mps) const;
 };
 
+// Optional timing hook for the per-part compute breakdown of the paper's Table 5.
+// The library has no clocks (DESIGN.md, layer 1): a node that wants the figures
+// implements this with its clock and sets Workspace::profiler.
+enum class ModelPart { kRotorAero, kInterference, kLattice, kModelSolution };
+class DerivativeProfiler {
+ public:
+  virtual ~DerivativeProfiler() = default;
+  virtual void enter(ModelPart part) = 0;  // the time from here to the next enter() is `part`'s
+};
+
 struct AircraftControls {
   std::vector<double> rotor_speed_radps, rotor_collective_rad, tilt_cmd_rad, deflection_rad;
 };
@@ -54,6 +64,7 @@ struct Environment {
   Vec3 wind_ned_mps = Vec3::Zero();
   double ground_z_ned_m = 0.0;
   double temperature_offset_k = 0.0;
+  double origin_altitude_m = 0.0;  // ISA altitude of the NED origin (the atmosphere uses origin - z)
 };
 
 // Loads by part, body axes, about the CG (the paper's Table 5 categories follow
@@ -90,6 +101,8 @@ class Aircraft {
     VortexLattice::Workspace lattice;
     VortexLatticeOutput lattice_out;
     std::vector<Vec3> no_external;  // empty span for the interference hook
+    std::vector<double> rotor_thrust_n;  // per rotor, along -z hub, from the last derivative()
+    DerivativeProfiler* profiler = nullptr;
   };
   Workspace make_workspace() const;
 

@@ -59,4 +59,25 @@ AtmosphereSample isa(double altitude_m, double temperature_offset_k) {
   return s;
 }
 
+double isa_pressure_altitude(double pressure_pa) {
+  // The inverse of the layer equations above, layer by layer from the top.
+  const Layer* layer = &kLayers[0];
+  for (const Layer& l : kLayers) {
+    if (pressure_pa <= l.base_p_pa) layer = &l;
+  }
+  const double ratio = pressure_pa / layer->base_p_pa;
+  double h;
+  if (layer->lapse_kpm == 0.0) {
+    h = layer->base_m - kR_jpkgk * layer->base_t_k / kGravity_mps2 * std::log(ratio);
+  } else {
+    h = layer->base_m + layer->base_t_k / layer->lapse_kpm *
+                            (std::pow(ratio, -kR_jpkgk * layer->lapse_kpm / kGravity_mps2) - 1.0);
+  }
+  if (!(h >= -2000.0 && h <= 32000.0)) {
+    throw std::out_of_range("isa_pressure_altitude: pressure " + std::to_string(pressure_pa) +
+                            " Pa outside the modelled range of altitudes [-2000, 32000] m");
+  }
+  return h;
+}
+
 }  // namespace evtol

@@ -18,4 +18,9 @@ struct AtmosphereSample {
 // because extrapolating the layer equations silently would be wrong physics.
 AtmosphereSample isa(double altitude_m, double temperature_offset_k = 0.0);
 
+// Pressure altitude: the ISA altitude at which the standard pressure equals
+// pressure_pa (what a barometric altimeter set to 1013.25 hPa shows). Throws
+// std::out_of_range outside the same altitude range.
+double isa_pressure_altitude(double pressure_pa);
+
 }  // namespace evtol

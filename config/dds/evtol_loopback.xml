@@ -1,0 +1,189 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+Default profile: this host only. Shared memory plus UDPv4 on 127.0.0.1, no multicast
+(DESIGN.md, network rules). Every test and every default run uses it.
+Loaded by every evtol process (idl/dds_context.h); select another file with
+EVTOL_DDS_PROFILES=/path/file.xml or the processes' dds-profiles option. Profile
+names are fixed (idl/dds_context.h): evtol_participant and <topic>_writer/_reader.
+
+Deadlines: sensors and state must come at least every 100 ms (5 frames); a missed
+deadline is a status, not an error. Liveliness: AUTOMATIC, 1 s lease, so the sim
+sees a controller vanish (and a controller the sim) within about a second; the
+participant lease (2 s) removes a crashed process's endpoints.
+-->
+<dds>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+    <transport_descriptors>
+        <!-- Shared memory between processes on this host; UDP on loopback only. -->
+        <transport_descriptor>
+            <transport_id>shm</transport_id>
+            <type>SHM</type>
+        </transport_descriptor>
+        <transport_descriptor>
+            <transport_id>udp</transport_id>
+            <type>UDPv4</type>
+            <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+            <!-- Initial peers without a port probe the ports of participant ids 0..N-1:
+                 room for the sim, controllers, adapters and clients on one host. -->
+            <maxInitialPeersRange>32</maxInitialPeersRange>
+        </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="evtol_participant">
+        <rtps>
+            <userTransports>
+                <transport_id>shm</transport_id>
+                <transport_id>udp</transport_id>
+            </userTransports>
+            <useBuiltinTransports>false</useBuiltinTransports>
+            <builtin>
+                <discovery_config>
+                    <leaseDuration><sec>2</sec><nanosec>0</nanosec></leaseDuration>
+                    <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+                    <initialAnnouncements>
+                        <count>10</count>
+                        <period><sec>0</sec><nanosec>50000000</nanosec></period>
+                    </initialAnnouncements>
+                </discovery_config>
+                <!-- A unicast metatraffic locator list: no default multicast locator is created. -->
+                <metatrafficUnicastLocatorList>
+                    <locator/>
+                </metatrafficUnicastLocatorList>
+                <initialPeersList>
+                    <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+                </initialPeersList>
+            </builtin>
+        </rtps>
+    </participant>
+
+    <!-- sensor samples: latest only; a lost one is replaced by the next (lockstep republishes while it waits) -->
+    <data_writer profile_name="sensors_writer">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>BEST_EFFORT</kind></reliability>
+            <durability><kind>VOLATILE</kind></durability>
+            <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_writer>
+    <data_reader profile_name="sensors_reader">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>BEST_EFFORT</kind></reliability>
+            <durability><kind>VOLATILE</kind></durability>
+            <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_reader>
+    <!-- ground truth: latest only -->
+    <data_writer profile_name="state_writer">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>BEST_EFFORT</kind></reliability>
+            <durability><kind>VOLATILE</kind></durability>
+            <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_writer>
+    <data_reader profile_name="state_reader">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>BEST_EFFORT</kind></reliability>
+            <durability><kind>VOLATILE</kind></durability>
+            <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_reader>
+    <!-- commands: every one arrives, in order -->
+    <data_writer profile_name="actuators_writer">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>RELIABLE</kind></reliability>
+            <durability><kind>VOLATILE</kind></durability>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_writer>
+    <data_reader profile_name="actuators_reader">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>RELIABLE</kind></reliability>
+            <durability><kind>VOLATILE</kind></durability>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_reader>
+    <!-- sim control: reliable, and a sim that starts late still gets the latest requests -->
+    <data_writer profile_name="control_writer">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>RELIABLE</kind></reliability>
+            <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_writer>
+    <data_reader profile_name="control_reader">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>RELIABLE</kind></reliability>
+            <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_reader>
+    <!-- sim status: a client that joins late gets the latest -->
+    <data_writer profile_name="status_writer">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>RELIABLE</kind></reliability>
+            <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_writer>
+    <data_reader profile_name="status_reader">
+        <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+        <qos>
+            <reliability><kind>RELIABLE</kind></reliability>
+            <durability><kind>TRANSIENT_LOCAL</kind></durability>
+            <liveliness>
+                <kind>AUTOMATIC</kind>
+                <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+                <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
+            </liveliness>
+        </qos>
+    </data_reader>
+</profiles>
+</dds>

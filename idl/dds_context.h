@@ -1,0 +1,84 @@
+#pragma once
+// The one place that knows how our processes join the DDS domain: topic names, QoS
+// profile names (config/dds/*.xml) and a participant that owns what it creates.
+//
+// Topic scheme (ROS 2's, so ROS 2 tools can see the topics): "rt/evtol/<name>", type
+// names "evtol_msgs::msg::dds_::<Type>_" (fastddsgen -typeros2).
+
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace evtol::dds {
+
+inline constexpr const char* kSensorsTopic = "rt/evtol/sensors";
+inline constexpr const char* kActuatorsTopic = "rt/evtol/actuators";
+inline constexpr const char* kStateTopic = "rt/evtol/state";
+inline constexpr const char* kSimControlTopic = "rt/evtol/sim_control";
+inline constexpr const char* kSimStatusTopic = "rt/evtol/sim_status";
+
+// Profile names every profiles file must define.
+inline constexpr const char* kParticipantProfile = "evtol_participant";
+inline constexpr const char* kSensorsWriter = "sensors_writer";
+inline constexpr const char* kSensorsReader = "sensors_reader";
+inline constexpr const char* kActuatorsWriter = "actuators_writer";
+inline constexpr const char* kActuatorsReader = "actuators_reader";
+inline constexpr const char* kStateWriter = "state_writer";
+inline constexpr const char* kStateReader = "state_reader";
+inline constexpr const char* kControlWriter = "control_writer";
+inline constexpr const char* kControlReader = "control_reader";
+inline constexpr const char* kStatusWriter = "status_writer";
+inline constexpr const char* kStatusReader = "status_reader";
+
+// $EVTOL_DDS_PROFILES if set, else the loopback-only profile of this source tree
+// (config/dds/evtol_loopback.xml).
+std::string default_profiles_file();
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Participant {
+ public:
+  // Loads the profiles file (once per process) and joins `domain_id` with the
+  // participant profile, named `name` (other peers see this name). Throws DdsError
+  // naming the file or profile on failure.
+  Participant(const std::string& profiles_file, int domain_id, const std::string& name,
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  template <class PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const std::string& topic_name) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    return make_topic(topic_name, type);
+  }
+
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+                                             eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
+  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+                                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  const std::string& profiles_file() const { return file_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* make_topic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
+
+  std::string file_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+};
+
+}  // namespace evtol::dds

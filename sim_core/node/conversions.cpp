@@ -1,0 +1,185 @@
+#include "sim_core/node/conversions.h"
+
+#include <cmath>
+
+namespace evtol {
+
+using namespace evtol_msgs::msg;
+
+evtol_msgs::msg::Vector3 to_msg(const Vec3& v) {
+  evtol_msgs::msg::Vector3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+
+Vec3 from_msg(const evtol_msgs::msg::Vector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+namespace {
+Loads loads_msg(const RigidBodyLoads& l) {
+  Loads m;
+  m.force_body_n(to_msg(l.force_body_n));
+  m.moment_body_nm(to_msg(l.moment_body_nm));
+  return m;
+}
+}  // namespace
+
+SensorSample to_msg(const SensorFrame& s, std::uint32_t vehicle_id) {
+  SensorSample m;
+  m.vehicle_id(vehicle_id);
+  m.frame(s.frame);
+  m.sim_time_ns(s.time_ns);
+  m.new_mask(s.new_mask);
+  m.specific_force_body_mps2(to_msg(s.imu.specific_force_body_mps2));
+  m.angular_rate_body_radps(to_msg(s.imu.angular_rate_body_radps));
+  m.magnetic_field_body_gauss(to_msg(s.magnetic_field_body_gauss));
+  m.static_pressure_pa(s.baro.pressure_pa);
+  m.static_temperature_k(s.baro.temperature_k);
+  m.pressure_altitude_m(s.baro.pressure_altitude_m);
+  m.differential_pressure_pa(s.air.differential_pressure_pa);
+  m.indicated_airspeed_mps(s.air.indicated_airspeed_mps);
+  m.true_airspeed_mps(s.air.true_airspeed_mps);
+  m.vanes_present(s.vanes_present);
+  m.angle_of_attack_rad(s.air.angle_of_attack_rad);
+  m.sideslip_rad(s.air.sideslip_rad);
+  m.gnss_fix_type(static_cast<std::uint8_t>(s.gnss.fix_type));
+  m.gnss_satellites(static_cast<std::uint8_t>(s.gnss.satellites));
+  m.gnss_fix_time_ns(s.gnss.fix_time_ns);
+  m.latitude_deg(s.gnss.position.latitude_deg);
+  m.longitude_deg(s.gnss.position.longitude_deg);
+  m.altitude_msl_m(s.gnss.position.altitude_msl_m);
+  m.gnss_vel_ned_mps(to_msg(s.gnss.vel_ned_mps));
+  m.gnss_horizontal_accuracy_m(s.gnss.horizontal_accuracy_m);
+  m.gnss_vertical_accuracy_m(s.gnss.vertical_accuracy_m);
+  m.gnss_speed_accuracy_mps(s.gnss.speed_accuracy_mps);
+  return m;
+}
+
+SensorFrame from_msg(const SensorSample& m) {
+  SensorFrame s;
+  s.frame = m.frame();
+  s.time_ns = m.sim_time_ns();
+  s.new_mask = m.new_mask();
+  s.imu.specific_force_body_mps2 = from_msg(m.specific_force_body_mps2());
+  s.imu.angular_rate_body_radps = from_msg(m.angular_rate_body_radps());
+  s.magnetic_field_body_gauss = from_msg(m.magnetic_field_body_gauss());
+  s.baro.pressure_pa = m.static_pressure_pa();
+  s.baro.temperature_k = m.static_temperature_k();
+  s.baro.pressure_altitude_m = m.pressure_altitude_m();
+  s.air.differential_pressure_pa = m.differential_pressure_pa();
+  s.air.indicated_airspeed_mps = m.indicated_airspeed_mps();
+  s.air.true_airspeed_mps = m.true_airspeed_mps();
+  s.vanes_present = m.vanes_present();
+  s.air.angle_of_attack_rad = m.angle_of_attack_rad();
+  s.air.sideslip_rad = m.sideslip_rad();
+  s.gnss.fix_type = m.gnss_fix_type();
+  s.gnss.satellites = m.gnss_satellites();
+  s.gnss.fix_time_ns = m.gnss_fix_time_ns();
+  s.gnss.position.latitude_deg = m.latitude_deg();
+  s.gnss.position.longitude_deg = m.longitude_deg();
+  s.gnss.position.altitude_msl_m = m.altitude_msl_m();
+  s.gnss.vel_ned_mps = from_msg(m.gnss_vel_ned_mps());
+  s.gnss.horizontal_accuracy_m = m.gnss_horizontal_accuracy_m();
+  s.gnss.vertical_accuracy_m = m.gnss_vertical_accuracy_m();
+  s.gnss.speed_accuracy_mps = m.gnss_speed_accuracy_mps();
+  return s;
+}
+
+VehicleState to_msg(const VehicleTruth& t, std::uint32_t vehicle_id) {
+  VehicleState m;
+  m.vehicle_id(vehicle_id);
+  m.frame(t.frame);
+  m.sim_time_ns(t.time_ns);
+  m.position_ned_m(to_msg(t.pos_ned_m));
+  m.latitude_deg(t.geodetic.latitude_deg);
+  m.longitude_deg(t.geodetic.longitude_deg);
+  m.altitude_msl_m(t.geodetic.altitude_msl_m);
+  Quaternion q;
+  q.w(t.q_ned_body.w());
+  q.x(t.q_ned_body.x());
+  q.y(t.q_ned_body.y());
+  q.z(t.q_ned_body.z());
+  m.q_ned_body(q);
+  m.roll_rad(t.euler.roll_rad);
+  m.pitch_rad(t.euler.pitch_rad);
+  m.yaw_rad(t.euler.yaw_rad);
+  m.vel_ned_mps(to_msg(t.vel_ned_mps));
+  m.vel_body_mps(to_msg(t.vel_body_mps));
+  m.omega_body_radps(to_msg(t.omega_body_radps));
+  m.accel_ned_mps2(to_msg(t.accel_ned_mps2));
+  m.specific_force_body_mps2(to_msg(t.specific_force_body_mps2));
+  m.true_airspeed_mps(t.true_airspeed_mps);
+  m.angle_of_attack_rad(t.angle_of_attack_rad);
+  m.sideslip_rad(t.sideslip_rad);
+  m.rotor_speed_radps(t.rotor_speed_radps);
+  m.rotor_thrust_n(t.rotor_thrust_n);
+  m.tilt_rad(t.tilt_rad);
+  m.surface_deflection_rad(t.surface_deflection_rad);
+  m.total(loads_msg(t.loads.total()));
+  m.rotors(loads_msg(t.loads.rotors));
+  m.surfaces(loads_msg(t.loads.surfaces));
+  m.fuselage(loads_msg(t.loads.fuselage));
+  m.gear(loads_msg(t.loads.gear));
+  m.weight_on_wheels(t.loads.weight_on_wheels);
+  return m;
+}
+
+ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std::uint64_t frame,
+                       std::int64_t sim_time_ns, bool armed, const std::string& controller) {
+  ActuatorCommand m;
+  m.vehicle_id(vehicle_id);
+  m.answers_frame(frame);
+  m.sim_time_ns(sim_time_ns);
+  m.rotor_speed_radps(c.rotor_speed_radps);
+  m.rotor_collective_rad(c.rotor_collective_rad);
+  m.tilt_rad(c.tilt_cmd_rad);
+  m.surface_deflection_rad(c.deflection_rad);
+  m.armed(armed);
+  m.flight_mode(FLIGHT_MODE_UNKNOWN);
+  m.controller(controller);
+  return m;
+}
+
+bool from_msg(const ActuatorCommand& m, const Aircraft& a, AircraftControls& out, std::string* error) {
+  const std::size_t nr = static_cast<std::size_t>(a.rotor_count());
+  const std::size_t ns = static_cast<std::size_t>(a.control_surface_count());
+  struct Field {
+    const char* name;
+    const std::vector<double>& v;
+    std::size_t want;
+  };
+  const Field fields[] = {{"rotor_speed_radps", m.rotor_speed_radps(), nr},
+                          {"rotor_collective_rad", m.rotor_collective_rad(), nr},
+                          {"tilt_rad", m.tilt_rad(), nr},
+                          {"surface_deflection_rad", m.surface_deflection_rad(), ns}};
+  for (const Field& f : fields) {
+    if (f.v.size() != f.want) {
+      if (error) {
+        *error = std::string("ActuatorCommand.") + f.name + ": " + std::to_string(f.v.size()) +
+                 " entries, the aircraft '" + a.params().name + "' has " + std::to_string(f.want);
+      }
+      return false;
+    }
+    for (std::size_t i = 0; i < f.v.size(); ++i) {
+      if (!std::isfinite(f.v[i])) {
+        if (error) *error = std::string("ActuatorCommand.") + f.name + "[" + std::to_string(i) + "] is not finite";
+        return false;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < nr; ++i) {
+    if (m.rotor_speed_radps()[i] < 0.0) {
+      if (error) *error = "ActuatorCommand.rotor_speed_radps[" + std::to_string(i) + "] is negative";
+      return false;
+    }
+  }
+  out.rotor_speed_radps = m.rotor_speed_radps();
+  out.rotor_collective_rad = m.rotor_collective_rad();
+  out.tilt_cmd_rad = m.tilt_rad();
+  out.deflection_rad = m.surface_deflection_rad();
+  if (!m.armed()) std::fill(out.rotor_speed_radps.begin(), out.rotor_speed_radps.end(), 0.0);
+  return true;
+}
+
+}  // namespace evtol

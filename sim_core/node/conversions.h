@@ -1,0 +1,36 @@
+#pragma once
+// Pure conversions between the library's structs and the DDS samples (idl/*.idl).
+// No DDS entities, no clocks: unit-tested on their own (tests/unit/conversions_test).
+
+#include <cstdint>
+#include <string>
+
+#include "evtol_msgs/actuator_command.h"
+#include "evtol_msgs/sensor_sample.h"
+#include "evtol_msgs/vehicle_state.h"
+#include "sim_core/aircraft/aircraft.h"
+#include "sim_core/sensors/sensor_suite.h"
+#include "sim_core/sim/vehicle_truth.h"
+
+namespace evtol {
+
+evtol_msgs::msg::Vector3 to_msg(const Vec3& v);
+Vec3 from_msg(const evtol_msgs::msg::Vector3& v);
+
+evtol_msgs::msg::SensorSample to_msg(const SensorFrame& s, std::uint32_t vehicle_id);
+SensorFrame from_msg(const evtol_msgs::msg::SensorSample& m);
+
+evtol_msgs::msg::VehicleState to_msg(const VehicleTruth& t, std::uint32_t vehicle_id);
+
+// A command for `frame` from controls (what a controller sends).
+evtol_msgs::msg::ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std::uint64_t frame,
+                                        std::int64_t sim_time_ns, bool armed, const std::string& controller);
+
+// Controls from a command, checked against the aircraft: each sequence must have
+// the aircraft's length and finite values, rotor speeds >= 0. On failure returns
+// false and says which field and why in *error; `out` is then unchanged.
+// Disarmed commands stop every rotor (speed 0) whatever they carry.
+bool from_msg(const evtol_msgs::msg::ActuatorCommand& m, const Aircraft& aircraft, AircraftControls& out,
+              std::string* error);
+
+}  // namespace evtol

@@ -1,0 +1,95 @@
+// evtol_sim: the simulation node. See sim_node.h for what it does per frame and
+// README.md ("Running the simulation node") for how to use it.
+//
+//   evtol_sim --scenario config/scenarios/paper_hover.yaml [--mode lockstep|realtime]
+//             [--domain N] [--dds-profiles FILE] [--state-log FILE.csv]
+//             [--frames N] [--wall-s S] [--name NAME] [--log-level trace|debug|info|warn|error]
+//
+// Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments,
+// 3 stopped by the lockstep timeout policy "stop".
+
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "sim_core/node/sim_node.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void on_signal(int) { g_stop.store(true); }
+
+[[noreturn]] void usage(const std::string& error) {
+  std::cerr << "evtol_sim: " << error << "\n"
+            << "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
+            << "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  evtol::SimNodeOptions o;
+  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain_id = std::atoi(d);
+  std::string level = "info";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    auto number = [&](const std::string& v, double lo, double hi) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || x < lo || x > hi) {
+        usage(a + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
+      }
+      return x;
+    };
+    if (a == "--scenario") {
+      o.scenario_file = value();
+    } else if (a == "--mode") {
+      const std::string m = value();
+      if (m == "lockstep") o.mode = evtol::SimModeKind::kLockstep;
+      else if (m == "realtime") o.mode = evtol::SimModeKind::kRealtime;
+      else usage("--mode: expected lockstep or realtime, got '" + m + "'");
+    } else if (a == "--domain") {
+      o.domain_id = static_cast<int>(number(value(), 0, 232));
+    } else if (a == "--dds-profiles") {
+      o.dds_profiles = value();
+    } else if (a == "--state-log") {
+      o.state_log = value();
+    } else if (a == "--frames") {
+      o.max_frames = static_cast<std::uint64_t>(number(value(), 1, 1e12));
+    } else if (a == "--wall-s") {
+      o.max_wall_s = number(value(), 0.001, 1e7);
+    } else if (a == "--name") {
+      o.participant_name = value();
+    } else if (a == "--log-level") {
+      level = value();
+    } else if (a == "--help" || a == "-h") {
+      usage("help");
+    } else {
+      usage("unknown argument '" + a + "'");
+    }
+  }
+  if (o.scenario_file.empty()) usage("--scenario is required");
+  const auto lvl = spdlog::level::from_str(level);
+  if (lvl == spdlog::level::off && level != "off") usage("--log-level: unknown level '" + level + "'");
+  spdlog::set_level(lvl);
+  spdlog::set_pattern("[%H:%M:%S.%e] [evtol_sim] [%l] %v");
+
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const int rc = evtol::run_sim_node(o, g_stop);
+  spdlog::shutdown();
+  return rc;
+}

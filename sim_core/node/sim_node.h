@@ -1,0 +1,47 @@
+#pragma once
+// evtol_sim: the physics (sim/simulation.h) as a DDS participant (DESIGN.md, "Time").
+//
+// Per frame k the node publishes SensorSample k and VehicleState k, then
+//   lockstep: waits for the ActuatorCommand answering k, applies it, runs the frame's
+//             RK4 steps. While it waits it republishes SensorSample k every frame
+//             period (the sensor topic is best effort). No command within the
+//             scenario's timeout: the timeout policy (hold last, hold trim, stop).
+//             The controller vanishing (liveliness lost) sends the sim back to
+//             holding frame k until a controller is there again.
+//   realtime: frames on absolute CLOCK_MONOTONIC deadlines; each step waits for its
+//             own deadline (frame start + i * step), and the newest command received
+//             by then is applied at that step boundary. Overruns, late and missed
+//             commands are counted.
+// Until a controller first appears the sim holds its initial condition (or free runs
+// on the initial controls, per scenario). SimControl requests act between frames.
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "sim_core/sim/scenario.h"
+
+namespace evtol {
+
+struct SimNodeOptions {
+  std::string scenario_file;
+  std::optional<SimModeKind> mode;  // overrides the scenario's
+  int domain_id = 0;
+  std::string dds_profiles;         // empty: dds::default_profiles_file()
+  std::string participant_name = "evtol_sim";
+  std::string state_log;            // CSV per frame, empty: none
+  std::uint64_t max_frames = 0;     // stop after this many frames (0: run until stopped)
+  double max_wall_s = 0.0;          // stop after this much wall time (0: no limit)
+};
+
+// Exit codes of run().
+inline constexpr int kSimExitOk = 0;
+inline constexpr int kSimExitError = 1;          // bad configuration or a DDS failure
+inline constexpr int kSimExitTimeoutStop = 3;    // lockstep timeout with policy "stop"
+
+// Runs until `stop` becomes true (signals), a SimControl STOP, max_frames or the
+// timeout policy "stop". Never throws: errors are logged and give kSimExitError.
+int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace evtol

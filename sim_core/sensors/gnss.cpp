@@ -1,0 +1,66 @@
+#include "sim_core/sensors/gnss.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim_core/math/units.h"
+
+namespace evtol {
+namespace {
+// WGS-84 (NIMA TR8350.2).
+constexpr double kA_m = 6378137.0;
+constexpr double kE2 = 6.69437999014e-3;
+}  // namespace
+
+Geodetic ned_to_geodetic(const GeodeticOrigin& o, const Vec3& pos_ned_m) {
+  const double lat0 = deg_to_rad(o.latitude_deg);
+  const double s = std::sin(lat0);
+  const double w = std::sqrt(1.0 - kE2 * s * s);
+  const double n_m = kA_m / w;                          // prime vertical
+  const double m_m = kA_m * (1.0 - kE2) / (w * w * w);  // meridian
+  Geodetic g;
+  g.latitude_deg = o.latitude_deg + rad_to_deg(pos_ned_m.x() / (m_m + o.altitude_msl_m));
+  g.longitude_deg =
+      o.longitude_deg + rad_to_deg(pos_ned_m.y() / ((n_m + o.altitude_msl_m) * std::cos(lat0)));
+  g.altitude_msl_m = o.altitude_msl_m - pos_ned_m.z();
+  return g;
+}
+
+Gnss::Gnss(const GnssParams& p, const GeodeticOrigin& origin, double frame_s, std::uint64_t seed)
+    : p_(p), origin_(origin), rng_(seed) {
+  if (!(frame_s > 0.0) || !(p.latency_s >= 0.0)) {
+    throw std::invalid_argument("gnss: frame and latency must be positive");
+  }
+  latency_frames_ = static_cast<int>(std::lround(p.latency_s / frame_s));
+  ring_.resize(static_cast<std::size_t>(latency_frames_) + 1);
+}
+
+void Gnss::record(const SensorTruth& t) {
+  ring_[head_] = t;
+  head_ = (head_ + 1) % ring_.size();
+  if (count_ < ring_.size()) ++count_;
+}
+
+GnssMeasurement Gnss::measure() {
+  GnssMeasurement m;
+  if (count_ == 0) return m;  // nothing recorded: no fix
+  // The oldest entry is latency_frames back once the ring is full.
+  const std::size_t n = ring_.size();
+  const std::size_t oldest = (head_ + n - count_) % n;
+  const SensorTruth& t = ring_[oldest];
+  Vec3 pos = t.pos_ned_m;
+  pos.x() += rng_.normal(p_.horizontal_noise_m);
+  pos.y() += rng_.normal(p_.horizontal_noise_m);
+  pos.z() += rng_.normal(p_.vertical_noise_m);
+  m.fix_type = 3;
+  m.satellites = p_.satellites;
+  m.fix_time_ns = t.time_ns;
+  m.position = ned_to_geodetic(origin_, pos);
+  for (int i = 0; i < 3; ++i) m.vel_ned_mps[i] = t.vel_ned_mps[i] + rng_.normal(p_.velocity_noise_mps);
+  m.horizontal_accuracy_m = p_.horizontal_noise_m;
+  m.vertical_accuracy_m = p_.vertical_noise_m;
+  m.speed_accuracy_mps = p_.velocity_noise_mps;
+  return m;
+}
+
+}  // namespace evtol

@@ -1,0 +1,76 @@
+#pragma once
+// The aircraft's sensor set, sampled once per frame at the frame start. Each sensor
+// has a rate that divides the frame rate (checked); a sensor whose period has not
+// come keeps its last value and its bit stays clear in new_mask. Every sensor has its
+// own random stream derived from one seed, so adding or retuning one sensor does not
+// change the noise of the others. Faults (SimControl INJECT_FAULT) act here.
+
+#include <cstdint>
+
+#include "sim_core/sensors/air_data.h"
+#include "sim_core/sensors/barometer.h"
+#include "sim_core/sensors/gnss.h"
+#include "sim_core/sensors/imu.h"
+#include "sim_core/sensors/magnetometer.h"
+
+namespace evtol {
+
+// Bits of SensorFrame::new_mask (the same values as the IDL's SENSOR_*).
+inline constexpr std::uint32_t kSensorImu = 1, kSensorMag = 2, kSensorBaro = 4, kSensorAirData = 8,
+                               kSensorGnss = 16;
+
+struct SensorSuiteParams {
+  ImuParams imu;  // every frame
+  MagnetometerParams magnetometer;
+  double magnetometer_rate_hz = 0.0;
+  BarometerParams barometer;
+  double barometer_rate_hz = 0.0;
+  AirDataParams air_data;
+  double air_data_rate_hz = 0.0;
+  GnssParams gnss;
+};
+
+struct SensorFrame {
+  std::uint64_t frame = 0;
+  std::int64_t time_ns = 0;
+  std::uint32_t new_mask = 0;
+  ImuMeasurement imu;
+  Vec3 magnetic_field_body_gauss = Vec3::Zero();
+  BarometerMeasurement baro;
+  AirDataMeasurement air;
+  bool vanes_present = false;
+  GnssMeasurement gnss;
+};
+
+struct SensorFaults {
+  bool gnss_outage = false;
+  bool air_data_blocked = false;
+  double gyro_bias_radps = 0.0;
+};
+
+class SensorSuite {
+ public:
+  SensorSuite(const SensorSuiteParams& p, const GeodeticOrigin& origin, double frame_s, std::uint64_t seed);
+
+  // The sample opening `frame`; call once per frame, in frame order.
+  const SensorFrame& sample(std::uint64_t frame, const SensorTruth& truth);
+
+  const SensorFrame& last() const { return out_; }
+  SensorFaults& faults() { return faults_; }
+  const SensorSuiteParams& params() const { return p_; }
+
+ private:
+  SensorSuiteParams p_;
+  double frame_s_;
+  int mag_period_, baro_period_, air_period_, gnss_period_;
+  Imu imu_;
+  Magnetometer mag_;
+  Barometer baro_;
+  AirData air_;
+  Gnss gnss_;
+  SensorFaults faults_;
+  SensorFrame out_;
+  bool first_ = true;
+};
+
+}  // namespace evtol

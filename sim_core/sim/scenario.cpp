@@ -1,0 +1,118 @@
+#include "sim_core/sim/scenario.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "sim_core/config/config_node.h"
+#include "sim_core/config/sensor_config.h"
+#include "sim_core/math/units.h"
+
+namespace evtol {
+
+const char* to_string(SimModeKind m) { return m == SimModeKind::kLockstep ? "lockstep" : "realtime"; }
+
+const char* to_string(TimeoutPolicyKind p) {
+  switch (p) {
+    case TimeoutPolicyKind::kHoldLast: return "hold_last";
+    case TimeoutPolicyKind::kHoldTrim: return "hold_trim";
+    case TimeoutPolicyKind::kStop: return "stop";
+  }
+  return "?";
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  const ConfigNode root = ConfigNode::load_file(path);
+  const std::string base = fs::path(path).parent_path().string();
+  auto relative = [&](const std::string& p) { return (fs::path(base) / p).lexically_normal().string(); };
+
+  MapReader top(root);
+  MapReader m(top.required("scenario"));
+  Scenario s;
+  s.file = path;
+  s.name = m.required_string("name");
+  {
+    const ConfigNode v = m.required("vehicle_id");
+    const int id = v.as_int();
+    if (id < 1) v.fail("must be >= 1");
+    s.vehicle_id = static_cast<std::uint32_t>(id);
+  }
+  s.aircraft_file = relative(m.required_string("aircraft"));
+  if (!fs::exists(s.aircraft_file)) m.required("aircraft").fail("no such file: " + s.aircraft_file);
+  {
+    const ConfigNode sn = m.required("sensors");
+    const std::string f = relative(sn.as_string());
+    if (!fs::exists(f)) sn.fail("no such file: " + f);
+    s.sensors = load_sensor_file(f);
+  }
+  {
+    const ConfigNode n = m.required("seed");
+    const int seed = n.as_int();
+    if (seed < 0) n.fail("must be >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  {
+    MapReader o(m.required("origin"));
+    s.origin.latitude_deg = o.required_double("latitude_deg");
+    s.origin.longitude_deg = o.required_double("longitude_deg");
+    s.origin.altitude_msl_m = o.required_double("altitude_msl_m");
+    if (std::abs(s.origin.latitude_deg) > 89.0) o.required("latitude_deg").fail("must be within +-89 deg");
+    if (std::abs(s.origin.longitude_deg) > 180.0) o.required("longitude_deg").fail("must be within +-180 deg");
+    o.finish();
+  }
+  {
+    MapReader i(m.required("initial"));
+    const std::string kind = i.choice("kind", {"trim", "ground"});
+    s.initial.heading_rad = deg_to_rad(i.required_double("heading_deg"));
+    s.initial.rotor_speed_radps = i.positive("rotor_speed_radps");
+    if (kind == "trim") {
+      s.initial.kind = InitialCondition::Kind::kTrim;
+      s.initial.airspeed_mps = i.non_negative("airspeed_mps");
+      s.initial.altitude_m = i.positive("altitude_m");
+    } else {
+      s.initial.kind = InitialCondition::Kind::kGround;
+      s.initial.collective_rad = deg_to_rad(i.required_double("collective_deg"));
+    }
+    i.finish();
+  }
+  {
+    const ConfigNode w = m.required("wind_ned_mps");
+    const auto v = w.as_doubles();
+    if (v.size() != 3) w.fail("expected [north, east, down] in m/s");
+    s.wind_ned_mps = Vec3(v[0], v[1], v[2]);
+  }
+  s.temperature_offset_k = m.required_double("temperature_offset_k");
+  {
+    MapReader t(m.required("timing"));
+    s.mode = t.choice("mode", {"lockstep", "realtime"}) == "lockstep" ? SimModeKind::kLockstep
+                                                                      : SimModeKind::kRealtime;
+    s.frame_s = t.positive("frame_s");
+    s.steps_per_frame = t.positive_int("steps_per_frame");
+    const double ns = s.frame_s * 1e9 / s.steps_per_frame;
+    if (std::abs(ns - std::round(ns)) > 1e-3) t.required("frame_s").fail("the step length must be a whole number of ns");
+    t.finish();
+  }
+  {
+    MapReader l(m.required("lockstep"));
+    s.command_timeout_s = l.positive("command_timeout_s");
+    const std::string p = l.choice("timeout_policy", {"hold_last", "hold_trim", "stop"});
+    s.timeout_policy = p == "hold_last" ? TimeoutPolicyKind::kHoldLast
+                       : p == "hold_trim" ? TimeoutPolicyKind::kHoldTrim
+                                          : TimeoutPolicyKind::kStop;
+    l.finish();
+  }
+  s.no_controller = m.choice("no_controller", {"hold", "free_run"}) == "hold" ? NoControllerPolicy::kHold
+                                                                            : NoControllerPolicy::kFreeRun;
+  s.status_period_frames = m.positive_int("status_period_frames");
+  m.finish();
+  top.finish();
+  try {  // the sensor rates must divide this scenario's frame rate
+    SensorSuite check(s.sensors, s.origin, s.frame_s, 0);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(path + ": scenario.sensors: " + e.what());
+  }
+  return s;
+}
+
+}  // namespace evtol

@@ -1,0 +1,71 @@
+#pragma once
+// A simulation run's set-up (config/scenarios/*.yaml): which aircraft and sensors,
+// where and how it starts, the weather, and the node's timing and policies. Every key
+// is required unless marked optional; paths are relative to the scenario file.
+//
+//   scenario:
+//     name: paper_hover
+//     vehicle_id: 1
+//     aircraft: ../aircraft/paper_evtol.yaml
+//     sensors: ../sensors/hil_default.yaml
+//     seed: 42                       # sensor noise
+//     origin: {latitude_deg: 48.1, longitude_deg: 11.6, altitude_msl_m: 520}
+//     initial:                       # kind trim: steady level flight (analysis/trim.h)
+//       kind: trim                   #   airspeed_mps, altitude_m, heading_deg, rotor_speed_radps
+//       airspeed_mps: 0              # kind ground: at rest on the gear,
+//       altitude_m: 100              #   heading_deg, rotor_speed_radps, collective_deg (idle)
+//       heading_deg: 0
+//       rotor_speed_radps: 100
+//     wind_ned_mps: [0, 0, 0]
+//     temperature_offset_k: 0
+//     timing: {mode: lockstep, frame_s: 0.02, steps_per_frame: 4}
+//     lockstep: {command_timeout_s: 1.0, timeout_policy: hold_last}  # | hold_trim | stop
+//     no_controller: hold            # | free_run (integrate on the initial controls)
+//     status_period_frames: 10
+
+#include <cstdint>
+#include <string>
+
+#include "sim_core/math/frames.h"
+#include "sim_core/sensors/sensor_suite.h"
+
+namespace evtol {
+
+enum class SimModeKind { kLockstep, kRealtime };
+enum class TimeoutPolicyKind { kHoldLast, kHoldTrim, kStop };
+enum class NoControllerPolicy { kHold, kFreeRun };
+
+struct InitialCondition {
+  enum class Kind { kTrim, kGround } kind = Kind::kTrim;
+  double airspeed_mps = 0.0;   // trim
+  double altitude_m = 0.0;     // trim, above the origin
+  double heading_rad = 0.0;
+  double rotor_speed_radps = 0.0;
+  double collective_rad = 0.0; // ground
+};
+
+struct Scenario {
+  std::string name, file;
+  std::uint32_t vehicle_id = 1;
+  std::string aircraft_file;
+  SensorSuiteParams sensors;
+  std::uint64_t seed = 0;
+  GeodeticOrigin origin;
+  InitialCondition initial;
+  Vec3 wind_ned_mps = Vec3::Zero();
+  double temperature_offset_k = 0.0;
+  SimModeKind mode = SimModeKind::kLockstep;
+  double frame_s = 0.02;
+  int steps_per_frame = 4;
+  double command_timeout_s = 1.0;
+  TimeoutPolicyKind timeout_policy = TimeoutPolicyKind::kHoldLast;
+  NoControllerPolicy no_controller = NoControllerPolicy::kHold;
+  int status_period_frames = 10;
+};
+
+Scenario load_scenario_file(const std::string& path);
+
+const char* to_string(SimModeKind m);
+const char* to_string(TimeoutPolicyKind p);
+
+}  // namespace evtol

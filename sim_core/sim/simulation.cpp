@@ -1,0 +1,241 @@
+#include "sim_core/sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/analysis/trim.h"
+#include "sim_core/environment/atmosphere.h"
+#include "sim_core/math/units.h"
+
+namespace evtol {
+namespace {
+
+void check_size(const char* what, std::size_t got, std::size_t want) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("controls: ") + what + " has " + std::to_string(got) +
+                                " entries, the aircraft has " + std::to_string(want));
+  }
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario),
+      aircraft_(load_aircraft_file(scenario.aircraft_file)),
+      rk4_(aircraft_.state_size()),
+      ws_(aircraft_.make_workspace()),
+      x_(StateVector::Zero(aircraft_.state_size())),
+      xdot_(StateVector::Zero(aircraft_.state_size())),
+      rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
+  step_ns_ = std::llround(scenario.frame_s * 1e9 / scenario.steps_per_frame);
+  const std::size_t nr = static_cast<std::size_t>(aircraft_.rotor_count());
+  truth_.rotor_speed_radps.assign(nr, 0.0);
+  truth_.rotor_thrust_n.assign(nr, 0.0);
+  truth_.tilt_rad.assign(nr, 0.0);
+  truth_.surface_deflection_rad.assign(static_cast<std::size_t>(aircraft_.control_surface_count()), 0.0);
+
+  const InitialCondition& ic = scenario.initial;
+  if (ic.kind == InitialCondition::Kind::kTrim) {
+    reset_to_trim(ic.airspeed_mps, ic.altitude_m);
+  } else {
+    // At rest on the gear: all contacts touching, then 3 s of settling on the idle
+    // controls so the initial condition is the static equilibrium.
+    AircraftControls c = aircraft_.make_controls();
+    std::fill(c.rotor_speed_radps.begin(), c.rotor_speed_radps.end(), ic.rotor_speed_radps);
+    std::fill(c.rotor_collective_rad.begin(), c.rotor_collective_rad.end(), ic.collective_rad);
+    std::fill(c.tilt_cmd_rad.begin(), c.tilt_cmd_rad.end(), aircraft_.params().scheduled_tilt_rad(0.0));
+    double lowest = 0.0;
+    for (const auto& k : aircraft_.params().gear.contacts) lowest = std::max(lowest, k.pos_body_m.z());
+    StateVector x = StateVector::Zero(aircraft_.state_size());
+    RigidBodyState b;
+    b.pos_ned_m = Vec3(0.0, 0.0, -lowest);
+    b.q_ned_body = quat_from_euler({0.0, 0.0, ic.heading_rad});
+    RigidBody::write(b, aircraft_.body_slice().data(x));
+    for (int i = 0; i < aircraft_.rotor_count(); ++i) {
+      x[aircraft_.joint_slice(i).offset] = c.tilt_cmd_rad[static_cast<std::size_t>(i)];
+    }
+    AircraftSystem sys{aircraft_, c, environment(), ws_};
+    const int n = static_cast<int>(std::lround(3.0 / step_s()));
+    for (int k = 0; k < n; ++k) rk4_.step(sys, 0.0, step_s(), x);
+    initial_controls_ = c;
+    x0_ = x;
+    reset();
+  }
+}
+
+Environment Simulation::environment() const {
+  Environment e;
+  e.wind_ned_mps = scenario_.wind_ned_mps;
+  e.temperature_offset_k = scenario_.temperature_offset_k;
+  e.origin_altitude_m = scenario_.origin.altitude_msl_m;
+  return e;
+}
+
+void Simulation::reset() {
+  x_ = x0_;
+  controls_ = initial_controls_;
+  frame_ = 0;
+  step_ = 0;
+  sensors_frame_ = ~0ULL;
+  truth_valid_ = false;
+  sensors_ = std::make_unique<SensorSuite>(scenario_.sensors, scenario_.origin, scenario_.frame_s, scenario_.seed);
+  apply_effective_controls();
+}
+
+void Simulation::reset_to_trim(double airspeed_mps, double altitude_m) {
+  TrimRequest r;
+  r.airspeed_mps = airspeed_mps;
+  r.altitude_m = scenario_.origin.altitude_msl_m + altitude_m;  // the atmosphere's altitude
+  r.tilt_rad = aircraft_.params().scheduled_tilt_rad(airspeed_mps);
+  r.rotor_speed_radps = scenario_.initial.rotor_speed_radps;
+  const TrimResult t = trim_level_flight(aircraft_, r);
+  if (!t.converged) {
+    throw std::runtime_error("scenario '" + scenario_.name + "': no level-flight trim at " +
+                             std::to_string(airspeed_mps) + " m/s, " + std::to_string(altitude_m) +
+                             " m (residual " + std::to_string(t.residual_mps2) + " m/s^2)");
+  }
+  StateVector x = t.state;
+  RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x));
+  b.pos_ned_m = Vec3(0.0, 0.0, -altitude_m);
+  b.q_ned_body = quat_from_euler({0.0, t.pitch_rad, scenario_.initial.heading_rad});
+  RigidBody::write(b, aircraft_.body_slice().data(x));
+  x0_ = x;
+  initial_controls_ = t.controls;
+  reset();
+}
+
+std::int64_t Simulation::time_ns() const {
+  return static_cast<std::int64_t>(frame_) * frame_ns() + static_cast<std::int64_t>(step_) * step_ns_;
+}
+
+void Simulation::set_controls(const AircraftControls& c) {
+  const std::size_t nr = static_cast<std::size_t>(aircraft_.rotor_count());
+  check_size("rotor_speed_radps", c.rotor_speed_radps.size(), nr);
+  check_size("rotor_collective_rad", c.rotor_collective_rad.size(), nr);
+  check_size("tilt_rad", c.tilt_cmd_rad.size(), nr);
+  check_size("surface_deflection_rad", c.deflection_rad.size(),
+             static_cast<std::size_t>(aircraft_.control_surface_count()));
+  for (double v : c.rotor_speed_radps) {
+    if (!std::isfinite(v) || v < 0.0) throw std::invalid_argument("controls: rotor speed must be finite and >= 0");
+  }
+  for (const auto* vec : {&c.rotor_collective_rad, &c.tilt_cmd_rad, &c.deflection_rad}) {
+    for (double v : *vec) {
+      if (!std::isfinite(v)) throw std::invalid_argument("controls: a collective, tilt or deflection is not finite");
+    }
+  }
+  controls_ = c;
+  apply_effective_controls();
+}
+
+void Simulation::apply_effective_controls() {
+  effective_ = controls_;
+  for (std::size_t i = 0; i < rotor_failed_.size(); ++i) {
+    if (rotor_failed_[i]) {
+      effective_.rotor_speed_radps[i] = 0.0;
+      effective_.rotor_collective_rad[i] = 0.0;
+    }
+  }
+  truth_valid_ = false;
+}
+
+void Simulation::step() {
+  AircraftSystem sys{aircraft_, effective_, environment(), ws_};
+  rk4_.step(sys, static_cast<double>(time_ns()) * 1e-9, step_s(), x_);
+  truth_valid_ = false;
+  if (++step_ == scenario_.steps_per_frame) {
+    step_ = 0;
+    ++frame_;
+  }
+}
+
+void Simulation::step_frame() {
+  do {
+    step();
+  } while (step_ != 0);
+}
+
+void Simulation::compute_truth() {
+  AircraftLoads loads;
+  aircraft_.derivative(effective_, environment(), x_, xdot_, ws_, &loads);
+  const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
+  const RigidBodyState d = RigidBody::read(aircraft_.body_slice().data(xdot_));
+  VehicleTruth& t = truth_;
+  t.frame = frame_;
+  t.time_ns = time_ns();
+  t.pos_ned_m = b.pos_ned_m;
+  t.geodetic = ned_to_geodetic(scenario_.origin, b.pos_ned_m);
+  t.q_ned_body = b.q_ned_body.normalized();
+  t.euler = euler_from_quat(t.q_ned_body);
+  t.vel_body_mps = b.vel_body_mps;
+  t.vel_ned_mps = t.q_ned_body * b.vel_body_mps;
+  t.omega_body_radps = b.omega_body_radps;
+  // d(v_ned)/dt = R (dv_body/dt + omega x v_body)
+  t.accel_ned_mps2 = t.q_ned_body * (d.vel_body_mps + b.omega_body_radps.cross(b.vel_body_mps));
+  t.specific_force_body_mps2 = loads.total().force_body_n / aircraft_.params().body.mass_kg;
+  const Vec3 air = b.vel_body_mps - t.q_ned_body.conjugate() * scenario_.wind_ned_mps;
+  t.true_airspeed_mps = air.norm();
+  t.angle_of_attack_rad = std::atan2(air.z(), air.x());
+  t.sideslip_rad = t.true_airspeed_mps > 0.0 ? std::asin(std::clamp(air.y() / t.true_airspeed_mps, -1.0, 1.0)) : 0.0;
+  for (std::size_t i = 0; i < t.rotor_speed_radps.size(); ++i) {
+    t.rotor_speed_radps[i] = effective_.rotor_speed_radps[i];
+    t.rotor_thrust_n[i] = ws_.rotor_thrust_n[i];
+    t.tilt_rad[i] = x_[aircraft_.joint_slice(static_cast<int>(i)).offset];
+  }
+  std::copy(effective_.deflection_rad.begin(), effective_.deflection_rad.end(), t.surface_deflection_rad.begin());
+  t.loads = loads;
+  truth_valid_ = true;
+}
+
+const VehicleTruth& Simulation::truth() {
+  if (!truth_valid_) compute_truth();
+  return truth_;
+}
+
+const SensorFrame& Simulation::sensors() {
+  if (sensors_frame_ == frame_) return sensors_->last();
+  if (step_ != 0) throw std::logic_error("sensors are sampled at a frame start");
+  const VehicleTruth& t = truth();
+  SensorTruth s;
+  s.time_ns = t.time_ns;
+  s.pos_ned_m = t.pos_ned_m;
+  s.vel_ned_mps = t.vel_ned_mps;
+  s.q_ned_body = t.q_ned_body;
+  s.omega_body_radps = t.omega_body_radps;
+  s.specific_force_body_mps2 = t.specific_force_body_mps2;
+  s.vel_air_body_mps = t.vel_body_mps - t.q_ned_body.conjugate() * scenario_.wind_ned_mps;
+  s.air = isa(std::clamp(scenario_.origin.altitude_msl_m - t.pos_ned_m.z(), -2000.0, 32000.0),
+              scenario_.temperature_offset_k);
+  sensors_frame_ = frame_;
+  return sensors_->sample(frame_, s);
+}
+
+void Simulation::fail_rotor(int index) {
+  if (index < 0 || index >= aircraft_.rotor_count()) {
+    throw std::out_of_range("fault: rotor index " + std::to_string(index) + " out of range (the aircraft has " +
+                            std::to_string(aircraft_.rotor_count()) + " rotors)");
+  }
+  rotor_failed_[static_cast<std::size_t>(index)] = true;
+  apply_effective_controls();
+}
+
+void Simulation::clear_faults() {
+  std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
+  sensors_->faults() = SensorFaults{};
+  apply_effective_controls();
+}
+
+std::vector<std::string> Simulation::active_faults() const {
+  std::vector<std::string> f;
+  for (std::size_t i = 0; i < rotor_failed_.size(); ++i) {
+    if (rotor_failed_[i]) f.push_back("rotor_failure:" + aircraft_.params().rotors[i].name);
+  }
+  const SensorFaults& s = sensors_->faults();
+  if (s.gnss_outage) f.push_back("gnss_outage");
+  if (s.air_data_blocked) f.push_back("air_data_blocked");
+  if (s.gyro_bias_radps != 0.0) f.push_back("gyro_bias:" + std::to_string(s.gyro_bias_radps));
+  return f;
+}
+
+}  // namespace evtol

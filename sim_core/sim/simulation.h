@@ -1,0 +1,88 @@
+#pragma once
+// One aircraft in one scenario, advanced step by step: the deterministic core that
+// the evtol_sim node drives (the node owns clocks and DDS; this owns the physics).
+//
+// Time is counted in integers: frame k starts at k * frame_ns, each of its
+// steps_per_frame RK4 steps is step_ns long. Controls set with set_controls() act
+// from the next step on (the paper's HIL: a command takes effect at a step
+// boundary). Sensors are sampled once per frame, at its start; the same seed and the
+// same sequence of controls give bit-identical states and samples.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim_core/aircraft/aircraft.h"
+#include "sim_core/dynamics/rk4.h"
+#include "sim_core/sensors/sensor_suite.h"
+#include "sim_core/sim/scenario.h"
+#include "sim_core/sim/vehicle_truth.h"
+
+namespace evtol {
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const Aircraft& aircraft() const { return aircraft_; }
+
+  // Back to the scenario's initial condition at frame 0 (sensor noise restarts from
+  // its seed), or to steady level flight at a trim point (throws std::runtime_error
+  // when the trim does not converge; the state is then unchanged).
+  void reset();
+  void reset_to_trim(double airspeed_mps, double altitude_m);
+
+  // The controls of the current initial condition (trim, or idle on the ground).
+  const AircraftControls& initial_controls() const { return initial_controls_; }
+  const AircraftControls& controls() const { return controls_; }
+  // Throws std::invalid_argument naming the field if the sizes do not match the aircraft.
+  void set_controls(const AircraftControls& c);
+
+  std::uint64_t frame() const { return frame_; }
+  int step_in_frame() const { return step_; }
+  std::int64_t time_ns() const;
+  std::int64_t frame_ns() const { return step_ns_ * scenario_.steps_per_frame; }
+  double step_s() const { return static_cast<double>(step_ns_) * 1e-9; }
+
+  void step();        // one RK4 step
+  void step_frame();  // the remaining steps of the current frame
+
+  // Sensors at the start of the current frame (sampled once; later calls in the same
+  // frame return the same sample).
+  const SensorFrame& sensors();
+  // Truth at the current state.
+  const VehicleTruth& truth();
+
+  // Faults.
+  void fail_rotor(int index);  // throws std::out_of_range
+  void clear_faults();
+  SensorFaults& sensor_faults() { return sensors_->faults(); }
+  std::vector<std::string> active_faults() const;
+
+  const StateVector& state() const { return x_; }
+  void set_profiler(DerivativeProfiler* p) { ws_.profiler = p; }
+
+ private:
+  void apply_effective_controls();
+  void compute_truth();
+  Environment environment() const;
+
+  Scenario scenario_;
+  Aircraft aircraft_;
+  Rk4 rk4_;
+  Aircraft::Workspace ws_;
+  StateVector x_, x0_, xdot_;
+  AircraftControls initial_controls_, controls_, effective_;
+  std::vector<bool> rotor_failed_;
+  std::unique_ptr<SensorSuite> sensors_;
+  std::int64_t step_ns_ = 0;
+  std::uint64_t frame_ = 0;
+  int step_ = 0;
+  std::uint64_t sensors_frame_ = ~0ULL;
+  bool truth_valid_ = false;
+  VehicleTruth truth_;
+};
+
+}  // namespace evtol
