@@ -54,3 +54,17 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 # Tools the integration tests start as processes.
 add_executable(evtol_echo_controller tools/evtol_echo_controller.cpp)
 target_link_libraries(evtol_echo_controller PRIVATE evtol_node evtol_warnings)
+
+# Conversions and DDS profiles (link the DDS layer).
+function(evtol_node_gtest name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE evtol_node evtol_warnings GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${EVTOL_TEST_DEFS}
+    EVTOL_SIM_EXE="$<TARGET_FILE:evtol_sim>" EVTOL_ECHO_EXE="$<TARGET_FILE:evtol_echo_controller>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# Processes on loopback DDS (each test in its own domain).
+evtol_node_gtest(integration_tests integration/sim_node_test.cpp)
+add_dependencies(integration_tests evtol_sim evtol_echo_controller)

@@ -319,7 +319,7 @@ class SimNode {
       }
     }
     if (state_ != RunState::kStopped) set_state(RunState::kStopped, "stopped");
-    publish_status("stopped");
+    publish_status();
     report();
     if (log_) std::fflush(log_);
     return exit_code_;
@@ -392,7 +392,8 @@ class SimNode {
       if (c) {
         seen_ = c->sequence;
         if (c->command.answers_frame() == k) {
-          round_trip_ms_.add(static_cast<double>(c->received_ns - t_pub) * 1e-6);
+          // (An answer to an earlier copy of frame k, sent while holding, is no round trip.)
+          if (c->received_ns >= t_pub) round_trip_ms_.add(static_cast<double>(c->received_ns - t_pub) * 1e-6);
           AircraftControls u = last_good_;
           std::string error;
           if (from_msg(c->command, sim_.aircraft(), u, &error)) {
