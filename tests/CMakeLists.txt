@@ -32,6 +32,8 @@ evtol_gtest(unit_tests
   unit/fuselage_test.cpp
   unit/aircraft_test.cpp
   unit/evtol_analyze_cli_test.cpp
+  unit/sensors_test.cpp
+  unit/simulation_test.cpp
 )
 
 evtol_gtest(validation_tests
@@ -66,5 +68,6 @@ function(evtol_node_gtest name)
 endfunction()
 
 # Processes on loopback DDS (each test in its own domain).
+evtol_node_gtest(node_tests unit/conversions_test.cpp)
 evtol_node_gtest(integration_tests integration/sim_node_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)

@@ -19,13 +19,25 @@ struct Layer {
   double base_m, base_t_k, base_p_pa, lapse_kpm;
 };
 
-// Base pressures follow from integrating the hydrostatic equation from sea level
-// (US Standard Atmosphere 1976, Table 4).
-constexpr Layer kLayers[] = {
-    {0.0, 288.15, 101325.0, -0.0065},
-    {11000.0, 216.65, 22632.06, 0.0},
-    {20000.0, 216.65, 5474.889, 0.001},
+// Base pressures from integrating the hydrostatic equation upwards with the same R as
+// the layer equations, so pressure is continuous at every layer base. (The US Standard
+// Atmosphere 1976 tables print 22632.06 and 5474.889 Pa, computed with R = 287.05307;
+// mixing those with R = 287.05287 made the pressure jump by 0.02 Pa at 11 km.)
+struct Layers {
+  Layer l[3];
 };
+
+Layers make_layers() {
+  Layers ls{{{0.0, 288.15, 101325.0, -0.0065}, {11000.0, 216.65, 0.0, 0.0}, {20000.0, 216.65, 0.0, 0.001}}};
+  ls.l[1].base_p_pa = ls.l[0].base_p_pa * std::pow(ls.l[1].base_t_k / ls.l[0].base_t_k,
+                                                   -kGravity_mps2 / (kR_jpkgk * ls.l[0].lapse_kpm));
+  ls.l[2].base_p_pa = ls.l[1].base_p_pa * std::exp(-kGravity_mps2 * (ls.l[2].base_m - ls.l[1].base_m) /
+                                                   (kR_jpkgk * ls.l[1].base_t_k));
+  return ls;
+}
+
+const Layers kLayerTable = make_layers();
+const Layer (&kLayers)[3] = kLayerTable.l;
 
 }  // namespace
 

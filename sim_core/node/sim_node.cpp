@@ -328,12 +328,15 @@ class SimNode {
  private:
   // --- frames ---
 
-  void publish_frame_start() {
+  // Returns the time the sensor sample went out (the start of a round trip).
+  std::int64_t publish_frame_start() {
     commands_.set_frame(sim_.frame());
     sensor_msg_ = to_msg(sim_.sensors(), vehicle());
+    const std::int64_t t = monotonic_ns();
     sensors_w_->write(&sensor_msg_);
     state_msg_ = to_msg(sim_.truth(), vehicle());
     state_w_->write(&state_msg_);
+    return t;
   }
 
   // Frames where time does not advance (holding, paused): publish the current frame
@@ -383,8 +386,7 @@ class SimNode {
 
   bool lockstep_frame() {
     const std::uint64_t k = sim_.frame();
-    publish_frame_start();
-    const std::int64_t t_pub = monotonic_ns();
+    const std::int64_t t_pub = publish_frame_start();
     const std::int64_t timeout_at = t_pub + static_cast<std::int64_t>(sim_.scenario().command_timeout_s * 1e9);
     std::int64_t republish_at = t_pub + sim_.frame_ns();
     for (;;) {
@@ -450,8 +452,7 @@ class SimNode {
     }
     last_start_ns_ = start;
     const std::int64_t frame_start = next_frame_ns_;
-    publish_frame_start();
-    t_pub_ = monotonic_ns();
+    t_pub_ = publish_frame_start();
     rt_frame_ = k;
     rt_round_trip_done_ = false;
     // Controller silence: the timeout policy, frames go on.

@@ -29,7 +29,7 @@ Geodetic ned_to_geodetic(const GeodeticOrigin& o, const Vec3& pos_ned_m) {
 Gnss::Gnss(const GnssParams& p, const GeodeticOrigin& origin, double frame_s, std::uint64_t seed)
     : p_(p), origin_(origin), rng_(seed) {
   if (!(frame_s > 0.0) || !(p.latency_s >= 0.0)) {
-    throw std::invalid_argument("gnss: frame and latency must be positive");
+    throw std::invalid_argument("gnss: the frame must be > 0 s and the latency >= 0 s");
   }
   latency_frames_ = static_cast<int>(std::lround(p.latency_s / frame_s));
   ring_.resize(static_cast<std::size_t>(latency_frames_) + 1);

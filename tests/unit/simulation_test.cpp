@@ -1,0 +1,179 @@
+// The deterministic core the node drives (sim_core/sim): scenarios from YAML, the
+// initial conditions, integer time, controls at step boundaries, sensors at frame
+// starts, faults, and bit-identical repeatability.
+
+#include "sim_core/sim/simulation.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "sim_core/math/units.h"
+#include "support/config_error.h"
+
+namespace evtol {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(EVTOL_SOURCE_DIR) + "/config/scenarios/";
+
+// A scenario file in the temp directory, from the shipped ground scenario with one
+// line replaced (`from` -> `to`).
+std::string variant(const std::string& from, const std::string& to) {
+  std::ifstream in(kScenarios + "paper_ground.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  // Paths absolute, so the file can live elsewhere.
+  for (const char* rel : {"../aircraft/", "../sensors/"}) {
+    const auto p = text.find(rel);
+    text.replace(p, 3, kScenarios + "../");
+  }
+  const std::string file = (fs::temp_directory_path() / ("evtol_scenario_" + std::to_string(::getpid()) + ".yaml")).string();
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(Scenario, ShippedScenariosLoad) {
+  for (const char* name : {"paper_ground.yaml", "paper_hover.yaml", "paper_cruise.yaml"}) {
+    const Scenario s = load_scenario_file(kScenarios + name);
+    EXPECT_EQ(s.vehicle_id, 1u);
+    EXPECT_DOUBLE_EQ(s.frame_s, 0.02);
+    EXPECT_EQ(s.steps_per_frame, 4);  // paper 5.1: 4 x 5 ms RK4 steps per 20 ms frame
+    EXPECT_TRUE(fs::exists(s.aircraft_file));
+  }
+}
+
+TEST(Scenario, ErrorsNameTheFileAndTheKey) {
+  std::string f = variant("timeout_policy: hold_last", "timeout_policy: hold_first");
+  EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find(
+                ".yaml: scenario.lockstep.timeout_policy: must be one of {hold_last, hold_trim, stop}, got 'hold_first'"),
+            std::string::npos)
+      << test::config_error_of([&] { load_scenario_file(f); });
+  f = variant("  seed: 42\n", "  seed: 42\n  speed: 3\n");
+  EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("scenario.speed: unknown key 'speed' (line 9)"), std::string::npos)
+      << test::config_error_of([&] { load_scenario_file(f); });
+  f = variant("steps_per_frame: 4", "steps_per_frame: 3");  // 20 ms / 3 is not whole ns
+  EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("whole number of ns"), std::string::npos);
+  f = variant("frame_s: 0.02", "frame_s: 0.03");  // 50 Hz sensors do not divide 33.3 Hz frames
+  EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("must divide the frame rate"),
+            std::string::npos)
+      << test::config_error_of([&] { load_scenario_file(f); });
+  fs::remove(f);
+}
+
+class GroundSim : public ::testing::Test {
+ protected:
+  Simulation sim{load_scenario_file(kScenarios + "paper_ground.yaml")};
+};
+
+TEST_F(GroundSim, RestsOnItsGearAndItsSensorsSayWhere) {
+  const VehicleTruth& t = sim.truth();
+  EXPECT_TRUE(t.loads.weight_on_wheels);
+  // Static equilibrium after the settling: specific force (0, 0, -g), no motion.
+  EXPECT_NEAR(t.specific_force_body_mps2.z(), -kGravity_mps2, 1e-3);
+  EXPECT_NEAR(t.vel_body_mps.norm(), 0.0, 1e-3);
+  EXPECT_NEAR(t.geodetic.latitude_deg, 48.1, 1e-6);  // within 0.1 m of the origin
+  const SensorFrame& s = sim.sensors();
+  EXPECT_EQ(s.frame, 0u);
+  EXPECT_EQ(s.new_mask, kSensorImu | kSensorMag | kSensorBaro | kSensorAirData | kSensorGnss);
+  // Origin 520 m MSL, CG 1.1 m above the ground; barometer bias 50 Pa 1-sigma (~4.3 m).
+  EXPECT_NEAR(s.baro.pressure_altitude_m, 521.1, 15.0);
+  EXPECT_NEAR(s.gnss.position.altitude_msl_m, 521.1, 8.0);
+}
+
+TEST_F(GroundSim, TimeIsCountedInWholeStepsAndFrames) {
+  EXPECT_EQ(sim.frame_ns(), 20000000);
+  sim.step();
+  sim.step();
+  sim.step();
+  EXPECT_EQ(sim.frame(), 0u);
+  EXPECT_EQ(sim.time_ns(), 15000000);
+  EXPECT_THROW(sim.sensors(), std::logic_error);  // only at a frame start
+  sim.step();
+  EXPECT_EQ(sim.frame(), 1u);
+  EXPECT_EQ(sim.time_ns(), 20000000);
+  for (int k = 0; k < 49; ++k) sim.step_frame();
+  EXPECT_EQ(sim.time_ns(), 1000000000);  // exactly 1 s after 50 frames
+}
+
+TEST_F(GroundSim, ControlsOfTheWrongSizeAreRefused) {
+  AircraftControls c = sim.aircraft().make_controls();
+  c.tilt_cmd_rad.pop_back();
+  try {
+    sim.set_controls(c);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "controls: tilt_rad has 5 entries, the aircraft has 6");
+  }
+  c = sim.aircraft().make_controls();
+  c.rotor_speed_radps[0] = -1.0;
+  EXPECT_THROW(sim.set_controls(c), std::invalid_argument);
+}
+
+TEST_F(GroundSim, SameInputsGiveBitIdenticalStatesAndSamples) {
+  Simulation other(load_scenario_file(kScenarios + "paper_ground.yaml"));
+  AircraftControls c = sim.initial_controls();
+  for (auto& coll : c.rotor_collective_rad) coll = deg_to_rad(11.0);  // lifts off
+  for (Simulation* s : {&sim, &other}) s->set_controls(c);
+  for (int k = 0; k < 100; ++k) {
+    const SensorFrame a = sim.sensors();
+    const SensorFrame& b = other.sensors();
+    ASSERT_EQ(a.imu.specific_force_body_mps2, b.imu.specific_force_body_mps2) << k;
+    ASSERT_EQ(a.baro.pressure_pa, b.baro.pressure_pa);
+    sim.step_frame();
+    other.step_frame();
+  }
+  EXPECT_EQ(sim.state(), other.state());
+  EXPECT_FALSE(sim.truth().loads.weight_on_wheels) << "it flew";
+  // Reset: back to frame 0 with the same first sample (the noise restarts).
+  Simulation fresh(load_scenario_file(kScenarios + "paper_ground.yaml"));
+  sim.reset();
+  EXPECT_EQ(sim.frame(), 0u);
+  EXPECT_EQ(sim.state(), fresh.state());
+  EXPECT_EQ(sim.sensors().imu.angular_rate_body_radps, fresh.sensors().imu.angular_rate_body_radps);
+}
+
+TEST_F(GroundSim, AFailedRotorStopsAndProducesNoThrust) {
+  AircraftControls c = sim.initial_controls();
+  for (auto& coll : c.rotor_collective_rad) coll = deg_to_rad(8.0);
+  sim.set_controls(c);
+  sim.fail_rotor(3);
+  for (int k = 0; k < 50; ++k) sim.step_frame();
+  const VehicleTruth& t = sim.truth();
+  EXPECT_EQ(t.rotor_speed_radps[3], 0.0);
+  EXPECT_NEAR(t.rotor_thrust_n[3], 0.0, 1.0);
+  EXPECT_GT(t.rotor_thrust_n[2], 1000.0);
+  EXPECT_TRUE(sim.state().allFinite());
+  ASSERT_EQ(sim.active_faults().size(), 1u);
+  EXPECT_EQ(sim.active_faults()[0].rfind("rotor_failure:", 0), 0u);
+  EXPECT_THROW(sim.fail_rotor(6), std::out_of_range);
+  sim.clear_faults();
+  EXPECT_TRUE(sim.active_faults().empty());
+}
+
+TEST(HoverSim, TheTrimmedInitialConditionHolds) {
+  // The hover scenario starts in trim (analysis/trim.h: zero averaged accelerations),
+  // so on its own controls it stays put for a second (the per-blade loads ripple).
+  Simulation sim(load_scenario_file(kScenarios + "paper_hover.yaml"));
+  const Vec3 p0 = sim.truth().pos_ned_m;
+  EXPECT_NEAR(p0.z(), -100.0, 1e-9);
+  for (int k = 0; k < 50; ++k) sim.step_frame();
+  const VehicleTruth& t = sim.truth();
+  EXPECT_LT((t.pos_ned_m - p0).norm(), 0.1);
+  EXPECT_LT(t.vel_ned_mps.norm(), 0.2);
+  EXPECT_FALSE(t.loads.weight_on_wheels);
+  // Hover: the rotors carry the weight, about 3.27 kN each (DESIGN.md: ~3.3 kN).
+  for (double T : t.rotor_thrust_n) EXPECT_NEAR(T, 2000.0 * kGravity_mps2 / 6.0, 300.0);
+}
+
+}  // namespace
+}  // namespace evtol
