@@ -5,10 +5,13 @@
 #   1. realtime, 50 Hz, for SECONDS (default 60): frame-period jitter p50/p99/max,
 #      overruns, sensor-to-command round trip p50/p99, compute per frame by part;
 #   2. lockstep, 3000 frames: round trip p50/p99 and frames per second.
-# Usage: deploy/measure_timing.sh [SECONDS]   (after a build in build/)
+# Usage: deploy/measure_timing.sh [SECONDS] [RT_PRIORITY]   (after a build in build/)
+#   RT_PRIORITY (1-99): run the realtime part with --rt-priority (SCHED_FIFO, as root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
+rt=()
+if [ -n "${2:-}" ]; then rt=(--rt-priority "$2"); fi
 domain=$((150 + $$ % 50))
 sim=build/sim_core/evtol_sim
 echo_ctl=build/tests/evtol_echo_controller
@@ -19,7 +22,7 @@ echo "== realtime, ${seconds} s at 50 Hz (paper aircraft on the ground, echo con
 "$echo_ctl" --aircraft "$aircraft" --domain "$domain" --wall-s $((seconds + 15)) >/dev/null 2>&1 &
 echo_pid=$!
 "$sim" --scenario config/scenarios/paper_ground.yaml --mode realtime --domain "$domain" \
-  --frames $((seconds * 50)) 2>&1 | grep -E "frames run|round trip|jitter"
+  --frames $((seconds * 50)) "${rt[@]}" 2>&1 | grep -E "frames run|round trip|jitter|SCHED|overrun in"
 kill "$echo_pid" 2>/dev/null || true
 wait "$echo_pid" 2>/dev/null || true
 

@@ -4,11 +4,17 @@
 //   evtol_sim --scenario config/scenarios/paper_hover.yaml [--mode lockstep|realtime]
 //             [--domain N] [--dds-profiles FILE] [--state-log FILE.csv]
 //             [--frames N] [--wall-s S] [--name NAME] [--log-level trace|debug|info|warn|error]
+//             [--rt-priority P]   (SCHED_FIFO priority 1-99 and locked memory, for benches)
 //
 // Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments,
 // 3 stopped by the lockstep timeout policy "stop".
 
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -26,7 +32,8 @@ void on_signal(int) { g_stop.store(true); }
 [[noreturn]] void usage(const std::string& error) {
   std::cerr << "evtol_sim: " << error << "\n"
             << "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
-            << "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n";
+            << "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n"
+            << "                 [--rt-priority 1-99]\n";
   std::exit(2);
 }
 
@@ -36,6 +43,7 @@ int main(int argc, char** argv) {
   evtol::SimNodeOptions o;
   if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain_id = std::atoi(d);
   std::string level = "info";
+  int rt_priority = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -69,6 +77,8 @@ int main(int argc, char** argv) {
       o.max_wall_s = number(value(), 0.001, 1e7);
     } else if (a == "--name") {
       o.participant_name = value();
+    } else if (a == "--rt-priority") {
+      rt_priority = static_cast<int>(number(value(), 1, 99));
     } else if (a == "--log-level") {
       level = value();
     } else if (a == "--help" || a == "-h") {
@@ -82,6 +92,21 @@ int main(int argc, char** argv) {
   if (lvl == spdlog::level::off && level != "off") usage("--log-level: unknown level '" + level + "'");
   spdlog::set_level(lvl);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_sim] [%l] %v");
+
+  if (rt_priority > 0) {
+    // Real-time scheduling for a bench: page faults and lower-priority work no longer
+    // delay a frame. Needs root or CAP_SYS_NICE; without it the sim runs on, and says so.
+    sched_param sp{};
+    sp.sched_priority = rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+      spdlog::warn("--rt-priority {}: SCHED_FIFO refused ({}); running with normal scheduling", rt_priority,
+                   std::strerror(errno));
+    } else if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+      spdlog::warn("--rt-priority: mlockall failed ({})", std::strerror(errno));
+    } else {
+      spdlog::info("SCHED_FIFO priority {}, memory locked", rt_priority);
+    }
+  }
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;

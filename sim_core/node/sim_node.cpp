@@ -479,6 +479,10 @@ class SimNode {
     next_frame_ns_ = frame_start + sim_.frame_ns();
     const std::int64_t now = monotonic_ns();
     if (now > next_frame_ns_) {  // overrun: skip the frames whose start has passed
+      if (overruns_ < 20 || overruns_ % 1000 == 0) {
+        spdlog::warn("realtime overrun in frame {}: its steps ended {:.3f} ms after the frame's end (compute {:.3f} ms)",
+                     k, static_cast<double>(now - next_frame_ns_) * 1e-6, last_times_[4]);
+      }
       while (next_frame_ns_ < now) {
         ++overruns_;
         next_frame_ns_ += sim_.frame_ns();
