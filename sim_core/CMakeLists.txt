@@ -27,6 +27,7 @@ add_library(sim_core
   sensors/sensor_suite.cpp
   sim/scenario.cpp
   sim/simulation.cpp
+  interference/slipstream.cpp
 )
 target_include_directories(sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_core

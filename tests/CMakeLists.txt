@@ -34,6 +34,7 @@ evtol_gtest(unit_tests
   unit/evtol_analyze_cli_test.cpp
   unit/sensors_test.cpp
   unit/simulation_test.cpp
+  unit/slipstream_test.cpp
 )
 
 evtol_gtest(validation_tests

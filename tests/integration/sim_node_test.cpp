@@ -302,8 +302,10 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyHoldLastKeepsGoing) {
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 5.0));
   const auto s = probe.status.last();
   EXPECT_EQ(s->frame(), 40u);
-  EXPECT_EQ(s->timeouts(), 20u);  // every frame after the 20th timed out once
-  EXPECT_EQ(s->missed_commands(), 20u);
+  // Every frame after the last answered one timed out once (20 answers, of which one or
+  // two may have gone to frame 0 while the sim held it before the echo was seen).
+  EXPECT_NEAR(static_cast<double>(s->timeouts()), 20.0, 2.0);
+  EXPECT_EQ(s->missed_commands(), s->timeouts());
   EXPECT_TRUE(s->on_fallback());
   EXPECT_NE(sim->log().find("holding the last command"), std::string::npos);
 }
