@@ -28,6 +28,7 @@ add_library(sim_core
   sim/scenario.cpp
   sim/simulation.cpp
   interference/slipstream.cpp
+  interference/interference.cpp
 )
 target_include_directories(sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_core

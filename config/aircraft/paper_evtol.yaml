@@ -16,9 +16,26 @@ aircraft:
   name: paper_evtol
   mass_kg: 2000.0
   inertia_kgm2: {xx: 4100.0, yy: 7000.0, zz: 10500.0, xz: 0.0}
-  # Tilt versus airspeed (our choice, keeping the trimmed pitch within about 10 deg
-  # through the transition; evtol_analyze trim uses it when --tilt-deg is not given).
-  tilt_schedule: {speed_mps: [0.0, 20.0, 30.0, 40.0, 50.0, 55.0], tilt_deg: [0.0, 0.0, 20.0, 45.0, 80.0, 90.0]}
+  # Tilt versus airspeed (our choice, keeping the trimmed pitch within about 11 deg
+  # through the transition with interference on; evtol_analyze trim uses it when
+  # --tilt-deg is not given). Without interference the earlier schedule (20 deg at
+  # 30 m/s, 45 at 40) trimmed within 10 deg; with the front rotors' slipstreams on the
+  # wing the same schedule needs 13-14 deg of pitch at 25-30 m/s, so the nacelles now
+  # tilt later.
+  tilt_schedule: {speed_mps: [0.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0],
+                  tilt_deg: [0.0, 0.0, 5.0, 10.0, 20.0, 35.0, 50.0, 80.0, 90.0]}
+  # Aerodynamic interference (paper 4; sim_core/interference/interference.h). The
+  # slipstream constants are the documented defaults of slipstream.h (nothing fitted);
+  # no VPM correction table yet (the vortex-particle issue computes it).
+  interference:
+    propeller_wing: true
+    propeller_tail: true
+    propeller_propeller: true
+    tail_surfaces: [vtail]
+    slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5, initial_spread_over_r0: 0.5,
+                 tangential_spread_ratio: 1.0, spread_rate: 0.2241, swirl_width_over_rs: 0.6,
+                 profile_drag_coefficient: 0.01}
+    correction: none
   components:
     - type: rotor
       name: outer_front_right

@@ -10,6 +10,19 @@ aircraft:
   # Tilt versus airspeed (our choice, keeping the trimmed pitch within about 10 deg
   # through the transition; evtol_analyze trim uses it when --tilt-deg is not given).
   tilt_schedule: {speed_mps: [0.0, 20.0, 30.0, 40.0, 50.0], tilt_deg: [0.0, 0.0, 30.0, 60.0, 90.0]}
+  # Aerodynamic interference (paper 4; sim_core/interference/interference.h). The
+  # slipstream constants are the documented defaults of slipstream.h (nothing fitted);
+  # no VPM correction table yet (the vortex-particle issue computes it).
+  # Both wings count as wings (the rear one sits in the front rotors' wakes).
+  interference:
+    propeller_wing: true
+    propeller_tail: true
+    propeller_propeller: true
+    tail_surfaces: []
+    slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5, initial_spread_over_r0: 0.5,
+                 tangential_spread_ratio: 1.0, spread_rate: 0.2241, swirl_width_over_rs: 0.6,
+                 profile_drag_coefficient: 0.01}
+    correction: none
   components:
     - type: rotor
       name: front_right

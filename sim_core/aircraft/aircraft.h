@@ -10,8 +10,8 @@
 // Reads (AircraftControls): per rotor speed and collective, per tilt joint its
 // command, per control surface its deflection. Environment: wind (NED), ground
 // height, ISA temperature offset.
-// Not yet here (issue 3 continues): interference velocities (hooks pass zero), trim,
-// linearisation and modes, sensors.
+// Interference (interference/interference.h): the upstream rotors' slipstreams act on
+// the lifting surfaces and on the other rotors through their external-velocity hooks.
 
 #include <memory>
 #include <string>
@@ -24,6 +24,7 @@
 #include "sim_core/components/vortex_lattice.h"
 #include "sim_core/dynamics/rigid_body.h"
 #include "sim_core/dynamics/state_layout.h"
+#include "sim_core/interference/interference.h"
 
 namespace evtol {
 
@@ -44,6 +45,7 @@ struct AircraftParams {
   // held beyond the ends).
   std::vector<double> tilt_schedule_speed_mps, tilt_schedule_rad;
   double scheduled_tilt_rad(double airspeed_mps) const;
+  InterferenceParams interference;  // all classes off unless the config says otherwise
 };
 
 // Optional timing hook for the per-part compute breakdown of the paper's Table 5.
@@ -103,6 +105,12 @@ class Aircraft {
     std::vector<Vec3> no_external;  // empty span for the interference hook
     std::vector<double> rotor_thrust_n;  // per rotor, along -z hub, from the last derivative()
     DerivativeProfiler* profiler = nullptr;
+    // Interference scratch: each rotor's joint output and wake, the velocities the wakes
+    // add at the lattice's control points and at every rotor's blade elements.
+    std::vector<TiltJointOutput> joints;
+    std::vector<Slipstream> slipstreams;
+    std::vector<Vec3> lattice_external;
+    std::vector<std::vector<Vec3>> rotor_external;
   };
   Workspace make_workspace() const;
 
@@ -119,6 +127,9 @@ class Aircraft {
   std::unique_ptr<VortexLattice> lattice_;
   std::vector<Fuselage> fuselages_;
   LandingGear gear_;
+  SlipstreamModel slipstream_model_;
+  std::vector<bool> panel_is_tail_;
+  std::vector<double> solidity_;
   StateLayout layout_;
   StateSlice body_slice_;
   std::vector<StateSlice> rotor_slices_, joint_slices_;

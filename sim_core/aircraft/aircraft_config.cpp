@@ -1,5 +1,6 @@
 #include "sim_core/aircraft/aircraft_config.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -134,6 +135,43 @@ AircraftParams load_aircraft_file(const std::string& path) {
     }
     it->second(cm, base, a);
     cm.finish();
+  }
+  {
+    MapReader ir(m.required("interference"));
+    InterferenceParams& ip = a.interference;
+    ip.propeller_wing = ir.required("propeller_wing").as_bool();
+    ip.propeller_tail = ir.required("propeller_tail").as_bool();
+    ip.propeller_propeller = ir.required("propeller_propeller").as_bool();
+    const ConfigNode tails = ir.required("tail_surfaces");
+    for (const ConfigNode& t : tails.elements()) {
+      ip.tail_surfaces.push_back(t.as_string());
+      if (std::none_of(a.surfaces.begin(), a.surfaces.end(), [&](const auto& sf) { return sf.name == t.as_string(); })) {
+        t.fail("'" + t.as_string() + "' is not one of the aircraft's lifting surfaces");
+      }
+    }
+    MapReader sr(ir.required("slipstream"));
+    SlipstreamParams& sp = ip.slipstream;
+    sp.contraction_length_over_r = sr.positive("contraction_length_over_r");
+    sp.peak_offset_over_r0 = sr.positive("peak_offset_over_r0");
+    sp.initial_spread_over_r0 = sr.positive("initial_spread_over_r0");
+    sp.tangential_spread_ratio = sr.positive("tangential_spread_ratio");
+    sp.spread_rate = sr.positive("spread_rate");
+    sp.swirl_width_over_rs = sr.positive("swirl_width_over_rs");
+    sp.profile_drag_coefficient = sr.non_negative("profile_drag_coefficient");
+    sr.finish();
+    const ConfigNode corr = ir.required("correction");
+    if (corr.is_map()) {
+      MapReader cr(corr);
+      const ConfigNode f = cr.required("file");
+      const std::string file = (fs::path(base) / f.as_string()).lexically_normal().string();
+      if (!fs::exists(file)) f.fail("no such file: " + file);
+      ip.correction = load_slipstream_correction(file);
+      ip.has_correction = true;
+      cr.finish();
+    } else if (corr.as_string() != "none") {
+      corr.fail("expected 'none' (plain slipstream model) or {file: correction table}");
+    }
+    ir.finish();
   }
   m.finish();
   top.finish();

@@ -68,6 +68,8 @@ Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in) 
   hub_ = in.hub_body_m;
   normal_ = in.normal_body.normalized();
   spin_ = in.spin_body.normalized();
+  ka_ = in.axial_scale;
+  kt_ = in.tangential_scale;
   const Vec3 through = in.vel_air_hub_body_mps + vi_ * normal_;  // the air through the disc
   if (!(vi_ > 1e-6) || !(R_ > 0.0) || through.norm() < 1e-6 || through.dot(normal_) <= 0.0) return;
   active_ = true;
@@ -145,8 +147,8 @@ void Slipstream::profile(double x, double r, double& u, double& w) const {
     const double xi = (x - x0_) / std::max(xd_ - x0_, 1e-9 * R_);
     w = w0_ * std::exp(-c2_ * xi) * swirl_shape(r, ru_, k_ * b);
   }
-  u *= p_->axial_scale;
-  w *= p_->tangential_scale;
+  u *= ka_;
+  w *= kt_;
 }
 
 Vec3 Slipstream::velocity_body(const Vec3& q) const {

@@ -47,8 +47,6 @@ struct SlipstreamParams {
   double spread_rate = 0.2241;             // db/dx, eq. 8 (used in the ZFE too)
   double swirl_width_over_rs = 0.6;        // d / r_s in eq. 2
   double profile_drag_coefficient = 0.01;  // c_d0 of the profile torque in the swirl estimate
-  double axial_scale = 1.0;                // VPM correction factors (paper 4.4): 1 = none
-  double tangential_scale = 1.0;
 };
 
 // What a rotor's wake needs from the rotor at one instant, body axes.
@@ -61,6 +59,8 @@ struct SlipstreamInput {
   double torque_nm = 0.0;            // shaft torque (sets the swirl)
   double density_kgpm3 = 1.225;
   double radius_m = 1.0;
+  double axial_scale = 1.0;       // VPM correction factors (paper 4.4); 1 = plain model
+  double tangential_scale = 1.0;
 };
 
 // The parameter set and the profile integrals that depend on it only (computed once).
@@ -109,7 +109,7 @@ class Slipstream {
   const SlipstreamParams* p_ = nullptr;
   bool active_ = false;
   Vec3 hub_ = Vec3::Zero(), axis_ = Vec3::UnitZ(), normal_ = Vec3::UnitZ(), spin_ = Vec3::UnitZ();
-  double R_ = 1.0, vi_ = 0.0, uinf_ = 0.0, rho_ = 1.225, H_ = 0.0;
+  double R_ = 1.0, vi_ = 0.0, uinf_ = 0.0, rho_ = 1.225, H_ = 0.0, ka_ = 1.0, kt_ = 1.0;
   double x0_ = 0.0, xd_ = 0.0, r0_ = 0.0, b0_ = 0.0, bd_ = 0.0, ru_ = 0.0, beta_ = 0.2241, k_ = 1.0;
   double u0_ = 0.0, w0_ = 0.0, c1_ = 0.0, c2_ = 0.0;
   double momentum_ = 0.0;  // axial momentum excess flux / (2 pi rho), conserved downstream

@@ -320,6 +320,8 @@ class SimNode {
     }
     if (state_ != RunState::kStopped) set_state(RunState::kStopped, "stopped");
     publish_status();
+    // Let the reliable final status reach the readers before the participant goes.
+    status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
     report();
     if (log_) std::fflush(log_);
     return exit_code_;

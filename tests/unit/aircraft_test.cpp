@@ -20,15 +20,21 @@ namespace {
 
 const std::string kPaper = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";
 
+AircraftParams paper_params(bool interference) {
+  AircraftParams p = load_aircraft_file(kPaper);
+  if (!interference) p.interference.propeller_wing = p.interference.propeller_tail = p.interference.propeller_propeller = false;
+  return p;
+}
+
 struct Hover {
-  Aircraft aircraft{load_aircraft_file(kPaper)};
+  Aircraft aircraft;
   AircraftControls controls = aircraft.make_controls();
   StateVector x = StateVector::Zero(aircraft.state_size());
   double l0 = 0.0;
 
   // All rotors at 150 m/s tip speed, collective for weight/6 each, inflow steady,
   // the aircraft 100 m up in still air.
-  Hover() {
+  explicit Hover(bool interference = true) : aircraft(paper_params(interference)) {
     const AtmosphereSample air = isa(100.0);
     SteadyCondition c{100.0, 0.0, Vec3::Zero(), air.density_kgpm3, air.speed_of_sound_mps};
     double coll = 0.0;
@@ -54,8 +60,9 @@ TEST(Aircraft, PaperAircraftAssemblesFromConfig) {
 
 TEST(Aircraft, TrimmedHoverIsInBalance) {
   // Equal thrusts whose centroid is on the CG and alternating directions: no net
-  // force or moment beyond the small per-blade ripple and the surfaces' zero loads.
-  Hover h;
+  // force or moment beyond the small per-blade ripple and the surfaces' zero loads
+  // (interference off: with it the slipstreams load the wing and tail, trim_test).
+  Hover h(false);
   auto ws = h.aircraft.make_workspace();
   StateVector xd(h.aircraft.state_size());
   AircraftLoads loads;

@@ -21,20 +21,31 @@ const Aircraft& paper() {
   return a;
 }
 
-TrimResult trim_at(double v, double tilt_deg, double coll_guess_deg) {
+// The same aircraft with every interference class off (the isolated-rotor checks).
+const Aircraft& paper_isolated() {
+  static const Aircraft a = [] {
+    AircraftParams p = load_aircraft_file(test::source_path("config/aircraft/paper_evtol.yaml"));
+    p.interference.propeller_wing = p.interference.propeller_tail = p.interference.propeller_propeller = false;
+    return Aircraft(p);
+  }();
+  return a;
+}
+
+TrimResult trim_at(double v, double tilt_deg, double coll_guess_deg, const Aircraft& a = paper()) {
   TrimRequest r;
   r.airspeed_mps = v;
   r.altitude_m = 100.0;
   r.tilt_rad = deg_to_rad(tilt_deg);
   r.rotor_speed_radps = 100.0;  // 150 m/s tip speed
   r.collective_guess_rad = deg_to_rad(coll_guess_deg);
-  return trim_level_flight(paper(), r);
+  return trim_level_flight(a, r);
 }
 
 TEST(Trim, HoverMatchesTheSingleRotorTrim) {
   // Six equal rotors with their thrust centroid on the CG: each carries W/6 at the
-  // collective the rotor model alone needs for it (paper_rotor_test), no pitch.
-  const TrimResult t = trim_at(0.0, 0.0, 9.0);
+  // collective the rotor model alone needs for it (paper_rotor_test), no pitch, when
+  // the rotors do not interfere with anything.
+  const TrimResult t = trim_at(0.0, 0.0, 9.0, paper_isolated());
   ASSERT_TRUE(t.converged) << t.residual_mps2;
   const AtmosphereSample air = isa(100.0);
   SteadyCondition c{100.0, 0.0, Vec3::Zero(), air.density_kgpm3, air.speed_of_sound_mps};
@@ -43,6 +54,16 @@ TEST(Trim, HoverMatchesTheSingleRotorTrim) {
   EXPECT_NEAR(t.collective_rad, coll, deg_to_rad(0.01));
   EXPECT_NEAR(t.pitch_rad, 0.0, deg_to_rad(0.01));
   EXPECT_NEAR(-t.loads.rotors.force_body_n.z(), 2000.0 * kGravity_mps2, 1.0);
+  // With interference the slipstreams press on the wing and the V-tail below the
+  // rotors (hover download): the rotors carry more than the weight. Reached: 3.1 %
+  // (620 N on wing and tail); tiltrotor downloads are a few to about 10 % of the
+  // thrust (the V-22's wing, fully immersed, about 10 %), so 1-10 % here.
+  const TrimResult w = trim_at(0.0, 0.0, 9.0);
+  ASSERT_TRUE(w.converged);
+  const double download = -w.loads.rotors.force_body_n.z() - 2000.0 * kGravity_mps2;
+  EXPECT_GT(download, 0.01 * 2000.0 * kGravity_mps2);
+  EXPECT_LT(download, 0.10 * 2000.0 * kGravity_mps2);
+  EXPECT_NEAR(w.loads.surfaces.force_body_n.z(), download, 0.1 * download) << "the download acts on the surfaces";
 }
 
 TEST(Trim, FixedWingPitchFallsWithSpeedAndIsNegativeAt80) {
@@ -97,7 +118,9 @@ namespace {
 
 TEST(Trim, SecondConfigurationQuadTiltRotorPassesTheSameChecks) {
   // Issue 3: a second, different configuration assembled by the same code.
-  const Aircraft quad(load_aircraft_file(test::source_path("config/aircraft/quad_tiltrotor.yaml")));
+  AircraftParams qp = load_aircraft_file(test::source_path("config/aircraft/quad_tiltrotor.yaml"));
+  qp.interference.propeller_wing = qp.interference.propeller_tail = qp.interference.propeller_propeller = false;
+  const Aircraft quad(qp);  // isolated rotors: hover thrust = weight exactly
   EXPECT_EQ(quad.rotor_count(), 4);
   EXPECT_EQ(quad.control_surface_count(), 4);
   auto trim = [&](double v, double tilt_deg, double guess_deg) {
@@ -126,9 +149,9 @@ namespace {
 
 TEST(Trim, WholeEnvelopeAlongTheTiltSchedule) {
   // Issue 3: hover and 10-80 m/s along the aircraft's tilt schedule (multi-rotor,
-  // transition, fixed wing). Reached: every point trims from one initial guess; pitch
-  // -3.4 deg (20 m/s, rotors tilted by pitching) to +9.9 deg (30 m/s, wing loaded
-  // early in the transition), -1.4 deg at 80 m/s.
+  // transition, fixed wing), interference on. Reached: every point trims from one
+  // initial guess; pitch -0.6 deg (10 m/s) to +11.1 deg (30 m/s, wing loaded early in
+  // the transition), -1.4 deg at 80 m/s.
   const Aircraft& a = paper();
   for (double v : {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 55.0, 65.0, 80.0}) {
     TrimRequest r;
