@@ -47,6 +47,7 @@ evtol_gtest(validation_tests
   validation/prowim_wing_test.cpp
   validation/trim_test.cpp
   validation/modes_test.cpp
+  validation/propeller_propeller_test.cpp
 )
 
 # Benchmarks build with the project but are not tests (never run by ctest).

@@ -1,6 +1,7 @@
 #include "sim_core/aircraft/aircraft.h"
 
 #include <algorithm>
+#include <numbers>
 #include <span>
 #include <stdexcept>
 
@@ -9,6 +10,9 @@
 #include "sim_core/math/units.h"
 
 namespace evtol {
+namespace {
+constexpr int kGridRadii = 6, kGridAzimuths = 10;  // the per-step wake grid on each disc
+}  // namespace
 
 double AircraftParams::scheduled_tilt_rad(double airspeed_mps) const {
   return interp_linear(tilt_schedule_speed_mps, tilt_schedule_rad, airspeed_mps);
@@ -53,6 +57,27 @@ Aircraft::Workspace Aircraft::make_workspace() const {
   w.joints.resize(rotors_.size());
   w.slipstreams.resize(rotors_.size());
   w.lattice_external.assign(lattice_ ? lattice_->panels().size() : 0, Vec3::Zero());
+  std::size_t most = 0;
+  for (const Rotor& r : rotors_) most = std::max(most, static_cast<std::size_t>(r.params().blades * r.element_count()));
+  w.element_pos.assign(most, Vec3::Zero());
+  w.step_joints.resize(rotors_.size());
+  for (const Rotor& r : rotors_) {
+    w.rotor_grid.emplace_back(static_cast<std::size_t>(kGridRadii * kGridAzimuths), Vec3::Zero());
+    std::vector<double> radii;
+    const double r0 = r.params().hub_radius_m, r1 = r.params().radius_m;
+    for (int n = 0; n < kGridRadii; ++n) radii.push_back(r0 + (n + 0.5) * (r1 - r0) / kGridRadii);
+    std::vector<int> index;
+    std::vector<double> weight;
+    for (const BladeElement& e : r.params().elements) {  // each element's place on the grid
+      const double t = std::clamp((e.r_m - radii.front()) / (radii[1] - radii[0]), 0.0, kGridRadii - 1.0);
+      index.push_back(std::min(static_cast<int>(t), kGridRadii - 2));
+      weight.push_back(t - index.back());
+    }
+    w.grid_radius.push_back(radii);
+    w.grid_index.push_back(index);
+    w.grid_weight.push_back(weight);
+  }
+  w.rotor_grid_used.assign(rotors_.size(), false);
   for (const Rotor& r : rotors_) {
     w.rotor_external.emplace_back(static_cast<std::size_t>(r.params().blades * r.element_count()), Vec3::Zero());
   }
@@ -70,6 +95,105 @@ AircraftControls Aircraft::make_controls() const {
   c.tilt_cmd_rad.assign(joints_.size(), 0.0);
   c.deflection_rad.assign(static_cast<std::size_t>(control_surface_count()), 0.0);
   return c;
+}
+
+// Each rotor's wake from its inflow state (pass 1 of the interference).
+void Aircraft::compute_wakes(const AircraftControls& c, const StateVector& x, const RigidBodyState& s,
+                             const Vec3& wind_body, double density, Workspace& ws) const {
+  const InterferenceParams& ip = params_.interference;
+  for (std::size_t i = 0; i < rotors_.size(); ++i) {
+    const TiltJointOutput& j = ws.joints[i];
+    const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
+    const Vec3 vel_hub_body = s.vel_body_mps + s.omega_body_radps.cross(j.hub_pos_body_m) +
+                              j.hub_vel_rel_body_mps - wind_body;
+    const Rotor& r = rotors_[i];
+    const double omega = c.rotor_speed_radps[i];
+    SlipstreamInput in;
+    in.hub_body_m = j.hub_pos_body_m;
+    in.normal_body = R_body_hub.col(2);
+    const double spin = static_cast<double>(static_cast<int>(r.params().direction));
+    in.spin_body = -spin * R_body_hub.col(2);  // the rotor's angular velocity is -s Omega z_hub
+    in.vel_air_hub_body_mps = -vel_hub_body;
+    in.induced_mps = std::max(0.0, r.induced_velocity_mps(Rotor::read(rotor_slices_[i].data(x)), omega, 0.0, 0.0));
+    in.density_kgpm3 = density;
+    in.radius_m = r.params().radius_m;
+    in.torque_nm = slipstream_torque_estimate(in.induced_mps, in.vel_air_hub_body_mps, in.normal_body, omega,
+                                              in.radius_m, solidity_[i], density, ip.slipstream.profile_drag_coefficient);
+    if (ip.has_correction) {  // paper 4.4: VPM-fitted factors over the transition state
+      double mu, alpha_s;
+      rotor_flow_angles(in.vel_air_hub_body_mps, in.normal_body, omega * in.radius_m, mu, alpha_s);
+      ip.correction.lookup(joint_slices_[i].data(x)[0], mu, alpha_s, in.axial_scale, in.tangential_scale);
+    }
+    ws.slipstreams[i] = Slipstream(slipstream_model_, in);
+  }
+}
+
+bool Aircraft::wake_reaches(std::size_t source, std::size_t target, const Workspace& ws) const {
+  const Slipstream& w = ws.slipstreams[source];
+  if (source == target || !w.active()) return false;
+  double xh, rh;
+  w.wake_coordinates(ws.joints[target].hub_pos_body_m, xh, rh);
+  const double R = rotors_[target].params().radius_m;
+  return xh >= -R && rh <= w.reach_m(std::max(0.0, xh + R)) + R;
+}
+
+void Aircraft::lattice_wake_velocities(Workspace& ws) const {
+  const InterferenceParams& ip = params_.interference;
+  std::fill(ws.lattice_external.begin(), ws.lattice_external.end(), Vec3::Zero());
+  const auto& panels = lattice_->panels();
+  for (std::size_t k = 0; k < rotors_.size(); ++k) {
+    const Slipstream& w = ws.slipstreams[k];
+    if (!w.active()) continue;
+    for (std::size_t q = 0; q < panels.size(); ++q) {
+      if (panel_is_tail_[q] ? !ip.propeller_tail : !ip.propeller_wing) continue;
+      ws.lattice_external[q] += w.velocity_body(panels[q].control_point);
+    }
+  }
+}
+
+void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x,
+                            Workspace& ws) const {
+  ws.step_field_valid = false;
+  const InterferenceParams& ip = params_.interference;
+  if (!ip.any()) return;
+  if (ws.profiler) ws.profiler->enter(ModelPart::kInterference);
+  const RigidBodyState s = RigidBody::read(body_slice_.data(x));
+  const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
+  const double altitude = std::clamp(env.origin_altitude_m - s.pos_ned_m.z(), -2000.0, 32000.0);
+  const AtmosphereSample air = isa(altitude, env.temperature_offset_k);
+  const Vec3 wind_body = R_ned_body.transpose() * env.wind_ned_mps;
+  for (std::size_t i = 0; i < rotors_.size(); ++i) {
+    joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), ws.joints[i], nullptr);
+  }
+  compute_wakes(c, x, s, wind_body, air.density_kgpm3, ws);
+  if (lattice_ && (ip.propeller_wing || ip.propeller_tail)) lattice_wake_velocities(ws);
+  // Each disc's wake velocities on a polar grid in its hub frame (radius x azimuth,
+  // the blade-azimuth convention of Rotor::element_position_hub), for the blades to
+  // read at their positions during the step.
+  for (std::size_t i = 0; i < rotors_.size() && ip.propeller_propeller; ++i) {
+    std::vector<Vec3>& g = ws.rotor_grid[i];
+    std::fill(g.begin(), g.end(), Vec3::Zero());
+    ws.rotor_grid_used[i] = false;
+    const Rotor& r = rotors_[i];
+    const Mat3 R_body_hub = ws.joints[i].q_body_hub.toRotationMatrix();
+    const double sdir = static_cast<double>(static_cast<int>(r.params().direction));
+    for (std::size_t k = 0; k < rotors_.size(); ++k) {
+      if (!wake_reaches(k, i, ws)) continue;
+      for (int m = 0; m < kGridAzimuths; ++m) {
+        const double psi = 2.0 * std::numbers::pi * m / kGridAzimuths;
+        const Vec3 dir = R_body_hub * Vec3(std::cos(psi), -sdir * std::sin(psi), 0.0);
+        for (int n = 0; n < kGridRadii; ++n) {
+          const Vec3 p = ws.joints[i].hub_pos_body_m + ws.grid_radius[i][static_cast<std::size_t>(n)] * dir;
+          const Vec3 v = ws.slipstreams[k].velocity_body(p);
+          if (v.x() != 0.0 || v.y() != 0.0 || v.z() != 0.0) {
+            g[static_cast<std::size_t>(m * kGridRadii + n)] += R_body_hub.transpose() * v;
+            ws.rotor_grid_used[i] = true;
+          }
+        }
+      }
+    }
+  }
+  ws.step_field_valid = true;
 }
 
 void Aircraft::derivative(const AircraftControls& c, const Environment& env, const StateVector& x,
@@ -91,63 +215,76 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   }
   DerivativeProfiler* const prof = ws.profiler;
   if (prof) prof->enter(ModelPart::kRotorAero);
-
   const InterferenceParams& ip = params_.interference;
-  // Pass 1: joints and hub kinematics; each rotor's wake from its inflow state.
+  // Interference: the per-step field when prepare_step() made one (the simulation's
+  // RK4 steps), otherwise the wakes of this very state (analysis: exact and pure).
+  // prepare_step() keeps its own joint outputs, so the wakes do not move with the
+  // stage states below.
+  const bool stepped = ws.step_field_valid;
+  if (stepped) ws.step_joints.swap(ws.joints);
   for (std::size_t i = 0; i < rotors_.size(); ++i) {
-    TiltJointOutput& j = ws.joints[i];
-    joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), j, joint_slices_[i].data(xdot));
-    if (!ip.any()) continue;
-    const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
-    const Vec3 vel_hub_body = s.vel_body_mps + s.omega_body_radps.cross(j.hub_pos_body_m) +
-                              j.hub_vel_rel_body_mps - wind_body;
-    const Rotor& r = rotors_[i];
-    const double omega = c.rotor_speed_radps[i];
-    SlipstreamInput in;
-    in.hub_body_m = j.hub_pos_body_m;
-    in.normal_body = R_body_hub.col(2);
-    const double spin = static_cast<double>(static_cast<int>(r.params().direction));
-    in.spin_body = -spin * R_body_hub.col(2);  // the rotor's angular velocity is -s Omega z_hub
-    in.vel_air_hub_body_mps = -vel_hub_body;
-    in.induced_mps = std::max(0.0, r.induced_velocity_mps(Rotor::read(rotor_slices_[i].data(x)), omega, 0.0, 0.0));
-    in.density_kgpm3 = air.density_kgpm3;
-    in.radius_m = r.params().radius_m;
-    in.torque_nm = slipstream_torque_estimate(in.induced_mps, in.vel_air_hub_body_mps, in.normal_body, omega,
-                                              in.radius_m, solidity_[i], air.density_kgpm3,
-                                              ip.slipstream.profile_drag_coefficient);
-    if (ip.has_correction) {  // paper 4.4: VPM-fitted factors over the transition state
-      double mu, alpha_s;
-      rotor_flow_angles(in.vel_air_hub_body_mps, in.normal_body, omega * in.radius_m, mu, alpha_s);
-      ip.correction.lookup(joint_slices_[i].data(x)[0], mu, alpha_s, in.axial_scale, in.tangential_scale);
-    }
-    ws.slipstreams[i] = Slipstream(slipstream_model_, in);
+    joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), ws.joints[i], joint_slices_[i].data(xdot));
   }
-  // Pass 2: the wakes at the other rotors' blade elements, then the rotors.
+  if (stepped) ws.step_joints.swap(ws.joints);  // ws.joints: the field's; ws.step_joints: this state's
+  const std::vector<TiltJointOutput>& joint_now = stepped ? ws.step_joints : ws.joints;
+  if (ip.any() && !stepped) {
+    if (prof) prof->enter(ModelPart::kInterference);
+    compute_wakes(c, x, s, wind_body, air.density_kgpm3, ws);
+    if (prof) prof->enter(ModelPart::kRotorAero);
+  }
+
   for (std::size_t i = 0; i < rotors_.size(); ++i) {
-    const TiltJointOutput& j = ws.joints[i];
+    const TiltJointOutput& j = joint_now[i];
     const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
     const Rotor& r = rotors_[i];
     std::span<const Vec3> external;
     if (ip.propeller_propeller) {
       if (prof) prof->enter(ModelPart::kInterference);
       std::vector<Vec3>& ext = ws.rotor_external[i];
-      std::fill(ext.begin(), ext.end(), Vec3::Zero());
-      bool any = false;
       const double azimuth = Rotor::read(rotor_slices_[i].data(x)).azimuth_rad;
-      for (std::size_t k = 0; k < rotors_.size(); ++k) {
-        const Slipstream& w = ws.slipstreams[k];
-        if (k == i || !w.active()) continue;
-        double xh, rh;  // does the wake reach this disc at all?
-        w.wake_coordinates(j.hub_pos_body_m, xh, rh);
-        const double R = r.params().radius_m;
-        if (xh < -R || rh > w.reach_m(std::max(0.0, xh + R)) + R) continue;
-        const int ne = r.element_count();
-        for (int b = 0; b < r.params().blades; ++b) {
-          for (int e = 0; e < ne; ++e) {
-            const Vec3 p = j.hub_pos_body_m + R_body_hub * r.element_position_hub(b, e, azimuth);
-            const Vec3 v = w.velocity_body(p);
+      const int nb = r.params().blades, ne = r.element_count();
+      const double sdir = static_cast<double>(static_cast<int>(r.params().direction));
+      bool any = false;
+      if (stepped) {
+        if (ws.rotor_grid_used[i]) {  // read the step's grid at each element
+          const std::vector<Vec3>& g = ws.rotor_grid[i];
+          for (int b = 0; b < nb; ++b) {
+            double u = std::fmod(azimuth + 2.0 * std::numbers::pi * b / nb, 2.0 * std::numbers::pi);
+            if (u < 0.0) u += 2.0 * std::numbers::pi;
+            u *= kGridAzimuths / (2.0 * std::numbers::pi);
+            const int m0 = static_cast<int>(u) % kGridAzimuths, m1 = (m0 + 1) % kGridAzimuths;
+            const double wm = u - std::floor(u);
+            const Vec3* g0 = &g[static_cast<std::size_t>(m0 * kGridRadii)];
+            const Vec3* g1 = &g[static_cast<std::size_t>(m1 * kGridRadii)];
+            for (int e = 0; e < ne; ++e) {
+              const int n0 = ws.grid_index[i][static_cast<std::size_t>(e)];
+              const double wn = ws.grid_weight[i][static_cast<std::size_t>(e)];
+              ext[static_cast<std::size_t>(b * ne + e)] =
+                  (1.0 - wm) * ((1.0 - wn) * g0[n0] + wn * g0[n0 + 1]) + wm * ((1.0 - wn) * g1[n0] + wn * g1[n0 + 1]);
+            }
+          }
+          any = true;
+        }
+      } else {
+        std::fill(ext.begin(), ext.end(), Vec3::Zero());
+        bool positions = false;
+        for (std::size_t k = 0; k < rotors_.size(); ++k) {
+          if (!wake_reaches(k, i, ws)) continue;
+          if (!positions) {  // blade-element positions in body axes, once per rotor
+            for (int b = 0; b < nb; ++b) {
+              const double psi = azimuth + 2.0 * std::numbers::pi * b / nb;
+              const Vec3 dir = R_body_hub * Vec3(std::cos(psi), -sdir * std::sin(psi), 0.0);
+              for (int e = 0; e < ne; ++e) {
+                ws.element_pos[static_cast<std::size_t>(b * ne + e)] =
+                    j.hub_pos_body_m + r.params().elements[static_cast<std::size_t>(e)].r_m * dir;
+              }
+            }
+            positions = true;
+          }
+          for (int q = 0; q < nb * ne; ++q) {
+            const Vec3 v = ws.slipstreams[k].velocity_body(ws.element_pos[static_cast<std::size_t>(q)]);
             if (v.x() != 0.0 || v.y() != 0.0 || v.z() != 0.0) {
-              ext[static_cast<std::size_t>(b * ne + e)] += R_body_hub.transpose() * v;
+              ext[static_cast<std::size_t>(q)] += R_body_hub.transpose() * v;
               any = true;
             }
           }
@@ -176,16 +313,9 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   // The wakes at the lifting surfaces' control points.
   std::span<const Vec3> lattice_external;
   if (lattice_ && (ip.propeller_wing || ip.propeller_tail)) {
-    if (prof) prof->enter(ModelPart::kInterference);
-    std::fill(ws.lattice_external.begin(), ws.lattice_external.end(), Vec3::Zero());
-    const auto& panels = lattice_->panels();
-    for (std::size_t k = 0; k < rotors_.size(); ++k) {
-      const Slipstream& w = ws.slipstreams[k];
-      if (!w.active()) continue;
-      for (std::size_t q = 0; q < panels.size(); ++q) {
-        if (panel_is_tail_[q] ? !ip.propeller_tail : !ip.propeller_wing) continue;
-        ws.lattice_external[q] += w.velocity_body(panels[q].control_point);
-      }
+    if (!stepped) {
+      if (prof) prof->enter(ModelPart::kInterference);
+      lattice_wake_velocities(ws);
     }
     lattice_external = ws.lattice_external;
   }

@@ -111,15 +111,38 @@ class Aircraft {
     std::vector<Slipstream> slipstreams;
     std::vector<Vec3> lattice_external;
     std::vector<std::vector<Vec3>> rotor_external;
+    std::vector<Vec3> element_pos;  // one rotor's blade elements, body axes
+    // The per-step interference field (prepare_step): wakes frozen over one RK4 step,
+    // their velocities at the lattice and on a polar grid over each disc (hub axes).
+    bool step_field_valid = false;
+    std::vector<TiltJointOutput> step_joints;
+    std::vector<std::vector<Vec3>> rotor_grid;
+    std::vector<std::vector<double>> grid_radius;
+    std::vector<std::vector<int>> grid_index;      // per rotor, per element: grid radius below it
+    std::vector<std::vector<double>> grid_weight;  // and the weight of the one above
+    std::vector<bool> rotor_grid_used;
   };
   Workspace make_workspace() const;
 
   AircraftControls make_controls() const;  // sized, zero
 
+  // Without prepare_step (analysis: trim, modes) every call computes the rotors' wakes
+  // from its own state: exact and pure. The simulation's RK4 calls prepare_step at each
+  // step's start (AircraftSystem::pre_step): the wakes and their velocities at the
+  // lattice and on each disc are then held over the step ("found from geometry each
+  // step"), and derivative() only reads them, which costs a quarter as much. Any
+  // derivative() call after a prepare_step uses that field until clear_step().
   void derivative(const AircraftControls& c, const Environment& env, const StateVector& x,
                   StateVector& xdot, Workspace& ws, AircraftLoads* loads = nullptr) const;
+  void prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const;
+  static void clear_step(Workspace& ws) { ws.step_field_valid = false; }
 
  private:
+  void compute_wakes(const AircraftControls& c, const StateVector& x, const RigidBodyState& s, const Vec3& wind_body,
+                     double density, Workspace& ws) const;
+  bool wake_reaches(std::size_t source, std::size_t target, const Workspace& ws) const;
+  void lattice_wake_velocities(Workspace& ws) const;
+
   AircraftParams params_;
   RigidBody body_;
   std::vector<Rotor> rotors_;
@@ -144,6 +167,7 @@ struct AircraftSystem {
   void derivative(double, const StateVector& x, StateVector& xdot) const {
     aircraft.derivative(controls, environment, x, xdot, workspace);
   }
+  void pre_step(const StateVector& x) const { aircraft.prepare_step(controls, environment, x, workspace); }
   void post_step(StateVector& x) const { RigidBody::normalize(aircraft.body_slice().data(x)); }
 };
 

@@ -1,5 +1,7 @@
 #include "sim_core/analysis/rotor_steady.h"
 
+#include <vector>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -77,11 +79,21 @@ struct Averager {
 
   // Mean loads at inflow state l; returns the Pitt-Peters steady map T(l).
   V3 map(const V3& l, RotorOutput* mean) const {
-    const RotorInput in = input_for(c);
+    RotorInput in = input_for(c);
     MeanOutput acc;
     const double passage = 2.0 * kPi / rotor.params().blades;
+    const int nb = rotor.params().blades, ne = rotor.element_count();
+    std::vector<Vec3> ext(c.external_velocity_hub ? static_cast<std::size_t>(nb * ne) : 0);
     for (int i = 0; i < n; ++i) {
       const double x[Rotor::kRigidHubStateSize] = {passage * i / n, l[0], l[1], l[2]};
+      if (!ext.empty()) {
+        for (int b = 0; b < nb; ++b) {
+          for (int e = 0; e < ne; ++e) {
+            ext[static_cast<std::size_t>(b * ne + e)] = c.external_velocity_hub(rotor.element_position_hub(b, e, x[0]));
+          }
+        }
+        in.vel_external_hub_mps = ext;
+      }
       RotorOutput o;
       rotor.evaluate(in, x, o, nullptr);  // rigid hub only (see solve_steady)
       acc.add(o);

@@ -7,6 +7,8 @@
 // line search; failure to converge is reported, never hidden. Rotors with blade
 // hinges are marched in time to their periodic state instead (rotor_steady.cpp).
 
+#include <functional>
+
 #include "sim_core/components/rotor.h"
 
 namespace evtol {
@@ -17,6 +19,10 @@ struct SteadyCondition {
   Vec3 vel_hub_mps = Vec3::Zero();  // hub velocity relative to the air, hub frame
   double density_kgpm3 = 0.0;
   double speed_of_sound_mps = 0.0;
+  // Optional interference: the air velocity added at a hub-frame point (an upstream
+  // rotor's slipstream, interference/slipstream.h), read at every blade element of
+  // every azimuth sample. Rigid hubs only.
+  std::function<Vec3(const Vec3& point_hub_m)> external_velocity_hub = nullptr;
 };
 
 struct SteadyResult {

@@ -4,6 +4,7 @@
 // A System provides
 //   void derivative(double t_s, const StateVector& x, StateVector& xdot) const;
 // and optionally
+//   void pre_step(const StateVector& x) const; // e.g. quantities held over the step
 //   void post_step(StateVector& x) const;   // e.g. quaternion re-normalisation
 // The derivative must be free of side effects: RK4 calls it four times per step.
 // All stage buffers are sized once in the constructor; step() does not allocate.
@@ -26,6 +27,7 @@ class Rk4 {
 
   template <OdeSystem S>
   void step(const S& sys, double t_s, double h_s, StateVector& x) {
+    if constexpr (requires { sys.pre_step(x); }) sys.pre_step(x);
     sys.derivative(t_s, x, k1_);
     tmp_.noalias() = x + (0.5 * h_s) * k1_;
     sys.derivative(t_s + 0.5 * h_s, tmp_, k2_);

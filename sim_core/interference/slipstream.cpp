@@ -54,13 +54,27 @@ SlipstreamModel::SlipstreamModel(const SlipstreamParams& p) : p_(p) {
     return integrate([&](double r) { return (with_axial ? axial_shape(r, a, 1.0) : 1.0) * swirl_shape(r, a, k) * r * r; },
                      r_max, 2000);
   };
+  t_max = std::max(a0, ad);
+  for (int n = 0; n < kTable; ++n) {
+    const double t = t_max * n / (kTable - 1);
+    i1_table[n] = i1(t, 1.0);
+    i2_table[n] = i2(t, 1.0);
+  }
   j1_start = j(a0, false);
   j2_start = j(a0, true);
   j1_end = j(ad, false);
   j2_end = j(ad, true);
 }
 
-Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in) : p_(&model.params()) {
+void SlipstreamModel::integrals(double t, double& o1, double& o2) const {
+  const double u = std::clamp(t / t_max, 0.0, 1.0) * (kTable - 1);
+  const int n = std::min(static_cast<int>(u), kTable - 2);
+  const double w = u - n;
+  o1 = i1_table[n] + w * (i1_table[n + 1] - i1_table[n]);
+  o2 = i2_table[n] + w * (i2_table[n + 1] - i2_table[n]);
+}
+
+Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in) : m_(&model), p_(&model.params()) {
   const SlipstreamParams& p = *p_;
   R_ = in.radius_m;
   vi_ = in.induced_mps;
@@ -98,6 +112,12 @@ Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in) 
   w0_ = H_ / (b03 * (uinf_ * model.j1_start + u0_ * model.j2_start));
   const double wd = H_ / (bd3 * (uinf_ * model.j1_end + ud * model.j2_end));
   c2_ = (w0_ > 0.0 && wd > 0.0) ? std::log(w0_ / wd) : 0.0;
+  const double z = 1.0 / p.swirl_width_over_rs;
+  kappa_in_ = (kSqrtPi * std::erf(z) - 2.0 * z * std::exp(-z * z)) / 4.0;
+  const double kk = 2.5 * std::max(1.0, k_);
+  cone_r_ = std::max(1.15, 2.5 * p.swirl_width_over_rs) * R_;
+  cone_a_ = ru_ + kk * (b0_ - beta_ * x0_);
+  cone_b_ = kk * beta_;
 }
 
 double Slipstream::kd(double x) const { return 1.0 + x / std::sqrt(x * x + R_ * R_); }
@@ -106,12 +126,19 @@ double Slipstream::contracted_radius_m(double x) const {
   return R_ * std::sqrt((uinf_ + vi_) / (uinf_ + kd(std::max(0.0, x)) * vi_));
 }
 
-double Slipstream::axial_amplitude(double b) const { return amplitude_for_momentum(momentum_, uinf_, ru_, b); }
+double Slipstream::axial_amplitude(double b) const {
+  // amplitude_for_momentum() with the integrals from the model's table (I = b^2 i(r_u/b)).
+  double I1, I2;
+  m_->integrals(ru_ / b, I1, I2);
+  I1 *= b * b;
+  I2 *= b * b;
+  return (-uinf_ * I1 + std::sqrt(uinf_ * uinf_ * I1 * I1 + 4.0 * I2 * momentum_)) / (2.0 * I2);
+}
 
 double Slipstream::reach_m(double x) const {
   if (x < x0_) return std::max(1.15, 2.5 * p_->swirl_width_over_rs) * contracted_radius_m(x);
   const double b = x < xd_ ? b0_ + beta_ * (x - x0_) : bd_ + beta_ * (x - xd_);
-  return ru_ + 3.0 * std::max(1.0, k_) * b;
+  return ru_ + 2.5 * std::max(1.0, k_) * b;  // exp(-6.25): 0.2 % of the peak
 }
 
 void Slipstream::wake_coordinates(const Vec3& q, double& x, double& r) const {
@@ -129,23 +156,29 @@ void Slipstream::profile(double x, double r, double& u, double& w) const {
     const double us = kd(x) * vi_;
     u = us * 0.5 * (1.0 - std::tanh((r - rs) / (0.02 * rs)));  // a smoothed stream-tube edge
     const double d = p_->swirl_width_over_rs * rs;
-    const double z = rs / d;
     // H = int (u_inf + u) w r^2 dr: the stream tube (u_inf + u_s) inside r_s, the free
-    // stream outside it.
-    const double K = d * d * d / 4.0 * (kSqrtPi * std::erf(z) - 2.0 * z * std::exp(-z * z));
-    const double K_all = d * d * d / 4.0 * kSqrtPi;
-    const double ws = H_ / (us * K + uinf_ * K_all);
+    // stream outside it: w_s d^3 (u_s kappa_in + u_inf sqrt(pi)/4), where kappa_in =
+    // (sqrt(pi) erf(z) - 2 z exp(-z^2)) / 4 with z = r_s / d, a constant of the model.
+    const double ws = H_ / (d * d * d * (us * kappa_in_ + uinf_ * kSqrtPi / 4.0));
     w = ws * std::exp(-(r / d) * (r / d));
-  } else if (x < xd_) {
-    const double xi = (x - x0_) / (xd_ - x0_);
-    const double b = b0_ + beta_ * (x - x0_);
-    u = (1.0 - c1_ * xi) * u0_ * axial_shape(r, ru_, b);
-    w = w0_ * std::exp(-c2_ * xi) * swirl_shape(r, ru_, k_ * b);
   } else {
-    const double b = bd_ + beta_ * (x - xd_);
-    u = axial_amplitude(b) * axial_shape(r, ru_, b);
+    // Eqs. 3-4 with shared exponentials: exp(-(r -+ a)^2/b^2) = G C F^(+-1), with
+    // G = exp(-r^2/b^2), C = exp(-a^2/b^2), F = exp(2 r a / b^2).
+    const bool zfe = x < xd_;
+    const double b = zfe ? b0_ + beta_ * (x - x0_) : bd_ + beta_ * (x - xd_);
     const double xi = (x - x0_) / std::max(xd_ - x0_, 1e-9 * R_);
-    w = w0_ * std::exp(-c2_ * xi) * swirl_shape(r, ru_, k_ * b);
+    const double amp = zfe ? (1.0 - c1_ * xi) * u0_ : axial_amplitude(b);
+    const double q = 1.0 / (b * b);
+    const double G = std::exp(-r * r * q), C = std::exp(-ru_ * ru_ * q), F = std::exp(2.0 * r * ru_ * q);
+    const double Fi = 1.0 / F;
+    u = amp * G * C * (F + Fi);
+    double shape;
+    if (k_ == 1.0) {
+      shape = (r / b) * std::numbers::e * G + G * C * (F - Fi);
+    } else {
+      shape = swirl_shape(r, ru_, k_ * b);
+    }
+    w = w0_ * std::exp(-c2_ * xi) * shape;
   }
   u *= ka_;
   w *= kt_;
@@ -157,8 +190,14 @@ Vec3 Slipstream::velocity_body(const Vec3& q) const {
   const double x = d.dot(axis_);
   if (x < 0.0) return Vec3::Zero();
   const Vec3 radial = d - x * axis_;
-  const double r = radial.norm();
-  if (r > reach_m(x)) return Vec3::Zero();
+  const double r2 = radial.squaredNorm();
+  // Cheap rejection first, against a cone that contains the reach everywhere (r_s <= R
+  // in the contraction; b grows linearly with x beyond it), then the exact reach.
+  const double cone = std::max(cone_r_, cone_a_ + cone_b_ * x);
+  if (r2 > cone * cone) return Vec3::Zero();
+  const double reach = reach_m(x);
+  if (r2 > reach * reach) return Vec3::Zero();
+  const double r = std::sqrt(r2);
   double u, w;
   profile(x, r, u, w);
   Vec3 v = u * normal_;

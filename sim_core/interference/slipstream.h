@@ -71,6 +71,12 @@ class SlipstreamModel {
   // The eq.-4 swirl profile's angular-momentum integrals at the ZFE start and end,
   // per b^3: int h r^2 dr and int g h r^2 dr (g: eq.-3 shape, h: eq.-4 shape).
   double j1_start = 0.0, j2_start = 0.0, j1_end = 0.0, j2_end = 0.0;
+  // Axial-momentum integrals of the eq.-3 shape per b^2 against t = r_u / b, tabulated
+  // on [0, 1/sqrt(2)] for the ZEF's point-by-point amplitude (closed forms in the .cpp).
+  static constexpr int kTable = 129;
+  double t_max = 0.0;
+  double i1_table[kTable] = {}, i2_table[kTable] = {};
+  void integrals(double t, double& i1, double& i2) const;
 
  private:
   SlipstreamParams p_;
@@ -106,6 +112,7 @@ class Slipstream {
   double kd(double x) const;
   double axial_amplitude(double b) const;  // ZFE end / ZEF: from axial momentum
 
+  const SlipstreamModel* m_ = nullptr;
   const SlipstreamParams* p_ = nullptr;
   bool active_ = false;
   Vec3 hub_ = Vec3::Zero(), axis_ = Vec3::UnitZ(), normal_ = Vec3::UnitZ(), spin_ = Vec3::UnitZ();
@@ -113,6 +120,7 @@ class Slipstream {
   double x0_ = 0.0, xd_ = 0.0, r0_ = 0.0, b0_ = 0.0, bd_ = 0.0, ru_ = 0.0, beta_ = 0.2241, k_ = 1.0;
   double u0_ = 0.0, w0_ = 0.0, c1_ = 0.0, c2_ = 0.0;
   double momentum_ = 0.0;  // axial momentum excess flux / (2 pi rho), conserved downstream
+  double cone_r_ = 0.0, cone_a_ = 0.0, cone_b_ = 0.0, kappa_in_ = 0.0;  // reach <= max(cone_r, cone_a + cone_b x)
 };
 
 // Torque estimate of a rotor from momentum theory and a profile-drag term, for the

@@ -158,6 +158,7 @@ void Simulation::step_frame() {
 
 void Simulation::compute_truth() {
   AircraftLoads loads;
+  Aircraft::clear_step(ws_);  // the truth of this state, not the last step's held field
   aircraft_.derivative(effective_, environment(), x_, xdot_, ws_, &loads);
   const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
   const RigidBodyState d = RigidBody::read(aircraft_.body_slice().data(xdot_));

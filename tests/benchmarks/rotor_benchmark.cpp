@@ -141,8 +141,15 @@ BENCHMARK(PaperLiftingSurfaces);
 // One 20 ms frame (four 5 ms RK4 steps) of the paper's aircraft in transition-like
 // flight: 30 m/s, nacelles at 40 deg and moving, all controls deflected. No
 // interference yet (its issue adds it).
+// Arg: interference classes as bits (1 propeller-wing, 2 propeller-tail, 4
+// propeller-propeller; 0 off, 7 all), compared in one run.
 void PaperAircraftFrame(benchmark::State& state) {
-  const Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml"));
+  AircraftParams p = load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
+  const auto bits = state.range(0);
+  p.interference.propeller_wing = (bits & 1) != 0;
+  p.interference.propeller_tail = (bits & 2) != 0;
+  p.interference.propeller_propeller = (bits & 4) != 0;
+  const Aircraft a(p);
   AircraftControls c = a.make_controls();
   StateVector x = StateVector::Zero(a.state_size());
   RigidBodyState s;
@@ -167,7 +174,7 @@ void PaperAircraftFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(PaperAircraftFrame)->Unit(benchmark::kMicrosecond);
+BENCHMARK(PaperAircraftFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace evtol
