@@ -48,6 +48,7 @@ evtol_gtest(validation_tests
   validation/trim_test.cpp
   validation/modes_test.cpp
   validation/propeller_propeller_test.cpp
+  validation/interference_aircraft_test.cpp
 )
 
 # Benchmarks build with the project but are not tests (never run by ctest).
