@@ -29,6 +29,7 @@ add_library(sim_core
   sim/simulation.cpp
   interference/slipstream.cpp
   interference/interference.cpp
+  interference/correction_fit.cpp
 )
 target_include_directories(sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_core
@@ -38,6 +39,9 @@ target_link_libraries(sim_core
 add_executable(evtol_analyze apps/evtol_analyze.cpp apps/analysis_table.cpp apps/rotor_analysis.cpp
   apps/wing_analysis.cpp)
 target_link_libraries(evtol_analyze PRIVATE sim_core evtol_warnings)
+
+add_executable(evtol_fit_correction apps/evtol_fit_correction.cpp)
+target_link_libraries(evtol_fit_correction PRIVATE sim_core evtol_warnings)
 
 # The simulation node (DDS side). Only this layer links Fast DDS.
 add_library(evtol_node node/conversions.cpp node/sim_node.cpp)

@@ -3,7 +3,8 @@ include(GoogleTest)
 # Test data paths are absolute so tests run from any directory (ctest or by hand).
 set(EVTOL_TEST_DEFS
   EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EVTOL_ANALYZE_EXE="$<TARGET_FILE:evtol_analyze>")
+  EVTOL_ANALYZE_EXE="$<TARGET_FILE:evtol_analyze>"
+  EVTOL_FIT_CORRECTION_EXE="$<TARGET_FILE:evtol_fit_correction>")
 
 function(evtol_gtest name)
   add_executable(${name} ${ARGN})
@@ -35,6 +36,7 @@ evtol_gtest(unit_tests
   unit/sensors_test.cpp
   unit/simulation_test.cpp
   unit/slipstream_test.cpp
+  unit/correction_fit_test.cpp
 )
 
 evtol_gtest(validation_tests
@@ -74,3 +76,4 @@ endfunction()
 evtol_node_gtest(node_tests unit/conversions_test.cpp)
 evtol_node_gtest(integration_tests integration/sim_node_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)
+add_dependencies(unit_tests evtol_analyze evtol_fit_correction)

@@ -1,0 +1,66 @@
+// evtol_fit_correction: the VPM correction procedure of paper 4.4 as a tool
+// (sim_core/interference/correction_fit.h). Reads a slipstream reference (velocities
+// from a vortex-particle run or any higher-fidelity source at a wing's control points,
+// over a grid of tilt-transition states), fits the slipstream model's axial and
+// tangential factors per state so the strip lift and rolling moment match, and writes
+// the table an aircraft file names under interference.correction.
+//
+//   evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml
+//
+// The aircraft file supplies the slipstream parameters (interference.slipstream).
+// Exit codes: 0 written, 1 bad input or a failed fit (the message says which), 2 bad
+// arguments.
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/config/config_node.h"
+#include "sim_core/interference/correction_fit.h"
+#include "sim_core/math/units.h"
+
+int main(int argc, char** argv) {
+  std::string reference, aircraft, out;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) {
+      std::cerr << "evtol_fit_correction: " << a << " needs a value\n";
+      return 2;
+    }
+    if (a == "--reference") reference = argv[++i];
+    else if (a == "--aircraft") aircraft = argv[++i];
+    else if (a == "--out") out = argv[++i];
+    else {
+      std::cerr << "evtol_fit_correction: unknown argument '" << a << "'\n";
+      return 2;
+    }
+  }
+  if (reference.empty() || aircraft.empty() || out.empty()) {
+    std::cerr << "usage: evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml\n";
+    return 2;
+  }
+  try {
+    const evtol::AircraftParams p = evtol::load_aircraft_file(aircraft);
+    const evtol::SlipstreamModel model(p.interference.slipstream);
+    const evtol::SlipstreamReference ref = evtol::load_slipstream_reference(reference);
+    std::vector<evtol::CorrectionFit> fits;
+    const evtol::SlipstreamCorrection table = evtol::fit_correction_table(model, ref, &fits);
+    std::printf("%8s %6s %8s | %10s %10s %10s | %8s %8s\n", "tilt_deg", "mu", "alpha_s", "lift_ref_N", "plain_N",
+                "fitted_N", "k_axial", "k_tang");
+    for (std::size_t n = 0; n < fits.size(); ++n) {
+      const auto& c = ref.cases[n];
+      const auto& f = fits[n];
+      std::printf("%8.1f %6.3f %8.1f | %10.2f %10.2f %10.2f | %8.4f %8.4f\n", evtol::rad_to_deg(c.tilt_rad), c.mu,
+                  evtol::rad_to_deg(c.alpha_s_rad), f.reference.lift_n, f.plain.lift_n, f.fitted.lift_n, f.k_axial,
+                  f.k_tangential);
+    }
+    evtol::write_slipstream_correction(table, ref.rotor, "evtol_fit_correction from " + reference + " (" + ref.source + ")",
+                                       out);
+    std::printf("# wrote %s\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_fit_correction: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
