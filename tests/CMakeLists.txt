@@ -51,6 +51,7 @@ evtol_gtest(validation_tests
   validation/modes_test.cpp
   validation/propeller_propeller_test.cpp
   validation/interference_aircraft_test.cpp
+  validation/prowim_propeller_wing_test.cpp
 )
 
 # Benchmarks build with the project but are not tests (never run by ctest).

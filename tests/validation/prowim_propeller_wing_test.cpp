@@ -1,0 +1,139 @@
+// PROWIM with the propellers on (Veldhuis 2005, J = 0.85; the paper's Figs. 10-11):
+// the wing lift with the slipstream model (paper 4.1) at the lattice's control points,
+// against the measurement (../shared/refdata/prowim/prowim_veldhuis2005.txt). Two
+// propellers at 2y/b = +-0.469, 0.2018 m ahead of the leading edge, inboard-up.
+// The propeller geometry is PROWIM's (config/rotors/prowim_propeller.yaml), its section
+// a stand-in, so its thrust and swirl are indicative (CT = T/(rho n^2 D^4) 0.121 here).
+// Reached, nothing tuned:
+//   CL props on within 4 % of the measurement at 2-10 deg (-3.8 % at 2 deg, -0.4 % at
+//   10); but the lattice's props-off CL is 4-7 % high (prowim_wing_test), so the lift
+//   gain from the slipstream is under-predicted: +8 to +11 % against the measured
+//   +15 to +21 % (the paper's model: +15 %);
+//   spanwise cl at 0 deg: bump +0.064 inboard of the propeller (measured +0.08 to
+//   +0.10), dip -0.056 outboard (measured -0.03 to -0.08);
+//   at 10 deg inboard-up +8.0 % against outboard-up +7.1 % (paper: +15 % and +11 %).
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/vortex_lattice.h"
+#include "sim_core/config/lifting_surface_config.h"
+#include "sim_core/config/rotor_config.h"
+#include "sim_core/interference/slipstream.h"
+#include "sim_core/math/units.h"
+#include "support/data_file.h"
+
+namespace evtol {
+namespace {
+
+constexpr double kV = 49.5, kRho = 1.2, kJ = 0.85;
+
+struct ProwimRig {
+  VortexLattice lattice{load_lifting_surfaces_file(test::source_path("config/wings/prowim.yaml"))};
+  RotorParams prop = load_rotor_file(test::source_path("config/rotors/prowim_propeller.yaml"));
+  SlipstreamModel model{SlipstreamParams{}};
+
+  // Wing CL and the spanwise cl per strip (2y/b, cl) at alpha; `inboard_up` picks the
+  // rotation sense (false: outboard-up); props=false: propellers off.
+  double cl(double alpha_deg, bool props, bool inboard_up, std::vector<std::pair<double, double>>* span = nullptr) {
+    const double a = deg_to_rad(alpha_deg);
+    const Vec3 vel_air = -kV * Vec3(std::cos(a), 0.0, std::sin(a));  // air relative to the wing
+    std::vector<Vec3> ext(lattice.panels().size(), Vec3::Zero());
+    if (props) {
+      const double n = kV / (kJ * 2.0 * prop.radius_m);
+      for (double side : {1.0, -1.0}) {
+        // Inboard-up: the right propeller (y > 0) spins about +x_body, the left about -x.
+        RotorParams p = prop;
+        const double s = (inboard_up ? 1.0 : -1.0) * side;
+        p.direction = s > 0 ? RotationDirection::kCounterClockwise : RotationDirection::kClockwise;
+        const Rotor rotor(p);
+        const Mat3 R_body_hub = p.q_body_hub.toRotationMatrix();
+        SteadyCondition c{2.0 * std::numbers::pi * n, 0.0, R_body_hub.transpose() * (-vel_air), kRho, 340.0};
+        const SteadyResult r = solve_steady(rotor, c, 4);
+        EXPECT_TRUE(r.converged);
+        SlipstreamInput in;
+        in.hub_body_m = Vec3(0.06 + 0.2018, side * 0.300, 0.0);  // LE at x = c/4 = 0.06 m
+        in.normal_body = R_body_hub.col(2);
+        in.spin_body = -s * R_body_hub.col(2);
+        in.vel_air_hub_body_mps = vel_air;
+        in.induced_mps = r.inflow.l0 * c.omega_radps * p.radius_m;
+        in.torque_nm = r.mean.torque_nm;
+        in.density_kgpm3 = kRho;
+        in.radius_m = p.radius_m;
+        thrust_coefficient = r.mean.thrust_n / (kRho * n * n * std::pow(2.0 * p.radius_m, 4));
+        const Slipstream w(model, in);
+        for (std::size_t q = 0; q < ext.size(); ++q) ext[q] += w.velocity_body(lattice.panels()[q].control_point);
+      }
+    }
+    auto ws = lattice.make_workspace();
+    auto out = lattice.make_output();
+    VortexLatticeInput in;
+    in.vel_air_body_mps = vel_air;
+    in.density_kgpm3 = kRho;
+    in.vel_external_body_mps = ext;
+    lattice.evaluate(in, ws, out);
+    const Vec3 lift_dir(std::sin(a), 0.0, -std::cos(a));
+    const double q = 0.5 * kRho * kV * kV;
+    if (span) {
+      std::map<int, std::pair<double, double>> strips;  // strip -> (y, lift)
+      for (std::size_t k = 0; k < lattice.panels().size(); ++k) {
+        const VortexPanel& p = lattice.panels()[k];
+        auto& e = strips[p.strip];
+        e.first = p.control_point.y();
+        e.second += out.panel_force_body_n[k].dot(lift_dir) / (q * p.chord_m * p.strip_width_m);
+      }
+      for (const auto& [s, e] : strips) {
+        if (e.first > 0.0) span->push_back({e.first / 0.64, e.second});
+      }
+    }
+    return out.force_body_n.dot(lift_dir) / (q * lattice.reference_area_m2(0));
+  }
+  double thrust_coefficient = 0.0;
+};
+
+TEST(ProwimPropellerWing, LiftWithPropellersOnAgainstTheMeasurement) {
+  ProwimRig rig;
+  const double on_data[][2] = {{2.0076, 0.16612}, {4.0152, 0.32568}, {6.0227, 0.47650}, {7.9924, 0.62295},
+                               {10.0, 0.76940}};
+  for (const auto& d : on_data) {
+    const double on = rig.cl(d[0], true, true), off = rig.cl(d[0], false, true);
+    std::printf("  alpha %5.2f: CL props on %.4f (measured %.4f, %+.1f %%), props off %.4f, gain %+.1f %%\n", d[0],
+                on, d[1], 100.0 * (on / d[1] - 1.0), off, 100.0 * (on / off - 1.0));
+    EXPECT_GT(on, off) << "the slipstream raises the wing lift";
+    EXPECT_NEAR(on / d[1], 1.0, 0.06) << d[0];
+  }
+  std::printf("  propeller CT (n^2 D^4) %.3f at J %.2f\n", rig.thrust_coefficient, kJ);
+}
+
+TEST(ProwimPropellerWing, LiftBumpBehindTheUpGoingBladeDipBehindTheDownGoing) {
+  // Measured at alpha 0 (inboard-up): cl 0.08-0.10 just inboard of the propeller
+  // (2y/b 0.31-0.41), -0.03 to -0.08 just outboard (0.53-0.65).
+  ProwimRig rig;
+  std::vector<std::pair<double, double>> span;
+  rig.cl(0.0, true, true, &span);
+  double inboard = -1e9, outboard = 1e9;
+  for (const auto& [eta, cl] : span) {
+    std::printf("  2y/b %.3f cl %+.4f\n", eta, cl);
+    if (eta > 0.30 && eta < 0.43) inboard = std::max(inboard, cl);
+    if (eta > 0.50 && eta < 0.66) outboard = std::min(outboard, cl);
+  }
+  EXPECT_GT(inboard, 0.02);
+  EXPECT_LT(outboard, -0.02);
+}
+
+TEST(ProwimPropellerWing, InboardUpRaisesLiftMoreThanOutboardUp) {
+  // Paper 4.2: at 10 deg about +15 % (inboard-up) against +11 % (outboard-up).
+  ProwimRig rig;
+  const double off = rig.cl(10.0, false, true);
+  const double in_up = rig.cl(10.0, true, true) / off - 1.0, out_up = rig.cl(10.0, true, false) / off - 1.0;
+  std::printf("  10 deg: lift gain inboard-up %+.1f %%, outboard-up %+.1f %%\n", 100.0 * in_up, 100.0 * out_up);
+  EXPECT_GT(in_up, out_up);
+}
+
+}  // namespace
+}  // namespace evtol
