@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  valgrind xfoil python3
+  valgrind xfoil python3 python3-matplotlib
 )
 
 missing=()

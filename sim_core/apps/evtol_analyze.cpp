@@ -5,8 +5,11 @@
 //       [--altitude-m H] [--csv OUT]
 //   evtol_analyze wing --config FILE --alpha-sweep A:B:N [--beta-deg B] [--speed-mps V]
 //       [--altitude-m H] [--csv OUT]
+//   evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]
+//       [--tip-speed-mps VT] [--plane xz|xy] [--extent-r E] [--points N] [--csv OUT] [--png OUT]
 // Exit codes: 0 ok, 1 bad config or failed solution, 2 bad command line.
 
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <iostream>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "sim_core/apps/rotor_analysis.h"
+#include "sim_core/apps/slipstream_analysis.h"
 #include "sim_core/apps/wing_analysis.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/modes.h"
@@ -30,7 +34,9 @@ constexpr const char* kUsage =
     "       evtol_analyze wing --config FILE --alpha-sweep A:B:N [--beta-deg B] [--speed-mps V]\n"
     "         [--altitude-m H] [--csv OUT]   (spanwise cl also to OUT with _spanwise before .csv)\n"
     "       evtol_analyze trim|modes --aircraft FILE --speed V --tip-speed-mps VT [--tilt-deg T]\n"
-    "         [--altitude-m H] [--collective-guess-deg C] [--csv OUT]\n";
+    "         [--altitude-m H] [--collective-guess-deg C] [--csv OUT]\n"
+    "       evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]\n"
+    "         [--tip-speed-mps 150] [--plane xz|xy] [--extent-r 6] [--points 121] [--csv OUT] [--png OUT]\n";
 
 struct UsageError {
   std::string message;
@@ -209,6 +215,78 @@ int run_trim(const std::vector<std::string>& args, bool modes) {
   return 0;
 }
 
+evtol::app::SlipstreamAnalysisOptions parse_slipstream(const std::vector<std::string>& args) {
+  using Plane = evtol::app::SlipstreamAnalysisOptions::Plane;
+  evtol::app::SlipstreamAnalysisOptions o;
+  bool have_speed = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& f = args[i];
+    auto value = [&]() -> const std::string& { return next_value(args, i, f); };
+    if (f == "--aircraft") o.aircraft_path = value();
+    else if (f == "--rotor") o.rotor = value();
+    else if (f == "--speed") { o.speed_mps = parse_number(f, value()); have_speed = true; }
+    else if (f == "--tilt-deg") o.tilt_deg = parse_number(f, value());
+    else if (f == "--tip-speed-mps") o.tip_speed_mps = parse_number(f, value());
+    else if (f == "--extent-r") o.extent_r = parse_number(f, value());
+    else if (f == "--points") {
+      const double n = parse_number(f, value());
+      if (n < 2 || n > 2001 || n != static_cast<int>(n)) throw UsageError{"--points: expected an integer 2..2001"};
+      o.points = static_cast<int>(n);
+    } else if (f == "--plane") {
+      const std::string& v = value();
+      if (v == "xz") o.plane = Plane::kXz;
+      else if (v == "xy") o.plane = Plane::kXy;
+      else throw UsageError{"--plane: expected xz or xy, got '" + v + "'"};
+    } else if (f == "--csv") o.csv_path = value();
+    else if (f == "--png") o.png_path = value();
+    else throw UsageError{"unknown option '" + f + "'"};
+  }
+  if (o.aircraft_path.empty()) throw UsageError{"--aircraft FILE is required"};
+  if (o.rotor.empty()) throw UsageError{"--rotor N|NAME is required"};
+  if (!have_speed) throw UsageError{"--speed V is required"};
+  if (!(o.speed_mps >= 0.0)) throw UsageError{"--speed must be >= 0"};
+  if (!(o.tip_speed_mps > 0.0)) throw UsageError{"--tip-speed-mps must be > 0"};
+  if (!(o.extent_r > 0.0)) throw UsageError{"--extent-r must be > 0"};
+  return o;
+}
+
+int run_slipstream(const std::vector<std::string>& args) {
+  evtol::app::SlipstreamAnalysisOptions opts;
+  try {
+    opts = parse_slipstream(args);
+  } catch (const UsageError& e) {
+    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
+    return 2;
+  }
+  std::string temp_csv;
+  try {
+    const evtol::app::SlipstreamAnalysis a = evtol::app::run_slipstream_analysis(opts);
+    for (const auto& t : a.tables) evtol::app::print_table(std::cout, t);
+    std::string csv;
+    if (opts.csv_path) {
+      csv = *opts.csv_path;
+    } else if (opts.png_path) {
+      csv = temp_csv = *opts.png_path + ".tmp.csv";
+    }
+    if (!csv.empty()) evtol::app::write_slipstream_csv(csv, a.grid);
+    if (opts.csv_path) std::cout << "# wrote " << csv << "\n";
+    if (opts.png_path) {
+      evtol::app::plot_slipstream_png(csv, *opts.png_path, a);
+      std::cout << "# wrote " << *opts.png_path << "\n";
+    }
+  } catch (const evtol::app::UnknownRotorError& e) {
+    std::cerr << "evtol_analyze: " << e.what() << "\n" << kUsage;
+    if (!temp_csv.empty()) std::remove(temp_csv.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_analyze: " << e.what() << "\n";
+    if (!temp_csv.empty()) std::remove(temp_csv.c_str());
+    return 1;
+  }
+  if (!temp_csv.empty()) std::remove(temp_csv.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -216,6 +294,7 @@ int main(int argc, char** argv) {
   if (!args.empty() && args[0] == "wing") return run_wing({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "trim") return run_trim({args.begin() + 1, args.end()}, false);
   if (!args.empty() && args[0] == "modes") return run_trim({args.begin() + 1, args.end()}, true);
+  if (!args.empty() && args[0] == "slipstream") return run_slipstream({args.begin() + 1, args.end()});
   if (args.empty() || args[0] != "rotor") {
     std::cerr << kUsage;
     return 2;

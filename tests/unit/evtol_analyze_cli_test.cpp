@@ -2,9 +2,12 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +93,81 @@ TEST(EvtolAnalyzeCli, TrimAndModesOfThePaperAircraft) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("short_period_wn_radps"), std::string::npos);
   EXPECT_EQ(run("trim --aircraft " + ac + " --speed 10").status, 2);
+}
+
+TEST(EvtolAnalyzeCli, SlipstreamInHoverIsDownstreamOnly) {
+  const std::string ac = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";
+  const auto csv = std::filesystem::temp_directory_path() / "evtol_cli_slipstream.csv";
+  const CliRun r = run("slipstream --aircraft " + ac + " --rotor inner_front_right --speed 0 --points 41 --csv " +
+                       csv.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("inner_front_right"), std::string::npos);
+  std::ifstream f(csv);
+  std::string header, line;
+  std::getline(f, header);
+  EXPECT_EQ(header, "s_axis_m,s_lateral_m,x_body_m,y_body_m,z_body_m,u_body_mps,v_body_mps,w_body_mps,"
+                    "axial_mps,swirl_mps,zone");
+  int rows = 0, upstream = 0;
+  double best_axial = 0.0, best_s = 0.0;
+  while (std::getline(f, line)) {
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string v; std::getline(ss, v, ',');) c.push_back(v);
+    ASSERT_EQ(c.size(), 11u) << line;
+    ++rows;
+    const double s_axis = std::stod(c[0]), axial = std::stod(c[8]);
+    if (axial > best_axial) {
+      best_axial = axial;
+      best_s = s_axis;
+    }
+    if (s_axis < 0.0) {  // the model adds nothing upstream of the disc
+      ++upstream;
+      for (int k : {5, 6, 7, 8, 9}) EXPECT_EQ(std::stod(c[static_cast<std::size_t>(k)]), 0.0) << line;
+      EXPECT_EQ(c[10], "outside") << line;
+    }
+  }
+  EXPECT_EQ(rows, 41 * 41);
+  EXPECT_GT(upstream, 0);
+  EXPECT_GT(best_axial, 0.0);
+  EXPECT_GT(best_s, 0.0);
+}
+
+TEST(EvtolAnalyzeCli, SlipstreamBadOptionsExitTwoNamingThem) {
+  const std::string ac = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";
+  CliRun r = run("slipstream --aircraft " + ac + " --rotor no_such_rotor --speed 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--rotor: aircraft 'paper_evtol' has no rotor 'no_such_rotor'"), std::string::npos)
+      << r.output;
+  r = run("slipstream --aircraft " + ac + " --rotor 6 --speed 0");  // indices 0..5
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("no rotor '6'"), std::string::npos) << r.output;
+  r = run("slipstream --aircraft " + ac + " --rotor 2 --speed -5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--speed must be >= 0"), std::string::npos) << r.output;
+  r = run("slipstream --aircraft " + ac + " --rotor 2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--speed V is required"), std::string::npos) << r.output;
+  r = run("slipstream --aircraft " + ac + " --rotor 2 --speed 0 --plane yz");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--plane: expected xz or xy, got 'yz'"), std::string::npos) << r.output;
+}
+
+TEST(EvtolAnalyzeCli, SlipstreamPngIsAPng) {
+  // evtol_analyze tries the python3 on PATH, then the system one (plot_slipstream_png).
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0 &&
+      std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no python3 with matplotlib (deploy/bootstrap.sh installs python3-matplotlib)";
+  }
+  const std::string ac = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";
+  const auto png = std::filesystem::temp_directory_path() / "evtol_cli_slipstream.png";
+  std::filesystem::remove(png);
+  const CliRun r = run("slipstream --aircraft " + ac + " --rotor 2 --speed 0 --points 31 --png " + png.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream f(png, std::ios::binary);
+  std::array<char, 4> sig{};
+  f.read(sig.data(), sig.size());
+  EXPECT_EQ(std::string(sig.data(), sig.size()), "\x89PNG");
+  EXPECT_FALSE(std::filesystem::exists(png.string() + ".tmp.csv"));  // the temporary CSV is gone
 }
 
 TEST(EvtolAnalyzeCli, BadConfigExitsOneNamingTheFile) {
