@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim_core/analysis/rotor_steady.h"
 #include "sim_core/environment/atmosphere.h"
@@ -34,6 +35,56 @@ AveragedDynamics averaged_dynamics(const Aircraft& a, const AircraftControls& c,
     out.x[rs.offset + 1] = sr.inflow.l0;
     out.x[rs.offset + 2] = sr.inflow.lx;
     out.x[rs.offset + 3] = sr.inflow.ly;
+  }
+  // Rotors in other rotors' wakes (propeller-propeller interference): their steady
+  // inflow must be the one with those wakes, or the trim balances loads the rotors
+  // cannot hold. The wakes come from the inflow states (Aircraft::prepare_step), so
+  // solve again with the upstream wakes, twice: enough for chains of two (front ->
+  // outer-front -> rear), since downstream rotors never act upstream.
+  if (a.params().interference.propeller_propeller) {
+    for (int pass = 0; pass < 2; ++pass) {
+      a.prepare_step(c, Environment{}, out.x, ws);
+      const std::vector<Slipstream> wakes = ws.slipstreams;
+      Aircraft::clear_step(ws);
+      for (int i = 0; i < a.rotor_count(); ++i) {
+        const auto ui = static_cast<std::size_t>(i);
+        const TiltJoint joint(a.params().rotors[ui].joint);
+        TiltJointOutput j;
+        joint.evaluate({c.tilt_cmd_rad[ui], 0.0}, a.joint_slice(i).data(out.x), j, nullptr);
+        const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
+        bool reached = false;
+        for (std::size_t k = 0; k < wakes.size(); ++k) {
+          double xh, rh;
+          wakes[k].wake_coordinates(j.hub_pos_body_m, xh, rh);
+          const double R = a.rotor(i).params().radius_m;
+          if (k != ui && wakes[k].active() && xh >= -R && rh <= wakes[k].reach_m(std::max(0.0, xh + R)) + R) {
+            reached = true;
+          }
+        }
+        if (!reached) continue;
+        const Vec3 vel_hub_body = body.vel_body_mps + body.omega_body_radps.cross(j.hub_pos_body_m);
+        SteadyCondition sc{c.rotor_speed_radps[ui], c.rotor_collective_rad[ui],
+                           j.q_body_hub.conjugate() * vel_hub_body, air.density_kgpm3, air.speed_of_sound_mps};
+        sc.external_velocity_hub = [&, ui, R_body_hub, hub = j.hub_pos_body_m](const Vec3& p_hub) {
+          const Vec3 p = hub + R_body_hub * p_hub;
+          Vec3 v = Vec3::Zero();
+          for (std::size_t k = 0; k < wakes.size(); ++k) {
+            if (k != ui) v += wakes[k].velocity_body(p);
+          }
+          return Vec3(R_body_hub.transpose() * v);
+        };
+        const SteadyResult sr = solve_steady(a.rotor(i), sc, 8);
+        if (!sr.converged) {
+          throw std::runtime_error("averaged dynamics: steady inflow of rotor '" + a.params().rotors[ui].name +
+                                   "' in the upstream wakes did not converge (residual " + std::to_string(sr.residual) +
+                                   ")");
+        }
+        const StateSlice rs = a.rotor_slice(i);
+        out.x[rs.offset + 1] = sr.inflow.l0;
+        out.x[rs.offset + 2] = sr.inflow.lx;
+        out.x[rs.offset + 3] = sr.inflow.ly;
+      }
+    }
   }
   constexpr int kSamples = 8;
   const double passage = 2.0 * kPi / a.rotor(0).params().blades;

@@ -1,5 +1,6 @@
 #include "sim_core/analysis/rotor_steady.h"
 
+#include <span>
 #include <vector>
 
 #include <algorithm>
@@ -76,24 +77,32 @@ struct Averager {
   const Rotor& rotor;
   const SteadyCondition& c;
   int n;
+  std::vector<Vec3> ext;  // external velocity per azimuth sample and element, read once
+
+  Averager(const Rotor& r, const SteadyCondition& cond, int samples) : rotor(r), c(cond), n(samples) {
+    if (!c.external_velocity_hub) return;
+    const double passage = 2.0 * kPi / rotor.params().blades;
+    const int nb = rotor.params().blades, ne = rotor.element_count();
+    ext.resize(static_cast<std::size_t>(n * nb * ne));
+    for (int i = 0; i < n; ++i) {
+      for (int b = 0; b < nb; ++b) {
+        for (int e = 0; e < ne; ++e) {
+          ext[static_cast<std::size_t>((i * nb + b) * ne + e)] =
+              c.external_velocity_hub(rotor.element_position_hub(b, e, passage * i / n));
+        }
+      }
+    }
+  }
 
   // Mean loads at inflow state l; returns the Pitt-Peters steady map T(l).
   V3 map(const V3& l, RotorOutput* mean) const {
     RotorInput in = input_for(c);
     MeanOutput acc;
     const double passage = 2.0 * kPi / rotor.params().blades;
-    const int nb = rotor.params().blades, ne = rotor.element_count();
-    std::vector<Vec3> ext(c.external_velocity_hub ? static_cast<std::size_t>(nb * ne) : 0);
+    const std::size_t per = static_cast<std::size_t>(rotor.params().blades * rotor.element_count());
     for (int i = 0; i < n; ++i) {
       const double x[Rotor::kRigidHubStateSize] = {passage * i / n, l[0], l[1], l[2]};
-      if (!ext.empty()) {
-        for (int b = 0; b < nb; ++b) {
-          for (int e = 0; e < ne; ++e) {
-            ext[static_cast<std::size_t>(b * ne + e)] = c.external_velocity_hub(rotor.element_position_hub(b, e, x[0]));
-          }
-        }
-        in.vel_external_hub_mps = ext;
-      }
+      if (!ext.empty()) in.vel_external_hub_mps = std::span<const Vec3>(ext.data() + static_cast<std::size_t>(i) * per, per);
       RotorOutput o;
       rotor.evaluate(in, x, o, nullptr);  // rigid hub only (see solve_steady)
       acc.add(o);
@@ -206,7 +215,7 @@ SteadyResult solve_steady(const Rotor& rotor, const SteadyCondition& c, int azim
     const SteadyResult start = solve_steady(Rotor(rigid), c, azimuth_samples);
     return march_periodic(rotor, c, start.inflow);
   }
-  const Averager avg{rotor, c, std::max(1, azimuth_samples)};
+  const Averager avg(rotor, c, std::max(1, azimuth_samples));
   RotorOutput o;
   avg.map(V3::Zero(), &o);
   const double mu_z = o.flow.mu_z, ct = std::abs(o.loads.ct);

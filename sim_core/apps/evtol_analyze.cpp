@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sim_core/apps/rotor_analysis.h"
+#include "sim_core/apps/pulse_analysis.h"
 #include "sim_core/apps/slipstream_analysis.h"
 #include "sim_core/apps/wing_analysis.h"
 #include "sim_core/aircraft/aircraft_config.h"
@@ -35,6 +36,8 @@ constexpr const char* kUsage =
     "         [--altitude-m H] [--csv OUT]   (spanwise cl also to OUT with _spanwise before .csv)\n"
     "       evtol_analyze trim|modes --aircraft FILE --speed V --tip-speed-mps VT [--tilt-deg T]\n"
     "         [--altitude-m H] [--collective-guess-deg C] [--csv OUT]\n"
+    "       evtol_analyze pulse --aircraft FILE --speed V [--tilt-deg T] [--elevator-deg 3] [--pulse-s 0.5]\n"
+    "                 [--duration-s 5] [--csv FILE] [--png FILE]\n"
     "       evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]\n"
     "         [--tip-speed-mps 150] [--plane xz|xy] [--extent-r 6] [--points 121] [--csv OUT] [--png OUT]\n";
 
@@ -287,6 +290,60 @@ int run_slipstream(const std::vector<std::string>& args) {
   return 0;
 }
 
+int run_pulse(const std::vector<std::string>& args) {
+  evtol::app::PulseOptions o;
+  bool have_speed = false;
+  try {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& f = args[i];
+      auto value = [&]() -> const std::string& { return next_value(args, i, f); };
+      if (f == "--aircraft") o.aircraft_file = value();
+      else if (f == "--speed") { o.speed_mps = parse_number(f, value()); have_speed = true; }
+      else if (f == "--tilt-deg") o.tilt_deg = parse_number(f, value());
+      else if (f == "--tip-speed-mps") o.tip_speed_mps = parse_number(f, value());
+      else if (f == "--elevator-deg") o.elevator_deg = parse_number(f, value());
+      else if (f == "--pulse-s") o.pulse_s = parse_number(f, value());
+      else if (f == "--duration-s") o.duration_s = parse_number(f, value());
+      else if (f == "--csv") o.csv_path = value();
+      else if (f == "--png") o.png_path = value();
+      else throw UsageError{"unknown option '" + f + "'"};
+    }
+    if (o.aircraft_file.empty()) throw UsageError{"--aircraft FILE is required"};
+    if (!have_speed || !(o.speed_mps >= 0.0)) throw UsageError{"--speed V (>= 0) is required"};
+    if (!(o.duration_s > 0.0 && o.duration_s <= 120.0)) throw UsageError{"--duration-s must be in (0, 120]"};
+    if (!(o.pulse_s >= 0.0 && o.pulse_s <= o.duration_s)) throw UsageError{"--pulse-s must be in [0, duration]"};
+    if (!(o.tip_speed_mps > 0.0)) throw UsageError{"--tip-speed-mps must be > 0"};
+  } catch (const UsageError& e) {
+    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
+    return 2;
+  }
+  try {
+    const evtol::app::PulseAnalysis a = evtol::app::run_pulse_analysis(o);
+    std::printf("# elevator pulse %+.1f deg for %.2f s at %.1f m/s (paper 5.3), controls otherwise frozen\n",
+                o.elevator_deg, o.pulse_s, o.speed_mps);
+    std::printf("%-10s %12s %14s %18s %16s\n", "variant", "trim_pitch", "trim_elevator", "max_pitch_change", "max_pitch_rate");
+    for (const auto& v : a.variants) {
+      std::printf("%-10s %12.3f %14.3f %18.3f %16.3f\n", v.name.c_str(), v.trim_pitch_deg, v.trim_elevator_deg,
+                  v.max_pitch_change_deg, v.max_rate_degps);
+    }
+    std::string csv = o.csv_path.value_or(o.png_path ? *o.png_path + ".tmp.csv" : "");
+    if (!csv.empty()) evtol::app::write_pulse_csv(csv, a);
+    if (o.csv_path) std::printf("# wrote %s\n", csv.c_str());
+    if (o.png_path) {
+      char title[160];
+      std::snprintf(title, sizeof title, "elevator pulse %+.0f deg / %.1f s at %.0f m/s", o.elevator_deg, o.pulse_s,
+                    o.speed_mps);
+      evtol::app::plot_pulse_png(csv, *o.png_path, title);
+      if (!o.csv_path) std::remove(csv.c_str());
+      std::printf("# wrote %s\n", o.png_path->c_str());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_analyze: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -295,6 +352,7 @@ int main(int argc, char** argv) {
   if (!args.empty() && args[0] == "trim") return run_trim({args.begin() + 1, args.end()}, false);
   if (!args.empty() && args[0] == "modes") return run_trim({args.begin() + 1, args.end()}, true);
   if (!args.empty() && args[0] == "slipstream") return run_slipstream({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "pulse") return run_pulse({args.begin() + 1, args.end()});
   if (args.empty() || args[0] != "rotor") {
     std::cerr << kUsage;
     return 2;

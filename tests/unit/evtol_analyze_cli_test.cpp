@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 namespace {
@@ -150,6 +151,29 @@ TEST(EvtolAnalyzeCli, SlipstreamBadOptionsExitTwoNamingThem) {
   r = run("slipstream --aircraft " + ac + " --rotor 2 --speed 0 --plane yz");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--plane: expected xz or xy, got 'yz'"), std::string::npos) << r.output;
+}
+
+TEST(EvtolAnalyzeCli, PulseComparesTheInterferenceClasses) {
+  // Paper 5.3 at 55 m/s, 1 s: five variants; a 3 deg down elevator pitches the nose down.
+  const std::string ac = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";
+  const std::string csv = (std::filesystem::temp_directory_path() / ("evtol_pulse_" + std::to_string(getpid()) + ".csv")).string();
+  const CliRun r = run("pulse --aircraft " + ac + " --speed 55 --duration-s 1 --csv " + csv);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream f(csv);
+  std::string header, line, last;
+  std::getline(f, header);
+  EXPECT_EQ(header, "t_s,pitch_deg_none,q_degps_none,pitch_deg_wing,q_degps_wing,pitch_deg_tail,q_degps_tail,"
+                    "pitch_deg_propeller,q_degps_propeller,pitch_deg_all,q_degps_all");
+  int rows = 0;
+  while (std::getline(f, line)) {
+    last = line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 201);  // 0..1 s at 5 ms
+  EXPECT_LT(std::stod(last.substr(last.find(',') + 1)), -0.1) << "nose down after a TE-down elevator";
+  std::filesystem::remove(csv);
+  EXPECT_EQ(run("pulse --aircraft " + ac).status, 2);
+  EXPECT_EQ(run("pulse --aircraft " + ac + " --speed 55 --pulse-s 9").status, 2);
 }
 
 TEST(EvtolAnalyzeCli, SlipstreamPngIsAPng) {

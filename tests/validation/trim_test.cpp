@@ -150,7 +150,7 @@ namespace {
 TEST(Trim, WholeEnvelopeAlongTheTiltSchedule) {
   // Issue 3: hover and 10-80 m/s along the aircraft's tilt schedule (multi-rotor,
   // transition, fixed wing), interference on. Reached: every point trims from one
-  // initial guess; pitch -0.6 deg (10 m/s) to +11.1 deg (30 m/s, wing loaded early in
+  // initial guess; pitch -0.6 deg (10 m/s) to +10.1 deg (30 m/s, wing loaded early in
   // the transition), -1.4 deg at 80 m/s.
   const Aircraft& a = paper();
   for (double v : {0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 55.0, 65.0, 80.0}) {
