@@ -30,6 +30,7 @@ add_library(sim_core
   interference/slipstream.cpp
   interference/interference.cpp
   interference/correction_fit.cpp
+  interference/propeller_wing.cpp
 )
 target_include_directories(sim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_core

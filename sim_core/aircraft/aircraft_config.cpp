@@ -9,6 +9,7 @@
 #include "sim_core/config/fuselage_config.h"
 #include "sim_core/config/lifting_surface_config.h"
 #include "sim_core/config/rotor_config.h"
+#include "sim_core/interference/propeller_wing.h"
 #include "sim_core/math/interpolation.h"
 #include "sim_core/math/units.h"
 
@@ -149,16 +150,7 @@ AircraftParams load_aircraft_file(const std::string& path) {
         t.fail("'" + t.as_string() + "' is not one of the aircraft's lifting surfaces");
       }
     }
-    MapReader sr(ir.required("slipstream"));
-    SlipstreamParams& sp = ip.slipstream;
-    sp.contraction_length_over_r = sr.positive("contraction_length_over_r");
-    sp.peak_offset_over_r0 = sr.positive("peak_offset_over_r0");
-    sp.initial_spread_over_r0 = sr.positive("initial_spread_over_r0");
-    sp.tangential_spread_ratio = sr.positive("tangential_spread_ratio");
-    sp.spread_rate = sr.positive("spread_rate");
-    sp.swirl_width_over_rs = sr.positive("swirl_width_over_rs");
-    sp.profile_drag_coefficient = sr.non_negative("profile_drag_coefficient");
-    sr.finish();
+    ip.slipstream = read_slipstream_params(ir.required("slipstream"));
     const ConfigNode corr = ir.required("correction");
     if (corr.is_map()) {
       MapReader cr(corr);

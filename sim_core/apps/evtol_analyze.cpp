@@ -28,7 +28,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: evtol_analyze rotor --config FILE [--rpm R | --tip-speed-mps V] [--collective-deg C]\n"
+    "usage: evtol_analyze rotor --config FILE [--rpm R | --tip-speed-mps V] [--collective-deg C] [--propeller on|off]\n"
     "         [--j-sweep A:B:N | --ct-sweep A:B:N | --collective-sweep A:B:N |\n"
     "          --mu-sweep A:B:N [--shaft-deg S] | --thrust-n T --tip-speed-sweep A:B:N]\n"
     "         [--altitude-m H] [--csv OUT]\n"
@@ -120,7 +120,11 @@ evtol::app::WingAnalysisOptions parse_wing(const std::vector<std::string>& args)
     else if (f == "--beta-deg") o.beta_deg = parse_number(f, value());
     else if (f == "--speed-mps") o.speed_mps = parse_number(f, value());
     else if (f == "--altitude-m") o.altitude_m = parse_number(f, value());
-    else if (f == "--csv") o.csv_path = value();
+    else if (f == "--propeller") {
+      const std::string& v = value();
+      if (v != "on" && v != "off") throw UsageError{"--propeller: expected on or off, got '" + v + "'"};
+      o.propellers = v == "on";
+    } else if (f == "--csv") o.csv_path = value();
     else throw UsageError{"unknown option '" + f + "'"};
   }
   if (o.config_path.empty()) throw UsageError{"--config FILE is required"};

@@ -2,16 +2,24 @@
 
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim_core/config/lifting_surface_config.h"
 #include "sim_core/environment/atmosphere.h"
+#include "sim_core/interference/propeller_wing.h"
 #include "sim_core/math/units.h"
 
 namespace evtol::app {
 
 std::pair<Table, Table> run_wing_analysis(const WingAnalysisOptions& o) {
-  const std::vector<LiftingSurfaceParams> surfaces = load_lifting_surfaces_file(o.config_path);
+  const std::vector<LiftingSurfaceParams> surfaces = load_lifting_surfaces_file(o.config_path, true);
+  std::optional<WingPropellers> props;
+  if (o.propellers) {
+    props = load_wing_propellers(o.config_path);
+    if (!props) throw std::runtime_error(o.config_path + ": --propeller on, but the file lists no propellers");
+  }
   const VortexLattice vl(surfaces);
   const AtmosphereSample atm = isa(o.altitude_m);
   const LiftingSurfaceParams& ref = surfaces.front();
@@ -28,6 +36,12 @@ std::pair<Table, Table> run_wing_analysis(const WingAnalysisOptions& o) {
   t.notes.push_back(os.str());
   t.notes.push_back("CL, CDi, CD = lift, induced drag, total drag (induced + section profile) / (q S) "
                     "in wind axes; Cm = pitching moment about the body origin / (q S MAC), nose up positive");
+  if (props) {
+    std::ostringstream pn;
+    pn << props->units.size() << " propeller(s) on at J " << props->advance_ratio
+       << " (their slipstreams at the control points; forces are the wing's only)";
+    t.notes.push_back(pn.str());
+  }
   t.columns = {"alpha_deg", "CL", "CDi", "Cm", "CD"};
   span.notes.push_back("spanwise cl = l / (q c) of " + ref.name + ", right half, per alpha");
   span.columns = {"eta"};
@@ -47,6 +61,11 @@ std::pair<Table, Table> run_wing_analysis(const WingAnalysisOptions& o) {
     in.vel_air_body_mps = -v_body;
     in.density_kgpm3 = atm.density_kgpm3;
     in.deflection_rad = zero;
+    std::vector<Vec3> ext;
+    if (props) {
+      ext = propeller_wing_field(vl, *props, -v_body, atm.density_kgpm3, atm.speed_of_sound_mps).velocity_body_mps;
+      in.vel_external_body_mps = ext;
+    }
     vl.evaluate(in, ws, out);
     const Vec3 e_drag = -v_body.normalized();  // the direction the air moves
     const Vec3 e_lift(std::sin(a), 0.0, -std::cos(a));

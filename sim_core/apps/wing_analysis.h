@@ -2,7 +2,8 @@
 // `evtol_analyze wing`: a lifting-surface file in steady flow over an alpha sweep:
 // CL, CDi (induced, from the Kutta-Joukowski forces with the local velocity), Cm
 // (about the body origin, reference = first surface's area and mean aerodynamic
-// chord), and the spanwise cl of the first surface's right half.
+// chord), and the spanwise cl of the first surface's right half. --propeller on adds the
+// slipstreams of the propellers the wing file lists (interference/propeller_wing.h).
 
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@ struct WingAnalysisOptions {
   double beta_deg = 0.0;
   double speed_mps = 50.0;
   double altitude_m = 0.0;
+  bool propellers = false;
   std::optional<std::string> csv_path;
 };
 

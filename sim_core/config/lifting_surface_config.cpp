@@ -87,9 +87,13 @@ LiftingSurfaceParams read_lifting_surface(const ConfigNode& node, const std::str
   return s;
 }
 
-std::vector<LiftingSurfaceParams> load_lifting_surfaces_file(const std::string& path) {
+std::vector<LiftingSurfaceParams> load_lifting_surfaces_file(const std::string& path, bool allow_propellers) {
   const ConfigNode root = ConfigNode::load_file(path);
   MapReader top(root);
+  if (auto p = top.optional("propellers"); p && !allow_propellers) {
+    p->fail("a wing file's propellers are for `evtol_analyze wing --propeller`; an aircraft's rotors are its "
+            "components (use a wing file without propellers)");
+  }
   const ConfigNode list = top.required("surfaces");
   std::vector<LiftingSurfaceParams> out;
   for (const ConfigNode& s : list.elements()) {

@@ -32,6 +32,9 @@
 namespace evtol {
 
 LiftingSurfaceParams read_lifting_surface(const ConfigNode& node, const std::string& base_dir);
-std::vector<LiftingSurfaceParams> load_lifting_surfaces_file(const std::string& path);
+// A wing file may also list wind-tunnel propellers under `propellers:`
+// (interference/propeller_wing.h); only stand-alone wing analysis reads them
+// (allow_propellers), an aircraft refuses such a file.
+std::vector<LiftingSurfaceParams> load_lifting_surfaces_file(const std::string& path, bool allow_propellers = false);
 
 }  // namespace evtol

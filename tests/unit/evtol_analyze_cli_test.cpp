@@ -153,6 +153,31 @@ TEST(EvtolAnalyzeCli, SlipstreamBadOptionsExitTwoNamingThem) {
   EXPECT_NE(r.output.find("--plane: expected xz or xy, got 'yz'"), std::string::npos) << r.output;
 }
 
+TEST(EvtolAnalyzeCli, WingSweepWithItsPropellersOn) {
+  // PROWIM (config/wings/prowim.yaml lists its propellers): the slipstream raises CL at
+  // 10 deg (0.709 off, 0.766 on; prowim_propeller_wing_test has the measurement).
+  const std::string wing = std::string(EVTOL_SOURCE_DIR) + "/config/wings/prowim.yaml";
+  auto cl_at_10 = [&](const std::string& prop) {
+    const CliRun r = run("wing --config " + wing + " --alpha-sweep 10:10:1 --speed-mps 49.5 --propeller " + prop);
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::istringstream in(r.output);
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream ls(line);
+      double a, cl;
+      if (ls >> a >> cl && a == 10.0) return cl;
+    }
+    return 0.0;
+  };
+  const double off = cl_at_10("off"), on = cl_at_10("on");
+  EXPECT_NEAR(off, 0.709, 0.002);
+  EXPECT_NEAR(on, 0.766, 0.002);
+  EXPECT_EQ(run("wing --config " + wing + " --alpha-sweep 0:1:2 --propeller maybe").status, 2);
+  const CliRun none = run("wing --config " + std::string(EVTOL_SOURCE_DIR) +
+                          "/config/wings/weber_brebner_45deg.yaml --alpha-sweep 0:1:2 --propeller on");
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find("lists no propellers"), std::string::npos) << none.output;
+}
+
 TEST(EvtolAnalyzeCli, PulseComparesTheInterferenceClasses) {
   // Paper 5.3 at 55 m/s, 1 s: five variants; a 3 deg down elevator pitches the nose down.
   const std::string ac = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";

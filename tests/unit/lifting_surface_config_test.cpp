@@ -59,5 +59,13 @@ TEST(LiftingSurfaceConfig, ErrorsNameFileKeyAndExpectation) {
   EXPECT_NE(test::config_error_of([&] { load_lifting_surfaces_file(path); }).find("surfaces[1].dihedral: unknown key"), std::string::npos);
 }
 
+TEST(LiftingSurfaceConfig, AnAircraftRefusesAWingFileWithPropellers) {
+  // config/wings/prowim.yaml lists the PROWIM wind-tunnel propellers.
+  const std::string path = (kWings / "prowim.yaml").string();
+  EXPECT_NE(test::config_error_of([&] { load_lifting_surfaces_file(path); }).find("propellers: a wing file's propellers"),
+            std::string::npos);
+  EXPECT_EQ(load_lifting_surfaces_file(path, true).size(), 1u);
+}
+
 }  // namespace
 }  // namespace evtol

@@ -20,55 +20,40 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_core/analysis/rotor_steady.h"
 #include "sim_core/components/vortex_lattice.h"
 #include "sim_core/config/lifting_surface_config.h"
-#include "sim_core/config/rotor_config.h"
-#include "sim_core/interference/slipstream.h"
+#include "sim_core/interference/propeller_wing.h"
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 
 namespace evtol {
 namespace {
 
-constexpr double kV = 49.5, kRho = 1.2, kJ = 0.85;
+constexpr double kV = 49.5, kRho = 1.2;
 
 struct ProwimRig {
-  VortexLattice lattice{load_lifting_surfaces_file(test::source_path("config/wings/prowim.yaml"))};
-  RotorParams prop = load_rotor_file(test::source_path("config/rotors/prowim_propeller.yaml"));
-  SlipstreamModel model{SlipstreamParams{}};
+  const std::string file = test::source_path("config/wings/prowim.yaml");
+  VortexLattice lattice{load_lifting_surfaces_file(file, true)};
+  WingPropellers props = *load_wing_propellers(file);  // inboard-up, as in the file
+  double thrust_coefficient = 0.0;
 
   // Wing CL and the spanwise cl per strip (2y/b, cl) at alpha; `inboard_up` picks the
-  // rotation sense (false: outboard-up); props=false: propellers off.
-  double cl(double alpha_deg, bool props, bool inboard_up, std::vector<std::pair<double, double>>* span = nullptr) {
+  // rotation sense (false: both units reversed, outboard-up); props=false: off.
+  double cl(double alpha_deg, bool props_on, bool inboard_up, std::vector<std::pair<double, double>>* span = nullptr) {
     const double a = deg_to_rad(alpha_deg);
     const Vec3 vel_air = -kV * Vec3(std::cos(a), 0.0, std::sin(a));  // air relative to the wing
     std::vector<Vec3> ext(lattice.panels().size(), Vec3::Zero());
-    if (props) {
-      const double n = kV / (kJ * 2.0 * prop.radius_m);
-      for (double side : {1.0, -1.0}) {
-        // Inboard-up: the right propeller (y > 0) spins about +x_body, the left about -x.
-        RotorParams p = prop;
-        const double s = (inboard_up ? 1.0 : -1.0) * side;
-        p.direction = s > 0 ? RotationDirection::kCounterClockwise : RotationDirection::kClockwise;
-        const Rotor rotor(p);
-        const Mat3 R_body_hub = p.q_body_hub.toRotationMatrix();
-        SteadyCondition c{2.0 * std::numbers::pi * n, 0.0, R_body_hub.transpose() * (-vel_air), kRho, 340.0};
-        const SteadyResult r = solve_steady(rotor, c, 4);
-        EXPECT_TRUE(r.converged);
-        SlipstreamInput in;
-        in.hub_body_m = Vec3(0.06 + 0.2018, side * 0.300, 0.0);  // LE at x = c/4 = 0.06 m
-        in.normal_body = R_body_hub.col(2);
-        in.spin_body = -s * R_body_hub.col(2);
-        in.vel_air_hub_body_mps = vel_air;
-        in.induced_mps = r.inflow.l0 * c.omega_radps * p.radius_m;
-        in.torque_nm = r.mean.torque_nm;
-        in.density_kgpm3 = kRho;
-        in.radius_m = p.radius_m;
-        thrust_coefficient = r.mean.thrust_n / (kRho * n * n * std::pow(2.0 * p.radius_m, 4));
-        const Slipstream w(model, in);
-        for (std::size_t q = 0; q < ext.size(); ++q) ext[q] += w.velocity_body(lattice.panels()[q].control_point);
+    if (props_on) {
+      WingPropellers p = props;
+      if (!inboard_up) {
+        for (auto& u : p.units) {
+          u.direction = u.direction == RotationDirection::kCounterClockwise ? RotationDirection::kClockwise
+                                                                            : RotationDirection::kCounterClockwise;
+        }
       }
+      const PropellerWingField f = propeller_wing_field(lattice, p, vel_air, kRho, 340.0);
+      ext = f.velocity_body_mps;
+      thrust_coefficient = f.thrust_coefficient;
     }
     auto ws = lattice.make_workspace();
     auto out = lattice.make_output();
@@ -82,10 +67,10 @@ struct ProwimRig {
     if (span) {
       std::map<int, std::pair<double, double>> strips;  // strip -> (y, lift)
       for (std::size_t k = 0; k < lattice.panels().size(); ++k) {
-        const VortexPanel& p = lattice.panels()[k];
-        auto& e = strips[p.strip];
-        e.first = p.control_point.y();
-        e.second += out.panel_force_body_n[k].dot(lift_dir) / (q * p.chord_m * p.strip_width_m);
+        const VortexPanel& pn = lattice.panels()[k];
+        auto& e = strips[pn.strip];
+        e.first = pn.control_point.y();
+        e.second += out.panel_force_body_n[k].dot(lift_dir) / (q * pn.chord_m * pn.strip_width_m);
       }
       for (const auto& [s, e] : strips) {
         if (e.first > 0.0) span->push_back({e.first / 0.64, e.second});
@@ -93,7 +78,6 @@ struct ProwimRig {
     }
     return out.force_body_n.dot(lift_dir) / (q * lattice.reference_area_m2(0));
   }
-  double thrust_coefficient = 0.0;
 };
 
 TEST(ProwimPropellerWing, LiftWithPropellersOnAgainstTheMeasurement) {
@@ -107,7 +91,7 @@ TEST(ProwimPropellerWing, LiftWithPropellersOnAgainstTheMeasurement) {
     EXPECT_GT(on, off) << "the slipstream raises the wing lift";
     EXPECT_NEAR(on / d[1], 1.0, 0.06) << d[0];
   }
-  std::printf("  propeller CT (n^2 D^4) %.3f at J %.2f\n", rig.thrust_coefficient, kJ);
+  std::printf("  propeller CT (n^2 D^4) %.3f at J %.2f\n", rig.thrust_coefficient, rig.props.advance_ratio);
 }
 
 TEST(ProwimPropellerWing, LiftBumpBehindTheUpGoingBladeDipBehindTheDownGoing) {

@@ -19,7 +19,7 @@ namespace evtol {
 namespace {
 
 TEST(ProwimWing, PropsOffLiftCoefficient) {
-  const VortexLattice vl(load_lifting_surfaces_file(test::source_path("config/wings/prowim.yaml")));
+  const VortexLattice vl(load_lifting_surfaces_file(test::source_path("config/wings/prowim.yaml"), true));
   auto out = vl.make_output();
   auto ws = vl.make_workspace();
   const auto data = test::read_table(test::source_path("tests/validation/data/prowim_props_off_cl.txt"));
