@@ -112,6 +112,7 @@ struct ScenarioOptions {
   std::string mode = "lockstep";
   double timeout_s = 1.0;
   std::string policy = "hold_last";
+  std::string no_controller = "hold";
 };
 
 class SimNodeTest : public ::testing::Test {
@@ -136,7 +137,7 @@ class SimNodeTest : public ::testing::Test {
       << "  wind_ned_mps: [0, 0, 0]\n  temperature_offset_k: 0\n"
       << "  timing: {mode: " << o.mode << ", frame_s: 0.02, steps_per_frame: 4}\n"
       << "  lockstep: {command_timeout_s: " << o.timeout_s << ", timeout_policy: " << o.policy << "}\n"
-      << "  no_controller: hold\n  status_period_frames: 5\n";
+      << "  no_controller: " << o.no_controller << "\n  status_period_frames: 5\n";
     return file;
   }
 
@@ -356,6 +357,18 @@ TEST_F(SimNodeTest, SigtermShutsDownCleanlyAndFlushesTheLog) {
   const std::string log = test::read_file(path("state.csv"));
   EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 25);
   EXPECT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 3.0));
+}
+
+TEST_F(SimNodeTest, FreeRunsOnItsInitialControlsUntilAControllerComes) {
+  // no_controller: free_run: frames advance at the frame rate with nobody answering.
+  Probe probe;
+  ScenarioOptions o;
+  o.no_controller = "free_run";
+  auto sim = start_sim(write_scenario(o), {"--frames", "60"});
+  EXPECT_EQ(sim->wait(20.0), 0) << sim->log();
+  EXPECT_NE(sim->log().find("free run on the initial controls"), std::string::npos) << sim->log();
+  ASSERT_TRUE(probe.sensors.last());
+  EXPECT_GE(probe.sensors.last()->frame(), 50u);
 }
 
 TEST_F(SimNodeTest, BadScenarioIsReportedWithFileAndKey) {
