@@ -300,7 +300,8 @@ class SimNode {
         if (sim_.scenario().no_controller == NoControllerPolicy::kFreeRun && !ever_controlled_) {
           set_state(RunState::kRunning, "free run on the initial controls (no controller yet)");
           free_run_frame();
-          if (++frames_run_, opt_.max_frames && frames_run_ >= opt_.max_frames) {
+          ++frames_run_;
+          if (opt_.max_frames && frames_run_ >= opt_.max_frames) {
             spdlog::info("frame limit {} reached", opt_.max_frames);
             break;
           }
