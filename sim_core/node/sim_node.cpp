@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -69,12 +70,30 @@ class CommandInbox : public DataReaderListener {
   void on_liveliness_changed(DataReader*, const LivelinessChangedStatus& s) override {
     std::lock_guard<std::mutex> lock(mutex_);
     alive_ = s.alive_count;
+    ++presence_generation_;
     cv_.notify_all();
   }
   void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus& s) override {
     std::lock_guard<std::mutex> lock(mutex_);
     matched_ = s.current_count;
+    ++presence_generation_;
     cv_.notify_all();
+  }
+
+  // Waits (for idle frames) until the set of controllers changes or deadline_ns; never
+  // wakes for commands, so a held or paused sim does not spin on unread answers.
+  void wait_presence_change(std::uint64_t generation, std::int64_t deadline_ns) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const std::int64_t wait = std::max<std::int64_t>(0, deadline_ns - monotonic_ns());
+    cv_.wait_for(lock, std::chrono::nanoseconds(wait), [&] { return presence_generation_ != generation; });
+  }
+  std::uint64_t presence_generation() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return presence_generation_;
+  }
+  std::uint64_t sequence() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return sequence_;
   }
 
   // Waits until a command newer than `after` arrives, or deadline_ns passes, or the
@@ -125,7 +144,7 @@ class CommandInbox : public DataReaderListener {
   std::mutex mutex_;
   std::condition_variable cv_;
   ReceivedCommand latest_;
-  std::uint64_t sequence_ = 0, late_ = 0, frame_now_ = 0;
+  std::uint64_t sequence_ = 0, late_ = 0, frame_now_ = 0, presence_generation_ = 0;
   std::uint64_t answered_[kAnsweredRing] = {};
   int alive_ = 0, matched_ = 0;
 };
@@ -209,7 +228,11 @@ class PartTimer : public DerivativeProfiler {
     since_ = now;
   }
   void stop() { close(monotonic_ns()), current_ = -1; }
-  void clear() { std::fill(std::begin(ns_), std::end(ns_), 0); }
+  // Starts a frame's timing afresh: nothing before it (truth, waiting) is counted.
+  void clear() {
+    std::fill(std::begin(ns_), std::end(ns_), 0);
+    current_ = -1;
+  }
   std::int64_t ns(ModelPart p) const { return ns_[static_cast<int>(p)]; }
 
  private:
@@ -298,9 +321,10 @@ class SimNode {
       if (controller && !ever_controlled_) ever_controlled_ = true;
       if (!controller && (!ever_controlled_ || mode_ == SimModeKind::kLockstep)) {
         if (sim_.scenario().no_controller == NoControllerPolicy::kFreeRun && !ever_controlled_) {
-          set_state(RunState::kRunning, "free run on the initial controls (no controller yet)");
+          if (state_ != RunState::kPaused) set_state(RunState::kRunning, "free run on the initial controls (no controller yet)");
           free_run_frame();
           ++frames_run_;
+          if (step_budget_ > 0 && --step_budget_ == 0) set_state(RunState::kPaused, "step done");
           if (opt_.max_frames && frames_run_ >= opt_.max_frames) {
             spdlog::info("frame limit {} reached", opt_.max_frames);
             break;
@@ -349,18 +373,21 @@ class SimNode {
   // Frames where time does not advance (holding, paused): publish the current frame
   // at the frame rate so late joiners see the sim, then wait a frame.
   void idle_frame() {
+    last_start_ns_ = 0;    // no pacing while idle: the next realtime frame starts the jitter record afresh
+    last_command_ns_ = 0;  // nor a command timeout carried over from before the idle time
     publish_frame_start();
     if (++idle_count_ % static_cast<std::uint64_t>(sim_.scenario().status_period_frames) == 0) publish_status();
     next_frame_ns_ = monotonic_ns() + sim_.frame_ns();
     wait_for_commands_until(next_frame_ns_);
   }
 
+  // Idle frames wait for the frame period, a SimControl request, a change in the set of
+  // controllers or a stop, whichever comes first.
   void wait_for_commands_until(std::int64_t deadline_ns) {
-    while (monotonic_ns() < deadline_ns && !controls_in_.pending()) {
-      if (commands_.wait_newer(seen_, std::min(deadline_ns, monotonic_ns() + 5000000))) {
-        if (!commands_.present()) continue;
-        break;
-      }
+    const std::uint64_t gen = commands_.presence_generation();
+    while (monotonic_ns() < deadline_ns && !controls_in_.pending() && !stop_->load() &&
+           commands_.presence_generation() == gen) {
+      commands_.wait_presence_change(gen, std::min(deadline_ns, monotonic_ns() + 5000000));
     }
   }
 
@@ -375,7 +402,7 @@ class SimNode {
   // realtime `commands` is consulted before each step for a newer command.
   void run_steps(const AircraftControls& controls, const std::int64_t* frame_start_ns) {
     apply(controls);
-    timer_.clear();
+    timer_.clear();  // the part times are the steps' only
     std::int64_t compute = 0;
     for (int i = 0; i < sim_.scenario().steps_per_frame; ++i) {
       if (frame_start_ns) {
@@ -393,6 +420,8 @@ class SimNode {
 
   bool lockstep_frame() {
     const std::uint64_t k = sim_.frame();
+    last_start_ns_ = 0;
+    last_command_ns_ = 0;
     const std::int64_t t_pub = publish_frame_start();
     const std::int64_t timeout_at = t_pub + static_cast<std::int64_t>(sim_.scenario().command_timeout_s * 1e9);
     std::int64_t republish_at = t_pub + sim_.frame_ns();
@@ -462,8 +491,11 @@ class SimNode {
     t_pub_ = publish_frame_start();
     rt_frame_ = k;
     rt_round_trip_done_ = false;
-    // Controller silence: the timeout policy, frames go on.
-    if (last_command_ns_ > 0 && start - last_command_ns_ > static_cast<std::int64_t>(sim_.scenario().command_timeout_s * 1e9)) {
+    // Controller silence: the timeout policy, frames go on. A command already waiting
+    // (not yet applied) counts as heard; the clock starts at the first realtime frame.
+    if (auto waiting = commands_.newest_if_newer(seen_)) last_command_ns_ = waiting->received_ns;
+    if (last_command_ns_ == 0) last_command_ns_ = start;
+    if (start - last_command_ns_ > static_cast<std::int64_t>(sim_.scenario().command_timeout_s * 1e9)) {
       if (!on_fallback_) {
         ++timeouts_;
         switch (sim_.scenario().timeout_policy) {
@@ -555,12 +587,18 @@ class SimNode {
   void handle(const msg::SimControl& c) {
     switch (c.command()) {
       case msg::SIM_COMMAND_RESET:
+        if (!std::isfinite(c.reset_trim_airspeed_mps()) ||
+            (c.reset_trim_airspeed_mps() >= 0.0 && !(c.reset_altitude_m() > 0.0 && c.reset_altitude_m() < 20000.0))) {
+          throw std::invalid_argument("RESET: trim airspeed must be finite and the altitude in (0, 20000) m");
+        }
         if (c.reset_trim_airspeed_mps() < 0.0) {
           sim_.reset();
         } else {
           sim_.reset_to_trim(c.reset_trim_airspeed_mps(), c.reset_altitude_m());
         }
         commands_.reset_frames();
+        seen_ = commands_.sequence();  // answers from before the reset are not for the new frames
+        last_start_ns_ = last_command_ns_ = 0;
         last_good_ = sim_.initial_controls();
         message_ = "reset to frame 0";
         spdlog::info("{}", message_);
@@ -570,25 +608,34 @@ class SimNode {
         break;
       case msg::SIM_COMMAND_RESUME:
         step_budget_ = 0;
+        last_start_ns_ = last_command_ns_ = 0;
         set_state(RunState::kRunning, "resumed");
         next_frame_ns_ = monotonic_ns();
         break;
       case msg::SIM_COMMAND_STEP:
+        if (state_ != RunState::kPaused) {
+          message_ = "STEP ignored: the sim is not paused";
+          break;
+        }
         step_budget_ = c.step_frames();
+        last_start_ns_ = last_command_ns_ = 0;
         message_ = "stepping " + std::to_string(step_budget_) + " frames";
         break;
       case msg::SIM_COMMAND_SET_MODE:
         mode_ = c.mode() == msg::SIM_MODE_LOCKSTEP ? SimModeKind::kLockstep : SimModeKind::kRealtime;
         next_frame_ns_ = monotonic_ns();
+        last_start_ns_ = last_command_ns_ = 0;
         message_ = std::string("mode ") + to_string(mode_);
         spdlog::info("{}", message_);
         break;
       case msg::SIM_COMMAND_INJECT_FAULT:
+        if (!std::isfinite(c.fault_value())) throw std::invalid_argument("INJECT_FAULT: fault_value is not finite");
         switch (c.fault()) {
           case msg::FAULT_ROTOR_FAILURE: sim_.fail_rotor(static_cast<int>(c.fault_index())); break;
           case msg::FAULT_GNSS_OUTAGE: sim_.sensor_faults().gnss_outage = true; break;
           case msg::FAULT_AIR_DATA_BLOCKED: sim_.sensor_faults().air_data_blocked = true; break;
           case msg::FAULT_GYRO_BIAS: sim_.sensor_faults().gyro_bias_radps = c.fault_value(); break;
+          default: throw std::invalid_argument("INJECT_FAULT: unknown fault kind " + std::to_string(c.fault()));
         }
         message_ = "fault injected";
         {
@@ -604,6 +651,8 @@ class SimNode {
       case msg::SIM_COMMAND_STOP:
         set_state(RunState::kStopped, "stop requested");
         break;
+      default:
+        throw std::invalid_argument("unknown SimControl command " + std::to_string(c.command()));
     }
   }
 

@@ -61,8 +61,10 @@ Simulation::Simulation(const Scenario& scenario)
     for (int k = 0; k < n; ++k) rk4_.step(sys, 0.0, step_s(), x);
     initial_controls_ = c;
     x0_ = x;
-    reset();
   }
+  scenario_x0_ = x0_;
+  scenario_controls_ = initial_controls_;
+  reset();
 }
 
 Environment Simulation::environment() const {
@@ -73,7 +75,12 @@ Environment Simulation::environment() const {
   return e;
 }
 
-void Simulation::reset() {
+void Simulation::reset() { restart(scenario_x0_, scenario_controls_); }
+
+void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
+  x0_ = x0;
+  initial_controls_ = u0;
+  std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
   x_ = x0_;
   controls_ = initial_controls_;
   frame_ = 0;
@@ -101,9 +108,7 @@ void Simulation::reset_to_trim(double airspeed_mps, double altitude_m) {
   b.pos_ned_m = Vec3(0.0, 0.0, -altitude_m);
   b.q_ned_body = quat_from_euler({0.0, t.pitch_rad, scenario_.initial.heading_rad});
   RigidBody::write(b, aircraft_.body_slice().data(x));
-  x0_ = x;
-  initial_controls_ = t.controls;
-  reset();
+  restart(x, t.controls);
 }
 
 std::int64_t Simulation::time_ns() const {

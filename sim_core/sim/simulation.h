@@ -29,8 +29,10 @@ class Simulation {
   const Aircraft& aircraft() const { return aircraft_; }
 
   // Back to the scenario's initial condition at frame 0 (sensor noise restarts from
-  // its seed), or to steady level flight at a trim point (throws std::runtime_error
-  // when the trim does not converge; the state is then unchanged).
+  // its seed; every fault is cleared), or to steady level flight at a trim point
+  // (throws std::runtime_error when the trim does not converge; the state is then
+  // unchanged). A trim-point reset does not replace the scenario's initial condition:
+  // a later reset() goes back to the scenario's.
   void reset();
   void reset_to_trim(double airspeed_mps, double altitude_m);
 
@@ -66,6 +68,7 @@ class Simulation {
 
  private:
   void apply_effective_controls();
+  void restart(const StateVector& x0, const AircraftControls& u0);
   void compute_truth();
   Environment environment() const;
 
@@ -73,7 +76,8 @@ class Simulation {
   Aircraft aircraft_;
   Rk4 rk4_;
   Aircraft::Workspace ws_;
-  StateVector x_, x0_, xdot_;
+  StateVector x_, x0_, xdot_, scenario_x0_;
+  AircraftControls scenario_controls_;
   AircraftControls initial_controls_, controls_, effective_;
   std::vector<bool> rotor_failed_;
   std::unique_ptr<SensorSuite> sensors_;

@@ -320,8 +320,13 @@ TEST_F(SimNodeTest, SimControlPausesStepsInjectsFaultsAndResets) {
   probe.send(msg::SIM_COMMAND_PAUSE);
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_PAUSED; }, 5.0));
   const std::uint64_t paused = probe.status.last()->frame();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  probe.sensors.clear();
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
   EXPECT_EQ(probe.sensors.last()->frame(), paused) << "no frame advances while paused";
+  // Paused, the sim republishes the frame at the frame rate (20 in 0.4 s), not in a loop.
+  EXPECT_LE(probe.sensors.items().size(), 30u);
+  EXPECT_GE(probe.sensors.items().size(), 10u);
   probe.send(msg::SIM_COMMAND_STEP, [](msg::SimControl& c) { c.step_frames(5); });
   ASSERT_TRUE(probe.wait_status(
       [&](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_PAUSED && s.frame() == paused + 5; }, 5.0))

@@ -160,6 +160,17 @@ TEST_F(GroundSim, AFailedRotorStopsAndProducesNoThrust) {
   EXPECT_TRUE(sim.active_faults().empty());
 }
 
+TEST_F(GroundSim, ATrimPointResetDoesNotReplaceTheScenariosInitialCondition) {
+  Simulation fresh(load_scenario_file(kScenarios + "paper_ground.yaml"));
+  sim.fail_rotor(1);
+  sim.reset_to_trim(0.0, 50.0);
+  EXPECT_NEAR(sim.truth().pos_ned_m.z(), -50.0, 1e-9);
+  EXPECT_TRUE(sim.active_faults().empty()) << "a reset clears the faults";
+  sim.reset();  // back to the scenario's: at rest on the gear
+  EXPECT_EQ(sim.state(), fresh.state());
+  EXPECT_EQ(sim.initial_controls().rotor_collective_rad, fresh.initial_controls().rotor_collective_rad);
+}
+
 TEST(HoverSim, TheTrimmedInitialConditionHolds) {
   // The hover scenario starts in trim (analysis/trim.h: zero averaged accelerations),
   // so on its own controls it stays put for a second (the per-blade loads ripple).
