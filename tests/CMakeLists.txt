@@ -59,6 +59,12 @@ add_executable(rotor_benchmark benchmarks/rotor_benchmark.cpp)
 target_link_libraries(rotor_benchmark PRIVATE sim_core evtol_warnings benchmark::benchmark)
 target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 
+# Protocol codecs (io_adapters, no DDS).
+add_executable(codec_tests unit/mavlink_codec_test.cpp)
+target_link_libraries(codec_tests PRIVATE evtol_mavlink evtol_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
+gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
 # Tools the integration tests start as processes.
 add_executable(evtol_echo_controller tools/evtol_echo_controller.cpp)
 target_link_libraries(evtol_echo_controller PRIVATE evtol_node evtol_warnings)
