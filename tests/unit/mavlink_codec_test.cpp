@@ -1,5 +1,6 @@
 // Our MAVLink v2 codec (io_adapters/mavlink) against the published golden frames
-// (../shared/specs/mavlink_golden_frames.txt, made with an independent implementation:
+// (tests/validation/data/mavlink_golden_frames.txt, a copy of ../shared/specs/mavlink_golden_frames.txt,
+// made with an independent implementation:
 // node-mavlink, see ../shared/specs/node_mavlink_notes.md): byte for byte on encode,
 // field for field on decode; and the parser's robustness.
 
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,7 +22,7 @@ namespace {
 
 // name -> frame bytes, from the golden file ("NAME ... (N bytes): FD 09 ...").
 std::vector<std::pair<std::string, std::vector<std::uint8_t>>> golden() {
-  std::ifstream f(std::string(EVTOL_SOURCE_DIR) + "/../shared/specs/mavlink_golden_frames.txt");
+  std::ifstream f(std::string(EVTOL_SOURCE_DIR) + "/tests/validation/data/mavlink_golden_frames.txt");
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> out;
   for (std::string line; std::getline(f, line);) {
     const auto colon = line.find("): ");
@@ -30,6 +32,7 @@ std::vector<std::pair<std::string, std::vector<std::uint8_t>>> golden() {
     for (std::string b; hex >> b;) bytes.push_back(static_cast<std::uint8_t>(std::stoul(b, nullptr, 16)));
     out.push_back({line.substr(0, line.find(' ')), bytes});
   }
+  if (out.size() != 4) throw std::runtime_error("tests/validation/data/mavlink_golden_frames.txt: expected 4 frames");
   return out;
 }
 
