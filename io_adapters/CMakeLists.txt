@@ -3,3 +3,7 @@
 add_library(evtol_mavlink mavlink/message.cpp mavlink/frame.cpp)
 target_include_directories(evtol_mavlink PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_mavlink PRIVATE evtol_warnings)
+
+# Sim samples -> HIL messages (needs the library's sample structs, not DDS).
+add_library(evtol_mavlink_hil mavlink/hil_messages.cpp)
+target_link_libraries(evtol_mavlink_hil PUBLIC evtol_mavlink sim_core PRIVATE evtol_warnings)
