@@ -5,5 +5,5 @@ target_include_directories(evtol_mavlink PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_mavlink PRIVATE evtol_warnings)
 
 # Sim samples -> HIL messages (needs the library's sample structs, not DDS).
-add_library(evtol_mavlink_hil mavlink/hil_messages.cpp)
+add_library(evtol_mavlink_hil mavlink/hil_messages.cpp mavlink/channel_map.cpp)
 target_link_libraries(evtol_mavlink_hil PUBLIC evtol_mavlink sim_core PRIVATE evtol_warnings)

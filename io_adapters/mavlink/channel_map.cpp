@@ -1,0 +1,108 @@
+#include "io_adapters/mavlink/channel_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "sim_core/config/config_node.h"
+#include "sim_core/math/units.h"
+
+namespace evtol::mavlink {
+
+ChannelMap load_channel_map(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  MapReader top(root);
+  MapReader m(top.required("channel_map"));
+  ChannelMap map;
+  map.rotors = m.positive_int("rotors");
+  map.surfaces = m.required("surfaces").as_int();
+  if (map.surfaces < 0) m.required("surfaces").fail("must be >= 0");
+  std::set<std::pair<int, int>> driven;  // (actuator kind, index)
+  std::set<int> controls;
+  for (const ConfigNode& c : m.required("channels").elements()) {
+    MapReader cr(c);
+    ChannelMapping ch;
+    const ConfigNode cn = cr.required("control");
+    ch.control = cn.as_int();
+    if (ch.control < 0 || ch.control > 15) cn.fail("must be 0..15 (HIL_ACTUATOR_CONTROLS has 16 controls)");
+    if (!controls.insert(ch.control).second) cn.fail("control " + std::to_string(ch.control) + " is mapped twice");
+    const std::string kind = cr.choice("drives", {"rotor_speed_radps", "collective_deg", "tilt_deg", "surface_deg"});
+    ch.drives = kind == "rotor_speed_radps" ? Actuator::kRotorSpeed
+                : kind == "collective_deg"  ? Actuator::kCollective
+                : kind == "tilt_deg"        ? Actuator::kTilt
+                                            : Actuator::kSurface;
+    const double unit = ch.drives == Actuator::kRotorSpeed ? 1.0 : kRadPerDeg;  // config in deg
+    const int count = ch.drives == Actuator::kSurface ? map.surfaces : map.rotors;
+    const ConfigNode in = cr.required("index");
+    if (!in.is_sequence() && in.as_string() == "all") {
+      for (int i = 0; i < count; ++i) ch.index.push_back(i);
+    } else {
+      for (const ConfigNode& e : in.elements()) {
+        const int i = e.as_int();
+        if (i < 0 || i >= count) e.fail("index " + std::to_string(i) + " out of 0.." + std::to_string(count - 1));
+        ch.index.push_back(i);
+      }
+    }
+    if (ch.index.empty()) in.fail("drives nothing");
+    for (int i : ch.index) {
+      if (!driven.insert({static_cast<int>(ch.drives), i}).second) {
+        in.fail(kind + " " + std::to_string(i) + " is driven by two channels");
+      }
+    }
+    ch.scale = cr.required_double("scale") * unit;
+    ch.offset = cr.required_double("offset") * unit;
+    ch.min = cr.required_double("min") * unit;
+    ch.max = cr.required_double("max") * unit;
+    if (!(ch.min < ch.max)) cr.required("max").fail("must be above min");
+    if (ch.drives == Actuator::kRotorSpeed && ch.min < 0.0) cr.required("min").fail("rotor speed must be >= 0");
+    cr.finish();
+    map.channels.push_back(std::move(ch));
+  }
+  {
+    MapReader d(m.required("defaults"));
+    map.default_rotor_speed_radps = d.non_negative("rotor_speed_radps");
+    map.default_collective_rad = deg_to_rad(d.required_double("collective_deg"));
+    map.default_tilt_rad = deg_to_rad(d.required_double("tilt_deg"));
+    map.default_surface_rad = deg_to_rad(d.required_double("surface_deg"));
+    d.finish();
+  }
+  m.finish();
+  top.finish();
+  return map;
+}
+
+MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, const Aircraft& a) {
+  if (msg.def().id != hil_actuator_controls().id) throw std::invalid_argument("not a HIL_ACTUATOR_CONTROLS message");
+  if (map.rotors != a.rotor_count() || map.surfaces != a.control_surface_count()) {
+    throw std::invalid_argument("channel map for " + std::to_string(map.rotors) + " rotors and " +
+                                std::to_string(map.surfaces) + " surfaces, the aircraft has " +
+                                std::to_string(a.rotor_count()) + " and " + std::to_string(a.control_surface_count()));
+  }
+  MappedCommand out;
+  AircraftControls& c = out.controls;
+  c = a.make_controls();
+  std::fill(c.rotor_speed_radps.begin(), c.rotor_speed_radps.end(), map.default_rotor_speed_radps);
+  std::fill(c.rotor_collective_rad.begin(), c.rotor_collective_rad.end(), map.default_collective_rad);
+  std::fill(c.tilt_cmd_rad.begin(), c.tilt_cmd_rad.end(), map.default_tilt_rad);
+  std::fill(c.deflection_rad.begin(), c.deflection_rad.end(), map.default_surface_rad);
+  for (const ChannelMapping& ch : map.channels) {
+    double u = msg.get("controls", ch.control);
+    if (!std::isfinite(u)) u = 0.0;  // a NaN control holds the channel at its offset
+    const double v = std::clamp(ch.offset + ch.scale * std::clamp(u, -1.0, 1.0), ch.min, ch.max);
+    for (int i : ch.index) {
+      const auto k = static_cast<std::size_t>(i);
+      switch (ch.drives) {
+        case Actuator::kRotorSpeed: c.rotor_speed_radps[k] = v; break;
+        case Actuator::kCollective: c.rotor_collective_rad[k] = v; break;
+        case Actuator::kTilt: c.tilt_cmd_rad[k] = v; break;
+        case Actuator::kSurface: c.deflection_rad[k] = v; break;
+      }
+    }
+  }
+  out.armed = (static_cast<int>(msg.get("mode")) & 128) != 0;
+  if (!out.armed) std::fill(c.rotor_speed_radps.begin(), c.rotor_speed_radps.end(), 0.0);
+  return out;
+}
+
+}  // namespace evtol::mavlink

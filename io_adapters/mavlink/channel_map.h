@@ -1,0 +1,56 @@
+#pragma once
+// HIL_ACTUATOR_CONTROLS -> AircraftControls through a channel map from YAML
+// (config/mavlink/*.yaml): which of the 16 normalised controls (-1..1) drives which rotor
+// speeds, collectives, nacelle tilts or surface deflections, with scale, offset and
+// limits (value = clamp(offset + scale * control, min, max)). Every actuator is either
+// driven by exactly one channel or has the map's default: nothing is left implicit.
+//
+//   channel_map:
+//     rotors: 6            # the aircraft's counts, checked against the aircraft
+//     surfaces: 4
+//     channels:
+//       - {control: 0, drives: rotor_speed_radps, index: all, scale: 50, offset: 50, min: 0, max: 110}
+//       - {control: 1, drives: collective_deg, index: [0, 1, 2, 3, 4, 5], scale: 20, offset: 10, min: -5, max: 40}
+//       - {control: 2, drives: tilt_deg, index: all, scale: 47.5, offset: 47.5, min: 0, max: 95}
+//       - {control: 3, drives: surface_deg, index: [2, 3], scale: 15, offset: 0, min: -15, max: 15}
+//     defaults: {rotor_speed_radps: 0, collective_deg: 0, tilt_deg: 0, surface_deg: 0}
+//
+// Armed from the mode field's MAV_MODE_FLAG_SAFETY_ARMED (128); a disarmed command stops
+// the rotors (as ActuatorCommand.armed = false does).
+
+#include <string>
+#include <vector>
+
+#include "io_adapters/mavlink/message.h"
+#include "sim_core/aircraft/aircraft.h"
+
+namespace evtol::mavlink {
+
+enum class Actuator { kRotorSpeed, kCollective, kTilt, kSurface };
+
+struct ChannelMapping {
+  int control = 0;
+  Actuator drives = Actuator::kRotorSpeed;
+  std::vector<int> index;
+  double scale = 0.0, offset = 0.0, min = 0.0, max = 0.0;  // SI (rad/s, rad)
+};
+
+struct ChannelMap {
+  int rotors = 0, surfaces = 0;
+  std::vector<ChannelMapping> channels;
+  double default_rotor_speed_radps = 0.0, default_collective_rad = 0.0, default_tilt_rad = 0.0,
+         default_surface_rad = 0.0;
+};
+
+ChannelMap load_channel_map(const std::string& path);
+
+struct MappedCommand {
+  AircraftControls controls;
+  bool armed = false;
+};
+
+// Throws std::invalid_argument if the map was made for another rotor/surface count.
+MappedCommand map_actuator_controls(const ChannelMap& map, const Message& hil_actuator_controls,
+                                    const Aircraft& aircraft);
+
+}  // namespace evtol::mavlink
