@@ -60,9 +60,10 @@ target_link_libraries(rotor_benchmark PRIVATE sim_core evtol_warnings benchmark:
 target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 
 # Protocol codecs (io_adapters, no DDS).
-add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp)
+add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
+  unit/serial_port_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
 gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
