@@ -136,11 +136,13 @@ class Aircraft {
                   StateVector& xdot, Workspace& ws, AircraftLoads* loads = nullptr) const;
   void prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const;
   static void clear_step(Workspace& ws) { ws.step_field_valid = false; }
+  // Whether rotor `source`'s wake (as the last derivative/prepare_step left it in ws)
+  // can reach any point of rotor `target`'s disc: the cheap test before per-element work.
+  bool wake_reaches(std::size_t source, std::size_t target, const Workspace& ws) const;
 
  private:
   void compute_wakes(const AircraftControls& c, const StateVector& x, const RigidBodyState& s, const Vec3& wind_body,
                      double density, Workspace& ws) const;
-  bool wake_reaches(std::size_t source, std::size_t target, const Workspace& ws) const;
   void lattice_wake_velocities(Workspace& ws) const;
 
   AircraftParams params_;

@@ -53,14 +53,7 @@ AveragedDynamics averaged_dynamics(const Aircraft& a, const AircraftControls& c,
         joint.evaluate({c.tilt_cmd_rad[ui], 0.0}, a.joint_slice(i).data(out.x), j, nullptr);
         const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
         bool reached = false;
-        for (std::size_t k = 0; k < wakes.size(); ++k) {
-          double xh, rh;
-          wakes[k].wake_coordinates(j.hub_pos_body_m, xh, rh);
-          const double R = a.rotor(i).params().radius_m;
-          if (k != ui && wakes[k].active() && xh >= -R && rh <= wakes[k].reach_m(std::max(0.0, xh + R)) + R) {
-            reached = true;
-          }
-        }
+        for (std::size_t k = 0; k < wakes.size(); ++k) reached = reached || a.wake_reaches(k, ui, ws);
         if (!reached) continue;
         const Vec3 vel_hub_body = body.vel_body_mps + body.omega_body_radps.cross(j.hub_pos_body_m);
         SteadyCondition sc{c.rotor_speed_radps[ui], c.rotor_collective_rad[ui],
