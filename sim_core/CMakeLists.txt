@@ -38,7 +38,7 @@ target_link_libraries(sim_core
   PRIVATE evtol_warnings)
 
 add_executable(evtol_analyze apps/evtol_analyze.cpp apps/analysis_table.cpp apps/rotor_analysis.cpp
-  apps/wing_analysis.cpp apps/slipstream_analysis.cpp apps/pulse_analysis.cpp)
+  apps/wing_analysis.cpp apps/slipstream_analysis.cpp apps/pulse_analysis.cpp apps/plot_python.cpp)
 target_link_libraries(evtol_analyze PRIVATE sim_core evtol_warnings)
 # `slipstream --png` runs tools/plots/plot_slipstream.py from the source tree.
 target_compile_definitions(evtol_analyze PRIVATE EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -151,12 +151,7 @@ void Aircraft::lattice_wake_velocities(Workspace& ws) const {
   }
 }
 
-void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x,
-                            Workspace& ws) const {
-  ws.step_field_valid = false;
-  const InterferenceParams& ip = params_.interference;
-  if (!ip.any()) return;
-  if (ws.profiler) ws.profiler->enter(ModelPart::kInterference);
+void Aircraft::wakes(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const {
   const RigidBodyState s = RigidBody::read(body_slice_.data(x));
   const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
   const double altitude = std::clamp(env.origin_altitude_m - s.pos_ned_m.z(), -2000.0, 32000.0);
@@ -166,6 +161,15 @@ void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, c
     joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), ws.joints[i], nullptr);
   }
   compute_wakes(c, x, s, wind_body, air.density_kgpm3, ws);
+}
+
+void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x,
+                            Workspace& ws) const {
+  ws.step_field_valid = false;
+  const InterferenceParams& ip = params_.interference;
+  if (!ip.any()) return;
+  if (ws.profiler) ws.profiler->enter(ModelPart::kInterference);
+  wakes(c, env, x, ws);
   if (lattice_ && (ip.propeller_wing || ip.propeller_tail)) lattice_wake_velocities(ws);
   // Each disc's wake velocities on a polar grid in its hub frame (radius x azimuth,
   // the blade-azimuth convention of Rotor::element_position_hub), for the blades to
@@ -221,12 +225,10 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   // prepare_step() keeps its own joint outputs, so the wakes do not move with the
   // stage states below.
   const bool stepped = ws.step_field_valid;
-  if (stepped) ws.step_joints.swap(ws.joints);
+  std::vector<TiltJointOutput>& joint_now = stepped ? ws.step_joints : ws.joints;  // ws.joints: the field's
   for (std::size_t i = 0; i < rotors_.size(); ++i) {
-    joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), ws.joints[i], joint_slices_[i].data(xdot));
+    joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), joint_now[i], joint_slices_[i].data(xdot));
   }
-  if (stepped) ws.step_joints.swap(ws.joints);  // ws.joints: the field's; ws.step_joints: this state's
-  const std::vector<TiltJointOutput>& joint_now = stepped ? ws.step_joints : ws.joints;
   if (ip.any() && !stepped) {
     if (prof) prof->enter(ModelPart::kInterference);
     compute_wakes(c, x, s, wind_body, air.density_kgpm3, ws);

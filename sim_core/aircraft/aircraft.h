@@ -136,6 +136,9 @@ class Aircraft {
                   StateVector& xdot, Workspace& ws, AircraftLoads* loads = nullptr) const;
   void prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const;
   static void clear_step(Workspace& ws) { ws.step_field_valid = false; }
+  // Every rotor's wake at this state, whichever interference classes are on: fills
+  // ws.joints and ws.slipstreams (each wake keeps its SlipstreamInput). For tools.
+  void wakes(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const;
   // Whether rotor `source`'s wake (as the last derivative/prepare_step left it in ws)
   // can reach any point of rotor `target`'s disc: the cheap test before per-element work.
   bool wake_reaches(std::size_t source, std::size_t target, const Workspace& ws) const;

@@ -1,5 +1,7 @@
 #include "sim_core/apps/pulse_analysis.h"
 
+#include "sim_core/apps/plot_python.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -100,18 +102,8 @@ void write_pulse_csv(const std::string& path, const PulseAnalysis& a) {
 }
 
 void plot_pulse_png(const std::string& csv_path, const std::string& png_path, const std::string& title) {
-  std::string python;  // as plot_slipstream_png: the PATH python3, else the system one
-  for (const char* p : {"python3", "/usr/bin/python3"}) {
-    if (std::system((std::string(p) + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0) {
-      python = p;
-      break;
-    }
-  }
-  if (python.empty()) {
-    throw std::runtime_error("--png needs python3 with matplotlib: install python3-matplotlib (deploy/bootstrap.sh does)");
-  }
-  const std::string cmd = python + " '" + std::string(EVTOL_SOURCE_DIR) + "/tools/plots/plot_pulse.py' '" + csv_path +
-                          "' '" + png_path + "' '" + title + "'";
+  const std::string cmd = plot_python() + " " + shell_quote(std::string(EVTOL_SOURCE_DIR) + "/tools/plots/plot_pulse.py") +
+                          " " + shell_quote(csv_path) + " " + shell_quote(png_path) + " " + shell_quote(title);
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("tools/plots/plot_pulse.py failed writing " + png_path);
 }
 

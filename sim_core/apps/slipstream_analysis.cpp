@@ -1,5 +1,7 @@
 #include "sim_core/apps/slipstream_analysis.h"
 
+#include "sim_core/apps/plot_python.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -51,11 +53,6 @@ Vec3 lateral_direction(const Vec3& axis, const Vec3& v, const Vec3& fallback) {
 }
 
 // Single-quoted for /bin/sh.
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 }  // namespace
 
@@ -77,37 +74,16 @@ SlipstreamAnalysis run_slipstream_analysis(const SlipstreamAnalysisOptions& o) {
                              " deg (residual " + format(t.residual_mps2) + " m/s^2)");
   }
 
-  // The wake as Aircraft::compute_wakes builds it from this state (still air, so no wind).
+  // The wake the aircraft itself builds from this state (still air).
   const StateVector& x = t.state;
   const RigidBodyState s = RigidBody::read(a.body_slice().data(x));
-  const Environment env;
-  const AtmosphereSample air = isa(std::clamp(env.origin_altitude_m - s.pos_ned_m.z(), -2000.0, 32000.0));
+  const AtmosphereSample air = isa(std::clamp(-s.pos_ned_m.z(), -2000.0, 32000.0));
   const double omega = t.controls.rotor_speed_radps[ui];
-  TiltJointOutput j;
-  TiltJoint(ap.rotors[ui].joint).evaluate({t.controls.tilt_cmd_rad[ui], 0.0}, a.joint_slice(i).data(x), j, nullptr);
-  const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
-  const Vec3 vel_hub_body = s.vel_body_mps + s.omega_body_radps.cross(j.hub_pos_body_m) + j.hub_vel_rel_body_mps;
   const Rotor& rotor = a.rotor(i);
-  const InterferenceParams& ip = ap.interference;
-  SlipstreamInput in;
-  in.hub_body_m = j.hub_pos_body_m;
-  in.normal_body = R_body_hub.col(2);
-  const double spin = static_cast<double>(static_cast<int>(rotor.params().direction));
-  in.spin_body = -spin * R_body_hub.col(2);
-  in.vel_air_hub_body_mps = -vel_hub_body;
-  in.induced_mps = std::max(0.0, rotor.induced_velocity_mps(Rotor::read(a.rotor_slice(i).data(x)), omega, 0.0, 0.0));
-  in.density_kgpm3 = air.density_kgpm3;
-  in.radius_m = rotor.params().radius_m;
-  in.torque_nm = slipstream_torque_estimate(in.induced_mps, in.vel_air_hub_body_mps, in.normal_body, omega,
-                                            in.radius_m, rotor.params().solidity(), air.density_kgpm3,
-                                            ip.slipstream.profile_drag_coefficient);
-  if (ip.has_correction) {
-    double mu, alpha_s;
-    rotor_flow_angles(in.vel_air_hub_body_mps, in.normal_body, omega * in.radius_m, mu, alpha_s);
-    ip.correction.lookup(a.joint_slice(i).data(x)[0], mu, alpha_s, in.axial_scale, in.tangential_scale);
-  }
-  const SlipstreamModel model(ip.slipstream);
-  const Slipstream wake(model, in);
+  Aircraft::Workspace wake_ws = a.make_workspace();
+  a.wakes(t.controls, Environment{}, x, wake_ws);
+  const Slipstream& wake = wake_ws.slipstreams[ui];
+  const SlipstreamInput& in = wake.input();
 
   // Blade-element thrust of this rotor at the trim, averaged over one blade passage as
   // the trim averages the accelerations (analysis/averaged_dynamics.h).
@@ -217,20 +193,7 @@ void write_slipstream_csv(const std::string& path, const std::vector<SlipstreamS
 }
 
 void plot_slipstream_png(const std::string& csv_path, const std::string& png_path, const SlipstreamAnalysis& a) {
-  // The python3 on PATH first; the system one where that is another installation
-  // (pyenv, a virtual environment) without matplotlib, since python3-matplotlib
-  // installs into /usr/bin/python3.
-  std::string python;
-  for (const char* p : {"python3", "/usr/bin/python3"}) {
-    if (std::system((std::string(p) + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0) {
-      python = p;
-      break;
-    }
-  }
-  if (python.empty()) {
-    throw std::runtime_error("--png needs python3 with matplotlib: install python3-matplotlib "
-                             "(deploy/bootstrap.sh does)");
-  }
+  const std::string python = plot_python();
   const std::string script = std::string(EVTOL_SOURCE_DIR) + "/tools/plots/plot_slipstream.py";
   std::ostringstream cmd;
   cmd << std::setprecision(10) << python << ' ' << shell_quote(script) << ' ' << shell_quote(csv_path) << ' '

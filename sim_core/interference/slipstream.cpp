@@ -74,7 +74,8 @@ void SlipstreamModel::integrals(double t, double& o1, double& o2) const {
   o2 = i2_table[n] + w * (i2_table[n + 1] - i2_table[n]);
 }
 
-Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in) : m_(&model), p_(&model.params()) {
+Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in)
+    : in_(in), m_(&model), p_(&model.params()) {
   const SlipstreamParams& p = *p_;
   R_ = in.radius_m;
   vi_ = in.induced_mps;

@@ -100,6 +100,7 @@ class Slipstream {
   double angular_momentum_flux_nm(double x_m) const;
 
   bool active() const { return active_; }
+  const SlipstreamInput& input() const { return in_; }  // what the wake was made from
   double x0_m() const { return x0_; }
   double xd_m() const { return xd_; }
   double free_stream_mps() const { return uinf_; }
@@ -112,6 +113,7 @@ class Slipstream {
   double kd(double x) const;
   double axial_amplitude(double b) const;  // ZFE end / ZEF: from axial momentum
 
+  SlipstreamInput in_;
   const SlipstreamModel* m_ = nullptr;
   const SlipstreamParams* p_ = nullptr;
   bool active_ = false;
