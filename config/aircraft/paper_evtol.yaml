@@ -12,6 +12,10 @@
 # hover but not the transition, and makes the aircraft statically unstable at 80 m/s
 # (M_w = +0.016 1/(m s)); the fix (pivots, tail position or rotor positions) must be
 # redone with trim and modes. tests/unit/aircraft_test.cpp checks cruise clearance.
+# Longitudinal stability: the wing root sits at x = 0 (not DESIGN.md's +0.35 m) and
+# the V-tail at +2 deg incidence, so that fixed-wing flight trims on the ruddervators
+# alone with every propeller pushing and the short period and slow mode are stable
+# from 50 to 80 m/s (wings/paper_wing_vtail.yaml says why).
 aircraft:
   name: paper_evtol
   mass_kg: 2000.0

@@ -36,7 +36,7 @@ class TrimProblem {
     for (int i = 0; i < a_.rotor_count(); ++i) {
       const double x_hub = a_.params().rotors[static_cast<std::size_t>(i)].rotor.hub_pos_body_m.x();
       e.controls.rotor_speed_radps[static_cast<std::size_t>(i)] = r_.rotor_speed_radps;
-      e.controls.rotor_collective_rad[static_cast<std::size_t>(i)] = coll + (x_hub > 0.0 ? p : -p);
+      e.controls.rotor_collective_rad[static_cast<std::size_t>(i)] = coll + (x_hub > 0.0 ? p : -p) * std::cos(r_.tilt_rad);
       e.controls.tilt_cmd_rad[static_cast<std::size_t>(i)] = r_.tilt_rad;
     }
     for (std::size_t k = 0; k < tail_.size(); ++k) e.controls.deflection_rad[k] = tail_[k] ? -p : 0.0;
@@ -59,9 +59,7 @@ class TrimProblem {
   std::vector<bool> tail_;
 };
 
-}  // namespace
-
-TrimResult trim_level_flight(const Aircraft& aircraft, const TrimRequest& request) {
+TrimResult solve_from(const Aircraft& aircraft, const TrimRequest& request) {
   TrimProblem prob(aircraft, request);
   Eigen::Vector3d z(request.pitch_guess_rad, request.collective_guess_rad, 0.0);
   Evaluation e = prob.evaluate(z);
@@ -102,6 +100,20 @@ TrimResult trim_level_flight(const Aircraft& aircraft, const TrimRequest& reques
   res.state = e.x;
   res.loads = e.loads;
   return res;
+}
+
+}  // namespace
+
+TrimResult trim_level_flight(const Aircraft& aircraft, const TrimRequest& request) {
+  TrimResult best = solve_from(aircraft, request);
+  for (double guess_deg : {5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0}) {
+    if (best.converged) break;
+    TrimRequest r = request;
+    r.collective_guess_rad = deg_to_rad(guess_deg);
+    TrimResult t = solve_from(aircraft, r);
+    if (t.converged || t.residual_mps2 < best.residual_mps2) best = std::move(t);
+  }
+  return best;
 }
 
 }  // namespace evtol

@@ -5,13 +5,17 @@
 //   pitch attitude theta, common collective, and a pitch control p
 // such that the time-averaged body accelerations du/dt, dw/dt, dq/dt vanish.
 // The pitch control acts through both pitch effectors of a vectored-thrust eVTOL:
-// differential collective (+p on rotors ahead of the CG, -p behind) and symmetric
+// differential collective (+p cos(tilt) on rotors ahead of the CG, -p cos(tilt)
+// behind: it fades out as the thrust turns forward, so fixed-wing flight is trimmed
+// on the tail alone, as the flight-control stub flies it) and symmetric
 // ruddervator/elevator deflection (-p, trailing edge up for nose up) on every
 // control surface whose name contains "ruddervator" or "elevator".
 // Rotor inflow states are at their steady values for the trim flow
 // (analysis/rotor_steady.h), and the accelerations are averaged over one blade
-// passage of azimuth. Newton's method with a finite-difference Jacobian; a trim
-// that does not converge is reported with its residual, never returned as found.
+// passage of azimuth. Newton's method with a finite-difference Jacobian, started from
+// the request's collective guess and, if that does not converge, from a ladder of
+// others (5-40 deg); a trim that does not converge is reported with its residual,
+// never returned as found.
 
 #include "sim_core/aircraft/aircraft.h"
 

@@ -152,16 +152,17 @@ Pulse elevator_pulse(const Aircraft& a, double v) {
 }
 
 TEST(InterferenceAircraft, ElevatorPulseAt55And80) {
-  // Paper 5.3 finds the pitch response to the pulse about 20 % larger with
-  // propeller-wing interference at 55 m/s and a smaller effect at 80 m/s. Here the
-  // level-flight trim (analysis/trim.h: differential collective plus elevator) makes
-  // the four front rotors windmill at 55-80 m/s (thrust -850 N at 55, -2230 N at 80,
-  // the rear ones carrying the propulsion), so no slipstream reaches the wing and the
-  // responses with and without interference agree within a few per cent. Trimming
-  // with the elevator alone would need 15.4-15.8 deg of ruddervator, beyond its
-  // +-15 deg: the layout's tail and CG (config/aircraft/paper_evtol.yaml) must change
-  // before this comparison can reproduce the paper. This test pins the current state.
+  // Paper 5.3 (Figs. 22-23): with propeller-wing interference the pitch response to
+  // the pulse is about 20 % larger at 55 m/s, the short period slower and less damped,
+  // and the effect smaller at 80 m/s. With the fixed-wing trim on the tail alone
+  // (analysis/trim.h) every propeller pushes and its slipstream reaches the wing. We
+  // reach +8 % at 55 m/s and +3 % at 80 m/s, the short period 5 % slower with
+  // interference at 55 m/s; the damping is unchanged (0.58 / 0.57). The amplitude
+  // gain is under the paper's: our slipstream adds less lift than PROWIM measures
+  // (interference issue notes), so the direction and the ordering are asserted, and
+  // the figures printed, rather than the paper's number.
   const Aircraft on = paper(true, true, true), off = paper(false, false, false);
+  double gain_55 = 0.0;
   for (double v : {55.0, 80.0}) {
     const Pulse a = elevator_pulse(on, v), b = elevator_pulse(off, v);
     const LongitudinalModes m_on = longitudinal_modes(on, trim(on, v)), m_off = longitudinal_modes(off, trim(off, v));
@@ -173,12 +174,18 @@ TEST(InterferenceAircraft, ElevatorPulseAt55And80) {
                 m_on.short_period.natural_frequency_radps, m_off.short_period.natural_frequency_radps,
                 m_on.short_period.damping_ratio, m_off.short_period.damping_ratio);
     EXPECT_GT(a.pitch_amplitude_rad, deg_to_rad(1.0)) << "the pulse moves the aircraft";
-    EXPECT_NEAR(gain, 1.0, 0.10);
+    EXPECT_GT(gain, 1.0) << "interference makes the pitch response larger";
+    if (v == 55.0) {
+      gain_55 = gain;
+      EXPECT_LT(m_on.short_period.natural_frequency_radps, m_off.short_period.natural_frequency_radps);
+    } else {
+      EXPECT_LT(gain, gain_55) << "the effect is smaller at 80 m/s";
+    }
     const TrimResult t = trim(on, v);
     auto ws = on.make_workspace();
     StateVector xd(on.state_size());
     on.derivative(t.controls, {}, t.state, xd, ws);
-    EXPECT_LT(ws.rotor_thrust_n[0], 0.0) << "front rotors windmill in this trim";
+    for (double thrust : ws.rotor_thrust_n) EXPECT_GT(thrust, 0.0) << "every propeller pushes in this trim";
   }
 }
 
