@@ -27,6 +27,7 @@ add_library(sim_core
   sensors/sensor_suite.cpp
   sim/scenario.cpp
   sim/simulation.cpp
+  sim/state_log.cpp
   interference/slipstream.cpp
   interference/interference.cpp
   interference/correction_fit.cpp

@@ -55,6 +55,9 @@ evtol_gtest(validation_tests
 )
 
 # Benchmarks build with the project but are not tests (never run by ctest).
+evtol_gtest(controller_tests unit/flight_controller_test.cpp)
+target_link_libraries(controller_tests PRIVATE evtol_fcs)
+
 add_executable(rotor_benchmark benchmarks/rotor_benchmark.cpp)
 target_link_libraries(rotor_benchmark PRIVATE sim_core evtol_warnings benchmark::benchmark)
 target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})

@@ -3,7 +3,8 @@
 # hub positions (equal hover thrusts' centroid on the CG; directions alternate so the
 # hover torques cancel), inertia (six 60 kg rotor units at their hubs, battery near the
 # CG), the nacelle pivots (at the hubs: the discs turn about their centres), a tilt rate
-# of 10 deg/s, four landing-gear contacts 1.1 m below the CG (k 1e5 N/m per leg: 4.9 cm
+# of 10 deg/s and a range of -10..95 deg (aft for the controller's differential-tilt
+# yaw in hover), four landing-gear contacts 1.1 m below the CG (k 1e5 N/m per leg: 4.9 cm
 # static sink; damping ratio 0.5; friction 0.5). The trim and modes of issue 3 will
 # check this layout and change it where they say so.
 # KNOWN LAYOUT PROBLEM (open): with DESIGN.md's rear hubs at z = -2.36 m the V-tail cuts
@@ -20,14 +21,13 @@ aircraft:
   name: paper_evtol
   mass_kg: 2000.0
   inertia_kgm2: {xx: 4100.0, yy: 7000.0, zz: 10500.0, xz: 0.0}
-  # Tilt versus airspeed (our choice, keeping the trimmed pitch within about 11 deg
-  # through the transition with interference on; evtol_analyze trim uses it when
-  # --tilt-deg is not given). Without interference the earlier schedule (20 deg at
-  # 30 m/s, 45 at 40) trimmed within 10 deg; with the front rotors' slipstreams on the
-  # wing the same schedule needs 13-14 deg of pitch at 25-30 m/s, so the nacelles now
-  # tilt later.
-  tilt_schedule: {speed_mps: [0.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0],
-                  tilt_deg: [0.0, 0.0, 5.0, 10.0, 20.0, 35.0, 50.0, 80.0, 90.0]}
+  # Tilt versus airspeed (our choice; evtol_analyze trim uses it when --tilt-deg is not
+  # given, the flight-control stub flies it). Tilting early makes the forward thrust
+  # exceed the drag and the trim pitches the nose up (30 m/s at 10 deg of tilt: +10 deg
+  # of pitch), so the nacelles stay up to 30 m/s and then follow the speed: the trimmed
+  # pitch stays within 0-5 deg along the whole schedule (with interference on).
+  tilt_schedule: {speed_mps: [0.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0],
+                  tilt_deg: [0.0, 0.0, 5.0, 15.0, 30.0, 60.0, 90.0]}
   # Aerodynamic interference (paper 4; sim_core/interference/interference.h). The
   # slipstream constants are the documented defaults of slipstream.h (nothing fitted);
   # no VPM correction table yet (the vortex-particle issue computes it).
@@ -46,37 +46,37 @@ aircraft:
       rotor: ../rotors/paper_rotor.yaml
       direction: ccw
       hub_position_body_m: [0.8, 4, -1.1]
-      tilt: {pivot_body_m: [0.8, 4, -1.1], axis_body: [0.0, -1.0, 0.0], range_deg: [0.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
+      tilt: {pivot_body_m: [0.8, 4, -1.1], axis_body: [0.0, -1.0, 0.0], range_deg: [-10.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
     - type: rotor
       name: outer_front_left
       rotor: ../rotors/paper_rotor.yaml
       direction: cw
       hub_position_body_m: [0.8, -4, -1.1]
-      tilt: {pivot_body_m: [0.8, -4, -1.1], axis_body: [0.0, -1.0, 0.0], range_deg: [0.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
+      tilt: {pivot_body_m: [0.8, -4, -1.1], axis_body: [0.0, -1.0, 0.0], range_deg: [-10.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
     - type: rotor
       name: inner_front_right
       rotor: ../rotors/paper_rotor.yaml
       direction: cw
       hub_position_body_m: [3.05, 2, -1.2]
-      tilt: {pivot_body_m: [3.05, 2, -1.2], axis_body: [0.0, -1.0, 0.0], range_deg: [0.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
+      tilt: {pivot_body_m: [3.05, 2, -1.2], axis_body: [0.0, -1.0, 0.0], range_deg: [-10.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
     - type: rotor
       name: inner_front_left
       rotor: ../rotors/paper_rotor.yaml
       direction: ccw
       hub_position_body_m: [3.05, -2, -1.2]
-      tilt: {pivot_body_m: [3.05, -2, -1.2], axis_body: [0.0, -1.0, 0.0], range_deg: [0.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
+      tilt: {pivot_body_m: [3.05, -2, -1.2], axis_body: [0.0, -1.0, 0.0], range_deg: [-10.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
     - type: rotor
       name: rear_right
       rotor: ../rotors/paper_rotor.yaml
       direction: ccw
       hub_position_body_m: [-3.85, 2, -2.36]
-      tilt: {pivot_body_m: [-3.85, 2, -2.36], axis_body: [0.0, -1.0, 0.0], range_deg: [0.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
+      tilt: {pivot_body_m: [-3.85, 2, -2.36], axis_body: [0.0, -1.0, 0.0], range_deg: [-10.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
     - type: rotor
       name: rear_left
       rotor: ../rotors/paper_rotor.yaml
       direction: cw
       hub_position_body_m: [-3.85, -2, -2.36]
-      tilt: {pivot_body_m: [-3.85, -2, -2.36], axis_body: [0.0, -1.0, 0.0], range_deg: [0.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
+      tilt: {pivot_body_m: [-3.85, -2, -2.36], axis_body: [0.0, -1.0, 0.0], range_deg: [-10.0, 95.0], rate_limit_deg_s: 10.0, time_constant_s: 0.05}
     - type: lifting_surfaces
       file: ../wings/paper_wing_vtail.yaml
     - type: fuselage

@@ -33,7 +33,7 @@ void on_signal(int) { g_stop.store(true); }
   std::cerr << "evtol_sim: " << error << "\n"
             << "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
             << "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n"
-            << "                 [--rt-priority 1-99]\n";
+            << "                 [--rt-priority 1-99] [--interference on|off]\n";
   std::exit(2);
 }
 
@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
     };
     if (a == "--scenario") {
       o.scenario_file = value();
+    } else if (a == "--interference") {
+      const std::string v = value();
+      if (v != "on" && v != "off") usage("--interference: expected on or off, got '" + v + "'");
+      o.interference_off = v == "off";
     } else if (a == "--mode") {
       const std::string m = value();
       if (m == "lockstep") o.mode = evtol::SimModeKind::kLockstep;

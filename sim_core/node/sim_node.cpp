@@ -1,5 +1,7 @@
 #include "sim_core/node/sim_node.h"
 
+#include "sim_core/sim/state_log.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -743,30 +745,11 @@ class SimNode {
     }
   }
 
-  void write_log_header() {
-    std::fprintf(log_, "frame,time_s,n_m,e_m,d_m,u_mps,v_mps,w_mps,qw,qx,qy,qz,p_radps,q_radps,r_radps");
-    const int nr = sim_.aircraft().rotor_count();
-    for (int i = 0; i < nr; ++i) std::fprintf(log_, ",tilt%d_rad", i);
-    for (int i = 0; i < nr; ++i) std::fprintf(log_, ",speed%d_cmd_radps,coll%d_cmd_rad,tilt%d_cmd_rad", i, i, i);
-    for (int i = 0; i < sim_.aircraft().control_surface_count(); ++i) std::fprintf(log_, ",defl%d_cmd_rad", i);
-    std::fprintf(log_, "\n");
-  }
+  void write_log_header() { write_state_log_header(log_, sim_.aircraft()); }
 
   // After frame k's steps: the state at the end of the frame and the controls of the frame.
   void write_log_row() {
-    if (!log_) return;
-    const StateVector& x = sim_.state();
-    std::fprintf(log_, "%llu,%.9f", static_cast<unsigned long long>(sim_.frame()),
-                 static_cast<double>(sim_.time_ns()) * 1e-9);
-    for (int i = 0; i < 13; ++i) std::fprintf(log_, ",%.17g", x[sim_.aircraft().body_slice().offset + i]);
-    const int nr = sim_.aircraft().rotor_count();
-    for (int i = 0; i < nr; ++i) std::fprintf(log_, ",%.17g", x[sim_.aircraft().joint_slice(i).offset]);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(nr); ++i) {
-      std::fprintf(log_, ",%.17g,%.17g,%.17g", applied_.rotor_speed_radps[i], applied_.rotor_collective_rad[i],
-                   applied_.tilt_cmd_rad[i]);
-    }
-    for (double d : applied_.deflection_rad) std::fprintf(log_, ",%.17g", d);
-    std::fprintf(log_, "\n");
+    if (log_) write_state_log_row(log_, sim_, applied_);
   }
 
   std::uint32_t vehicle() const { return sim_.scenario().vehicle_id; }
@@ -804,7 +787,8 @@ class SimNode {
 
 int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop) {
   try {
-    const Scenario scenario = load_scenario_file(options.scenario_file);
+    Scenario scenario = load_scenario_file(options.scenario_file);
+    scenario.interference_off = options.interference_off;
     SimNode node(options, scenario);
     return node.run(stop);
   } catch (const std::exception& e) {

@@ -33,6 +33,7 @@ struct SimNodeOptions {
   std::string state_log;            // CSV per frame, empty: none
   std::uint64_t max_frames = 0;     // stop after this many frames (0: run until stopped)
   double max_wall_s = 0.0;          // stop after this much wall time (0: no limit)
+  bool interference_off = false;    // every interference class off (Scenario::interference_off)
 };
 
 // Exit codes of run().

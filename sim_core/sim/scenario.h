@@ -61,6 +61,9 @@ struct Scenario {
   TimeoutPolicyKind timeout_policy = TimeoutPolicyKind::kHoldLast;
   NoControllerPolicy no_controller = NoControllerPolicy::kHold;
   int status_period_frames = 10;
+  // A run option, not a scenario key (evtol_sim / evtol_fly --interference off): every
+  // interference class off whatever the aircraft file says (the paper's 5.3 comparisons).
+  bool interference_off = false;
 };
 
 Scenario load_scenario_file(const std::string& path);

@@ -12,6 +12,14 @@
 namespace evtol {
 namespace {
 
+AircraftParams aircraft_params(const Scenario& s) {
+  AircraftParams p = load_aircraft_file(s.aircraft_file);
+  if (s.interference_off) {
+    p.interference.propeller_wing = p.interference.propeller_tail = p.interference.propeller_propeller = false;
+  }
+  return p;
+}
+
 void check_size(const char* what, std::size_t got, std::size_t want) {
   if (got != want) {
     throw std::invalid_argument(std::string("controls: ") + what + " has " + std::to_string(got) +
@@ -23,7 +31,7 @@ void check_size(const char* what, std::size_t got, std::size_t want) {
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
-      aircraft_(load_aircraft_file(scenario.aircraft_file)),
+      aircraft_(aircraft_params(scenario)),
       rk4_(aircraft_.state_size()),
       ws_(aircraft_.make_workspace()),
       x_(StateVector::Zero(aircraft_.state_size())),

@@ -1,0 +1,102 @@
+# The flight-control stub for the paper's aircraft (flight_control_stub/controller_config.h).
+# Gains are ours, set by hand from the aircraft's inertia and control power (README,
+# "Flight-control stub"); nothing here is fitted to a flight.
+controller:
+  name: evtol_stub
+  aircraft: ../aircraft/paper_evtol.yaml
+  rotor_speed_radps: 100          # tip speed 150 m/s, held; thrust by collective (paper: variable pitch)
+  # Level-flight trim of paper_evtol.yaml along its tilt schedule at 150 m/s tip speed, with
+  # interference (evtol_analyze trim --aircraft config/aircraft/paper_evtol.yaml --speed V
+  # --tip-speed-mps 150). pitch_control is the trim's pitch effector (analysis/trim.h). The
+  # last speed is the highest the stub will accept in a mission.
+  feedforward:
+    speed_mps:         [0.0,   10.0,  20.0,  25.0,  30.0,  35.0,  40.0,  45.0,  50.0,  52.5,  55.0,  60.0,  65.0,  70.0,  75.0,  80.0,  85.0]
+    collective_deg:    [9.898, 9.539, 8.960, 8.871, 8.737, 8.856, 8.991, 12.180, 21.296, 24.334, 26.179, 28.240, 30.212, 32.098, 33.899, 35.619, 37.259]
+    pitch_deg:         [0.156, -0.884, -0.089, 1.420, 2.777, 4.289, 4.655, 3.280, 0.806, 1.412, 3.370, 1.695, 0.435, -0.537, -1.304, -1.919, -2.421]
+    pitch_control_deg: [-0.043, -0.697, -0.781, -0.677, -0.799, -1.185, -1.224, -0.795, -0.733, -0.808, 0.348, -1.860, -3.292, -4.251, -4.907, -5.361, -5.682]
+  mixer:
+    # Rotors: from their positions and spin directions in the aircraft file (pseudo-inverse
+    # allocation, controller_config.h); a counter-clockwise rotor's drag torque yaws the
+    # airframe by ccw_rotor_yaw (checked against the model in tests/unit/flight_controller_test.cpp).
+    # Torque per thrust at hover: 568 N m / 3407 N at 10 deg (evtol_analyze rotor --config
+    # config/rotors/paper_rotor.yaml --tip-speed-mps 150 --collective-sweep 9:11:3).
+    ccw_rotor_yaw: 1
+    rotor_torque_per_thrust_m: 0.167
+    # Surfaces: deflection (trailing edge down +) per unit axis command; the pitch axis is
+    # the trim's pitch control (nose up +), so the tail takes -1 of it.
+    surfaces:
+      aileron_right: {pitch: 0, roll: -1, yaw: 0}
+      aileron_left: {pitch: 0, roll: 1, yaw: 0}
+      ruddervator_right: {pitch: -1, roll: 0, yaw: 1}
+      ruddervator_left: {pitch: -1, roll: 0, yaw: -1}
+  estimator:
+    attitude_gain_radps: 0.3
+    gyro_bias_gain_radps2: 0.01
+    heading_gain_radps: 0.2
+    velocity_gain_per_s: 1.0
+    height_gain_per_s: 1.0
+    climb_gain_per_s2: 0.3
+    gnss_latency_s: 0.1            # as config/sensors/hil_default.yaml
+    acceleration_filter_s: 0.3
+    magnetic_field_ned_gauss: [0.213, 0.015, 0.436]   # the world model at the field
+  multirotor:
+    speed_to_pitch_deg_per_mps: 2.0
+    speed_integral_deg_per_m: 0.2
+    max_pitch_down_deg: 8
+    max_pitch_up_deg: 8
+    lateral_to_roll_deg_per_mps: 2.0
+    max_roll_deg: 10
+    height_to_climb_per_s: 0.5
+    climb_to_collective: {kp: 0.012, ki: 0.006, limit_deg: 10}   # rad per m/s (84 m/s^2 per rad)
+    attitude_to_rate_per_s: 1.5
+    heading_to_rate_per_s: 0.5
+    max_yaw_rate_deg_s: 5
+    pitch_rate: {kp: 0.08, ki: 0.08, limit_deg: 5}   # rad per rad/s (51 rad/s^2 per rad)
+    roll_rate: {kp: 0.06, ki: 0.06, limit_deg: 5}    # (82 rad/s^2 per rad)
+    yaw_rate: {kp: 0.35, ki: 0.2, limit_deg: 4}      # (torque split: 3 rad/s^2 per rad)
+    yaw_differential_tilt: 2.0                       # rad of tilt per rad of yaw command
+  fixed_wing:
+    speed_to_collective: {kp: 0.0175, ki: 0.00175, limit_deg: 12}   # rad per m/s
+    height_to_climb_per_s: 0.3
+    climb_to_pitch: {kp: 0.0175, ki: 0.0035, limit_deg: 8}          # rad per m/s
+    max_pitch_down_deg: 8
+    max_pitch_up_deg: 12
+    heading_to_roll: 1.0
+    max_roll_deg: 20
+    attitude_to_rate_per_s: 1.5
+    pitch_rate: {kp: 1.0, ki: 1.0, limit_deg: 12}   # rad per rad/s at the reference speed
+    roll_rate: {kp: 0.3, ki: 0.1, limit_deg: 12}
+    yaw_damper: 0.5
+    sideslip_to_yaw: 1.0
+    reference_speed_mps: 60
+  profile:
+    acceleration_mps2: 1.0
+    deceleration_mps2: 0.8
+    max_climb_mps: 3
+    max_descent_mps: 2
+    fixed_wing_max_climb_mps: 4
+    fixed_wing_max_descent_mps: 3
+    turn_rate_deg_s: 3
+    tilt_rate_deg_s: 5
+    speed_tolerance_mps: 1.5
+    height_tolerance_m: 3
+    heading_tolerance_deg: 3
+  landing:
+    takeoff_climb_mps: 1.5
+    descent_mps: 1.5
+    final_height_m: 5
+    final_descent_mps: 0.4
+    touchdown_height_m: 0.3
+    touchdown_s: 1.0
+    idle_collective_deg: 0
+    spool_down_s: 3
+    max_hover_speed_for_landing_mps: 1.5
+  envelope:
+    min_height_m: 20
+    max_height_m: 3000
+    max_leg_s: 300
+    abort_roll_deg: 45
+    abort_pitch_deg: 30
+    collective_min_deg: -10
+    collective_max_deg: 50
+    surface_limit_deg: 15

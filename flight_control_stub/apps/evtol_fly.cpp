@@ -1,0 +1,162 @@
+// evtol_fly: the stub flies a mission against the simulation in one process, without
+// DDS (the same libraries evtol_sim and evtol_stub use, stepped in lockstep). For
+// tuning, batch runs and the comparison plots; the main job flies over DDS.
+//
+//   evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV]
+//             [--controller-log CSV] [--max-s S] [--interference on|off]
+//             [--disconnect-at S --disconnect-s S --elevator-deg D --elevator-s S]
+// Exit 0: the mission finished (landed, or its last leg held); 1: aborted or not
+// finished in --max-s; 2: bad input.
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flight_control_stub/controller_log.h"
+#include "flight_control_stub/flight_controller.h"
+#include "sim_core/config/config_node.h"
+#include "sim_core/math/units.h"
+#include "sim_core/sim/state_log.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV] [--controller-log CSV]\n"
+    "                 [--max-s S] [--interference on|off]\n"
+    "                 [--pulse-at S --elevator-deg D]  (paper 5.3: controller off for 1 s from S,\n"
+    "                                                   ruddervators D deg down for the first 0.5 s)\n";
+
+struct Options {
+  std::string scenario, controller, mission, state_log, controller_log;
+  double max_s = 1200.0;
+  bool interference = true;
+  double pulse_at_s = -1.0, elevator_deg = 0.0;
+};
+
+double number(const std::string& flag, const std::string& v) {
+  try {
+    std::size_t n = 0;
+    const double d = std::stod(v, &n);
+    if (n == v.size() && std::isfinite(d)) return d;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(flag + ": expected a number, got '" + v + "'");
+}
+
+std::FILE* open_csv(const std::string& path) {
+  if (path.empty()) return nullptr;
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& f = args[i];
+      auto value = [&]() -> const std::string& {
+        if (i + 1 >= args.size()) throw std::invalid_argument(f + ": missing value");
+        return args[++i];
+      };
+      if (f == "--scenario") o.scenario = value();
+      else if (f == "--controller") o.controller = value();
+      else if (f == "--mission") o.mission = value();
+      else if (f == "--state-log") o.state_log = value();
+      else if (f == "--controller-log") o.controller_log = value();
+      else if (f == "--max-s") o.max_s = number(f, value());
+      else if (f == "--pulse-at") o.pulse_at_s = number(f, value());
+      else if (f == "--elevator-deg") o.elevator_deg = number(f, value());
+      else if (f == "--interference") {
+        const std::string& v = value();
+        if (v != "on" && v != "off") throw std::invalid_argument("--interference: expected on or off, got '" + v + "'");
+        o.interference = v == "on";
+      } else throw std::invalid_argument("unknown option '" + f + "'");
+    }
+    if (o.scenario.empty() || o.controller.empty() || o.mission.empty()) {
+      throw std::invalid_argument("--scenario, --controller and --mission are required");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_fly: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  std::unique_ptr<evtol::Simulation> sim;
+  std::unique_ptr<evtol::fcs::FlightController> fc;
+  try {
+    evtol::Scenario sc = evtol::load_scenario_file(o.scenario);
+    sc.interference_off = !o.interference;
+    sim = std::make_unique<evtol::Simulation>(sc);
+    fc = std::make_unique<evtol::fcs::FlightController>(evtol::fcs::load_controller_config(o.controller),
+                                                        evtol::fcs::load_mission_file(o.mission));
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_fly: " << e.what() << "\n";
+    return 2;
+  }
+  std::FILE* state_log = nullptr;
+  std::FILE* ctl_log = nullptr;
+  try {
+    state_log = open_csv(o.state_log);
+    ctl_log = open_csv(o.controller_log);
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_fly: " << e.what() << "\n";
+    return 2;
+  }
+  if (state_log) evtol::write_state_log_header(state_log, sim->aircraft());
+  if (ctl_log) evtol::fcs::write_controller_log_header(ctl_log);
+
+  const double frame_s = static_cast<double>(sim->frame_ns()) * 1e-9;
+  const long frames = std::lround(o.max_s / frame_s);
+  evtol::fcs::Mode last_mode = evtol::fcs::Mode::kOnGround;
+  bool printed_abort = false;
+  evtol::AircraftControls frozen;
+  int rc = 1;
+  for (long k = 0; k < frames; ++k) {
+    const evtol::SensorFrame& s = sim->sensors();
+    const double t = static_cast<double>(sim->time_ns()) * 1e-9;
+    const evtol::fcs::ControllerOutput& out = fc->step(s);
+    evtol::AircraftControls u = out.controls;
+    if (!out.armed) std::fill(u.rotor_speed_radps.begin(), u.rotor_speed_radps.end(), 0.0);
+    // Paper 5.3: the flight control system disconnected for 1 s, controls frozen, the
+    // elevators (every ruddervator) D deg down for the first half.
+    if (o.pulse_at_s >= 0.0 && t >= o.pulse_at_s && t < o.pulse_at_s + 1.0) {
+      if (frozen.rotor_speed_radps.empty()) frozen = sim->controls();
+      u = frozen;
+      if (t < o.pulse_at_s + 0.5) {
+        for (std::size_t i = 0; i < fc->config().surface_names.size(); ++i) {
+          if (fc->config().surface_names[i].find("ruddervator") != std::string::npos) {
+            u.deflection_rad[i] += evtol::deg_to_rad(o.elevator_deg);
+          }
+        }
+      }
+    }
+    sim->set_controls(u);
+    if (ctl_log) evtol::fcs::write_controller_log_row(ctl_log, sim->frame(), *fc);
+    sim->step_frame();
+    if (state_log) evtol::write_state_log_row(state_log, *sim, u);
+    if (out.mode != last_mode) {
+      const evtol::VehicleTruth& tr = sim->truth();
+      std::printf("t %7.1f s  %-15s  leg %d  height %6.1f m  airspeed %5.1f m/s  pitch %5.1f deg  tilt %4.1f deg\n", t,
+                  evtol::fcs::to_string(out.mode), fc->telemetry().leg, -tr.pos_ned_m.z(), tr.true_airspeed_mps,
+                  evtol::rad_to_deg(tr.euler.pitch_rad), evtol::rad_to_deg(fc->telemetry().tilt_cmd_rad));
+      last_mode = out.mode;
+    }
+    if (fc->telemetry().abort_reason && !printed_abort) {
+      std::printf("t %7.1f s  ABORT: %s\n", t, fc->telemetry().abort_reason->c_str());
+      printed_abort = true;
+    }
+    if (fc->telemetry().finished) {
+      rc = fc->telemetry().abort_reason ? 1 : 0;
+      std::printf("t %7.1f s  mission finished\n", t);
+      break;
+    }
+  }
+  if (state_log) std::fclose(state_log);
+  if (ctl_log) std::fclose(ctl_log);
+  return rc;
+}

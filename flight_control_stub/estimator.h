@@ -1,0 +1,77 @@
+#pragma once
+// State estimation from the sensor samples alone (the controller never reads truth).
+//
+// Attitude: a complementary filter on SO(3) (Mahony, Hamel & Pflimlin, IEEE TAC 53(5),
+// 2008): the gyro integrated with a bias estimate, corrected toward the gravity
+// direction and the magnetic heading. The gravity direction is measured as
+// a_body - f, where f is the accelerometer's specific force and a_body the aircraft's
+// acceleration from the GNSS velocity history, so that turns and accelerations do not
+// tilt the estimate. Heading uses only the horizontal part of the magnetic field, so a
+// field error does not tilt the attitude either.
+// Velocity (NED) and height: the specific force rotated to NED plus gravity is
+// integrated every frame and corrected toward the GNSS velocity (compared with the
+// estimate of `gnss_latency_s` ago, the fix's age) and the barometric height.
+// Height is above the first sample's barometric altitude (the take-off point for a
+// flight that starts on the ground) plus `initial_height_m`, so the barometer's bias
+// cancels. Airspeed and angle of attack come straight from the air data.
+
+#include <array>
+#include <cstdint>
+
+#include "sim_core/math/frames.h"
+#include "sim_core/sensors/sensor_suite.h"
+
+namespace evtol::fcs {
+
+struct EstimatorParams {
+  double attitude_gain_radps = 0.0;   // kP of the gravity/heading correction
+  double gyro_bias_gain_radps2 = 0.0; // kI (bias estimate)
+  double heading_gain_radps = 0.0;
+  double velocity_gain_per_s = 0.0;   // GNSS velocity correction
+  double height_gain_per_s = 0.0;     // baro height correction (height)
+  double climb_gain_per_s2 = 0.0;     // baro height correction (climb rate)
+  double gnss_latency_s = 0.0;
+  double acceleration_filter_s = 0.0; // time constant of the GNSS-derived acceleration
+  Vec3 magnetic_field_ned_gauss = Vec3::Zero();  // the world model the controller carries
+};
+
+struct Estimate {
+  bool valid = false;           // false until the first IMU, magnetometer and baro samples
+  Quat q_ned_body = Quat::Identity();
+  EulerAngles euler;
+  Vec3 omega_body_radps = Vec3::Zero();  // gyro minus the bias estimate
+  Vec3 vel_ned_mps = Vec3::Zero();
+  double height_m = 0.0;       // up, above the reference
+  double climb_rate_mps = 0.0; // up
+  double airspeed_mps = 0.0;   // true airspeed from the pitot-static system
+  double angle_of_attack_rad = 0.0, sideslip_rad = 0.0;  // vanes
+  Vec3 accel_ned_mps2 = Vec3::Zero();  // from the GNSS velocity, filtered
+  double time_s = 0.0;
+};
+
+class Estimator {
+ public:
+  Estimator(const EstimatorParams& p, double initial_height_m);
+
+  void update(const SensorFrame& s);
+  const Estimate& estimate() const { return e_; }
+
+ private:
+  void initialise(const SensorFrame& s);
+
+  EstimatorParams p_;
+  double initial_height_m_;
+  Estimate e_;
+  bool initialised_ = false;
+  bool have_gnss_ = false;
+  std::int64_t last_time_ns_ = 0, last_fix_ns_ = 0;
+  double baro_reference_m_ = 0.0;
+  Vec3 gyro_bias_ = Vec3::Zero();
+  Vec3 last_gnss_vel_ = Vec3::Zero();
+  // Velocity estimates of the last frames, for the comparison with a delayed fix.
+  static constexpr int kHistory = 64;
+  std::array<Vec3, kHistory> vel_history_{};
+  int history_count_ = 0, history_head_ = 0;
+};
+
+}  // namespace evtol::fcs

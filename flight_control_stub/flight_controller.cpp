@@ -1,0 +1,319 @@
+#include "flight_control_stub/flight_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "sim_core/math/interpolation.h"
+#include "sim_core/math/units.h"
+
+namespace evtol::fcs {
+namespace {
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
+
+double toward(double value, double target, double max_step) {
+  return value + std::clamp(target - value, -max_step, max_step);
+}
+
+// PI with a clamped integral (no wind-up past the output limit); `weight` scales the
+// integration (a phase with no weight does not integrate), `hold` stops it.
+double pi(const PiGains& g, double error, double& integral, double dt, double weight, bool hold) {
+  if (!hold && g.ki > 0.0) {
+    integral += error * dt * weight;
+    const double lim = g.output_limit / g.ki;
+    integral = std::clamp(integral, -lim, lim);
+  }
+  return std::clamp(g.kp * error + g.ki * integral, -g.output_limit, g.output_limit);
+}
+
+}  // namespace
+
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::kOnGround: return "on_ground";
+    case Mode::kTakeoff: return "takeoff";
+    case Mode::kClimb: return "climb";
+    case Mode::kHover: return "hover";
+    case Mode::kTransition: return "transition";
+    case Mode::kFixedWing: return "fixed_wing";
+    case Mode::kDeceleration: return "deceleration";
+    case Mode::kBackTransition: return "back_transition";
+    case Mode::kDescent: return "descent";
+    case Mode::kLanding: return "landing";
+  }
+  return "?";
+}
+
+FlightController::FlightController(ControllerConfig config, Mission mission)
+    : c_(std::move(config)), mission_(std::move(mission)), est_(c_.estimator, mission_.start_height_m) {
+  validate_mission(mission_, c_);
+  out_.controls.rotor_speed_radps.assign(static_cast<std::size_t>(c_.rotor_count()), 0.0);
+  out_.controls.rotor_collective_rad.assign(static_cast<std::size_t>(c_.rotor_count()), c_.landing.idle_collective_rad);
+  out_.controls.tilt_cmd_rad.assign(static_cast<std::size_t>(c_.rotor_count()), 0.0);
+  out_.controls.deflection_rad.assign(static_cast<std::size_t>(c_.surface_count()), 0.0);
+  airborne_ = !mission_.starts_on_ground;
+  out_.mode = airborne_ ? Mode::kFixedWing : Mode::kOnGround;
+}
+
+double FlightController::ff(const std::vector<double>& table, double speed) const {
+  return interp_linear(c_.feedforward.speed_mps, table, std::clamp(speed, 0.0, c_.envelope.max_speed_mps));
+}
+
+void FlightController::abort(const std::string& reason) {
+  if (aborted_ || landed_) return;
+  aborted_ = true;
+  tel_.abort_reason = reason;
+  const Estimate& e = est_.estimate();
+  Leg hover;
+  hover.kind = LegKind::kFly;
+  hover.speed_mps = 0.0;
+  hover.height_m = std::max(e.height_m, c_.envelope.min_height_m);
+  hover.heading_rad = wrap_pi(e.euler.yaw_rad);
+  if (hover.heading_rad < 0.0) hover.heading_rad += 2.0 * kPi;
+  hover.hold_s = std::numeric_limits<double>::infinity();
+  mission_.legs.resize(leg_);
+  mission_.legs.push_back(hover);
+  leg_time_s_ = hold_time_s_ = 0.0;
+  reached_ = false;
+}
+
+const ControllerOutput& FlightController::step(const SensorFrame& s) {
+  est_.update(s);
+  const Estimate& e = est_.estimate();
+  double dt = 0.0;
+  if (last_time_s_ < 0.0) {
+    speed_ref_ = mission_.starts_on_ground ? 0.0 : mission_.start_speed_mps;
+    height_ref_ = e.height_m;
+    heading_ref_ = mission_.starts_on_ground ? e.euler.yaw_rad : mission_.start_heading_rad;
+    tilt_cmd_ = c_.scheduled_tilt_rad(speed_ref_);
+  } else {
+    dt = std::clamp(e.time_s - last_time_s_, 0.0, 0.1);
+  }
+  last_time_s_ = e.time_s;
+  advance_leg(e, dt);
+  compute_controls(e, dt);
+  return out_;
+}
+
+void FlightController::advance_leg(const Estimate& e, double dt) {
+  const double w = c_.max_tilt_rad > 0.0 ? tilt_cmd_ / c_.max_tilt_rad : 0.0;
+  const double psi = e.euler.yaw_rad;
+  const double v_fwd = e.vel_ned_mps.x() * std::cos(psi) + e.vel_ned_mps.y() * std::sin(psi);
+  const double speed = (1.0 - w) * v_fwd + w * e.airspeed_mps;
+  tel_.speed_mps = speed;
+  if (landed_ || leg_ >= mission_.legs.size()) return;
+
+  // Envelope checks (airborne only).
+  if (airborne_ && !aborted_) {
+    if (std::abs(e.euler.roll_rad) > c_.envelope.abort_roll_rad) {
+      abort("roll " + std::to_string(rad_to_deg(e.euler.roll_rad)) + " deg beyond the envelope");
+    } else if (std::abs(e.euler.pitch_rad) > c_.envelope.abort_pitch_rad) {
+      abort("pitch " + std::to_string(rad_to_deg(e.euler.pitch_rad)) + " deg beyond the envelope");
+    } else if (leg_time_s_ > c_.envelope.max_leg_s) {
+      std::ostringstream os;
+      os << "leg " << leg_ << " (" << to_string(mission_.legs[leg_].kind) << ") not done in " << c_.envelope.max_leg_s
+         << " s";
+      abort(os.str());
+    }
+  }
+  const Leg& leg = mission_.legs[leg_];
+  leg_time_s_ += dt;
+  const Profile& p = c_.profile;
+  const double climb_max = (1.0 - w) * p.max_climb_mps + w * p.fixed_wing_max_climb_mps;
+  const double descent_max = (1.0 - w) * p.max_descent_mps + w * p.fixed_wing_max_descent_mps;
+  bool done = false;
+
+  switch (leg.kind) {
+    case LegKind::kTakeoff: {
+      height_ref_ = toward(height_ref_, leg.height_m, c_.landing.takeoff_climb_mps * dt);
+      speed_ref_ = 0.0;
+      if (e.height_m > 1.0) airborne_ = true;
+      out_.mode = e.height_m < 0.5 * leg.height_m ? Mode::kTakeoff : Mode::kClimb;
+      done = std::abs(e.height_m - leg.height_m) < p.height_tolerance_m && height_ref_ == leg.height_m;
+      break;
+    }
+    case LegKind::kFly: {
+      // The speed target waits while the aircraft lags it by more than 2 tolerances.
+      const bool accelerating = leg.speed_mps >= speed_ref_;
+      const double dv = accelerating ? p.acceleration_mps2 * dt : p.deceleration_mps2 * dt;
+      const double lag = accelerating ? speed_ref_ - speed : speed - speed_ref_;
+      if (lag < 2.0 * p.speed_tolerance_mps) speed_ref_ = toward(speed_ref_, leg.speed_mps, dv);
+      const double dh = leg.height_m - height_ref_;
+      height_ref_ += std::clamp(dh, -descent_max * dt, climb_max * dt);
+      heading_ref_ += std::clamp(wrap_pi(leg.heading_rad - heading_ref_), -p.turn_rate_radps * dt, p.turn_rate_radps * dt);
+      heading_ref_ = wrap_pi(heading_ref_);
+      const bool refs = speed_ref_ == leg.speed_mps && height_ref_ == leg.height_m &&
+                        std::abs(wrap_pi(leg.heading_rad - heading_ref_)) < 1e-9;
+      const bool close = std::abs(speed - leg.speed_mps) < p.speed_tolerance_mps &&
+                         std::abs(e.height_m - leg.height_m) < p.height_tolerance_m &&
+                         std::abs(wrap_pi(leg.heading_rad - psi)) < p.heading_tolerance_rad;
+      if (refs && close) reached_ = true;
+      if (reached_) hold_time_s_ += dt;
+      done = reached_ && hold_time_s_ >= leg.hold_s;
+      if (w >= 0.999) {
+        out_.mode = speed_ref_ < speed - 2.0 ? Mode::kDeceleration : Mode::kFixedWing;
+      } else if (w > 0.001) {
+        out_.mode = speed_ref_ >= speed ? Mode::kTransition : Mode::kBackTransition;
+      } else if (std::abs(height_ref_ - e.height_m) > 3.0 || std::abs(dh) > 3.0) {
+        out_.mode = dh > 0.0 ? Mode::kClimb : Mode::kDescent;
+      } else if (speed_ref_ > speed + 1.0) {
+        out_.mode = Mode::kTransition;
+      } else if (speed_ref_ < speed - 1.0) {
+        out_.mode = Mode::kDeceleration;
+      } else {
+        out_.mode = Mode::kHover;
+      }
+      break;
+    }
+    case LegKind::kLand: {
+      speed_ref_ = toward(speed_ref_, 0.0, p.deceleration_mps2 * dt);
+      heading_ref_ = wrap_pi(heading_ref_);
+      if (speed_ref_ == 0.0 && std::abs(speed) < c_.landing.max_hover_speed_for_landing_mps) {
+        const double rate = e.height_m > c_.landing.final_height_m ? c_.landing.descent_mps : c_.landing.final_descent_mps;
+        height_ref_ = std::max(height_ref_ - rate * dt, e.height_m - 2.0 * rate);
+        out_.mode = e.height_m > c_.landing.final_height_m ? Mode::kDescent : Mode::kLanding;
+      } else {
+        out_.mode = Mode::kDeceleration;
+      }
+      if (e.height_m < c_.landing.touchdown_height_m && std::abs(e.climb_rate_mps) < 0.3) {
+        touchdown_time_s_ += dt;
+      } else {
+        touchdown_time_s_ = 0.0;
+      }
+      if (touchdown_time_s_ >= c_.landing.touchdown_s) {
+        landed_ = true;
+        airborne_ = false;
+        out_.mode = Mode::kOnGround;
+      }
+      break;
+    }
+  }
+  if (done) {
+    ++leg_;
+    leg_time_s_ = hold_time_s_ = 0.0;
+    reached_ = false;
+  }
+  tel_.leg = static_cast<int>(leg_);
+}
+
+void FlightController::compute_controls(const Estimate& e, double dt) {
+  const std::size_t nr = static_cast<std::size_t>(c_.rotor_count());
+  const std::size_t ns = static_cast<std::size_t>(c_.surface_count());
+  AircraftControls& u = out_.controls;
+  if (landed_) {
+    // Spool down on the gear, then disarm.
+    spool_time_s_ += dt;
+    for (std::size_t i = 0; i < nr; ++i) {
+      u.rotor_collective_rad[i] = toward(u.rotor_collective_rad[i], c_.landing.idle_collective_rad,
+                                         std::abs(u.rotor_collective_rad[i] - c_.landing.idle_collective_rad) *
+                                             dt / std::max(c_.landing.spool_down_s - spool_time_s_ + dt, dt));
+      u.tilt_cmd_rad[i] = 0.0;
+    }
+    std::fill(u.deflection_rad.begin(), u.deflection_rad.end(), 0.0);
+    if (spool_time_s_ >= c_.landing.spool_down_s) {
+      out_.armed = false;
+      std::fill(u.rotor_speed_radps.begin(), u.rotor_speed_radps.end(), 0.0);
+      tel_.finished = true;
+    }
+    return;
+  }
+  out_.armed = true;
+  const MultirotorLaw& mr = c_.multirotor;
+  const FixedWingLaw& fw = c_.fixed_wing;
+  const bool hold = !airborne_;  // integrators wait for lift-off
+
+  // Tilt from the speed target (the schedule's conversion corridor), rate-limited; it
+  // sets the blend. Scheduling on the measured airspeed would close a loop (faster ->
+  // more tilt -> more thrust -> faster) that the speed holds would have to fight.
+  const double tilt_target = c_.scheduled_tilt_rad(speed_ref_);
+  tilt_cmd_ = toward(tilt_cmd_, airborne_ ? tilt_target : 0.0, c_.profile.tilt_rate_radps * dt);
+  const double w = c_.max_tilt_rad > 0.0 ? tilt_cmd_ / c_.max_tilt_rad : 0.0;
+  const double wm = 1.0 - w;
+
+  const double psi = e.euler.yaw_rad, theta = e.euler.pitch_rad, phi = e.euler.roll_rad;
+  // Ground velocity along and across the target heading: the multi-rotor law holds the
+  // track, so a yaw error (weak torque authority) does not feed the bank.
+  const double v_fwd = e.vel_ned_mps.x() * std::cos(heading_ref_) + e.vel_ned_mps.y() * std::sin(heading_ref_);
+  const double v_lat = -e.vel_ned_mps.x() * std::sin(heading_ref_) + e.vel_ned_mps.y() * std::cos(heading_ref_);
+  const double airspeed = e.airspeed_mps;
+  // The trim feedforward is taken at the speed target, where the tilt is scheduled: at
+  // the measured speed it would close the same loop as an airspeed-scheduled tilt.
+  const double s_ff = std::max(speed_ref_, 0.0);
+  const double heading_err = wrap_pi(heading_ref_ - psi);
+
+  // Multi-rotor outer loops.
+  const double ev_mr = speed_ref_ - v_fwd;
+  if (!hold) {
+    i_.mr_speed = std::clamp(i_.mr_speed + ev_mr * dt * wm, -mr.max_pitch_down_rad / std::max(mr.speed_integral_rad_per_m, 1e-9),
+                             mr.max_pitch_up_rad / std::max(mr.speed_integral_rad_per_m, 1e-9));
+  }
+  const double pitch_mr = std::clamp(ff(c_.feedforward.pitch_rad, s_ff) - mr.speed_to_pitch_rad_per_mps * ev_mr -
+                                         mr.speed_integral_rad_per_m * i_.mr_speed,
+                                     -mr.max_pitch_down_rad, mr.max_pitch_up_rad);
+  const double roll_mr = std::clamp(-mr.lateral_to_roll_rad_per_mps * v_lat, -mr.max_roll_rad, mr.max_roll_rad);
+  const double climb_cmd_mr = std::clamp(mr.height_to_climb_per_s * (height_ref_ - e.height_m),
+                                         -c_.profile.max_descent_mps, c_.profile.max_climb_mps);
+  const double coll_mr = pi(mr.climb_to_collective, climb_cmd_mr - e.climb_rate_mps, i_.mr_climb, dt, wm, hold);
+  const double yaw_rate_mr = std::clamp(mr.heading_to_rate_per_s * heading_err, -mr.max_yaw_rate_radps, mr.max_yaw_rate_radps);
+
+  // Fixed-wing outer loops.
+  const double coll_fw = pi(fw.speed_to_collective, speed_ref_ - airspeed, i_.fw_speed, dt, w, hold);
+  const double climb_cmd_fw = std::clamp(fw.height_to_climb_per_s * (height_ref_ - e.height_m),
+                                         -c_.profile.fixed_wing_max_descent_mps, c_.profile.fixed_wing_max_climb_mps);
+  const double pitch_fw = std::clamp(ff(c_.feedforward.pitch_rad, s_ff) +
+                                         pi(fw.climb_to_pitch, climb_cmd_fw - e.climb_rate_mps, i_.fw_climb, dt, w, hold),
+                                     -fw.max_pitch_down_rad, fw.max_pitch_up_rad);
+  const double roll_fw = std::clamp(fw.heading_to_roll * heading_err, -fw.max_roll_rad, fw.max_roll_rad);
+  const double yaw_rate_fw = kGravity_mps2 * std::tan(phi) / std::max(airspeed, 20.0);
+
+  // Blended attitude targets, rate targets.
+  const double pitch_cmd = wm * pitch_mr + w * pitch_fw;
+  const double roll_cmd = wm * roll_mr + w * roll_fw;
+  const double yaw_rate_cmd = wm * yaw_rate_mr + w * yaw_rate_fw;
+  const double k_att_pitch = wm * mr.attitude_to_rate_per_s + w * fw.attitude_to_rate_per_s;
+  const double q_cmd = k_att_pitch * (pitch_cmd - theta);
+  const double p_cmd = k_att_pitch * (roll_cmd - phi);
+  const Vec3& om = e.omega_body_radps;
+
+  // Rate loops: multi-rotor on differential collective, fixed-wing on the surfaces.
+  const double pitch_axis_mr = pi(mr.pitch_rate, q_cmd - om.y(), i_.mr_pitch, dt, wm, hold);
+  const double roll_axis_mr = pi(mr.roll_rate, p_cmd - om.x(), i_.mr_roll, dt, wm, hold);
+  const double yaw_axis_mr = pi(mr.yaw_rate, yaw_rate_cmd - om.z(), i_.mr_yaw, dt, wm, hold);
+  const double v_scale = fw.reference_speed_mps / std::max(airspeed, 0.5 * fw.reference_speed_mps);
+  const double q_scale = v_scale * v_scale;
+  const double pitch_axis_fw = q_scale * pi(fw.pitch_rate, q_cmd - om.y(), i_.fw_pitch, dt, w, hold);
+  const double roll_axis_fw = q_scale * pi(fw.roll_rate, p_cmd - om.x(), i_.fw_roll, dt, w, hold);
+  const double yaw_axis_fw =
+      q_scale * (fw.yaw_damper_rad_per_radps * (yaw_rate_cmd - om.z()) + fw.sideslip_to_yaw * e.sideslip_rad);
+
+  // Trim feedforward at this speed and tilt (analysis/trim.h), plus the blended feedback.
+  const double coll = ff(c_.feedforward.collective_rad, s_ff) + wm * coll_mr + w * coll_fw;
+  const double p_trim = ff(c_.feedforward.pitch_control_rad, s_ff);
+  for (std::size_t i = 0; i < nr; ++i) {
+    const MixerAxes& m = c_.rotor_mix[i];
+    const double diff = (c_.rotor_x_m[i] > 0.0 ? p_trim : -p_trim) * std::cos(tilt_cmd_) +
+                        wm * (m.pitch * pitch_axis_mr + m.roll * roll_axis_mr + m.yaw * yaw_axis_mr);
+    u.rotor_collective_rad[i] = std::clamp(coll + diff, c_.envelope.collective_min_rad, c_.envelope.collective_max_rad);
+    u.rotor_speed_radps[i] = c_.rotor_speed_radps;
+    u.tilt_cmd_rad[i] = tilt_cmd_ + wm * mr.yaw_differential_tilt * c_.rotor_yaw_tilt[i] * yaw_axis_mr;
+  }
+  for (std::size_t k = 0; k < ns; ++k) {
+    const MixerAxes& m = c_.surface_mix[k];
+    // The yaw damper acts at every tilt (the tail has some dynamic pressure from 20 m/s
+    // on and the paper layout's weathercock stability is marginal).
+    const double d = m.pitch * (p_trim + w * pitch_axis_fw) + w * m.roll * roll_axis_fw + m.yaw * yaw_axis_fw;
+    u.deflection_rad[k] = std::clamp(d, -c_.envelope.surface_limit_rad, c_.envelope.surface_limit_rad);
+  }
+
+  tel_.target_speed_mps = speed_ref_;
+  tel_.target_height_m = height_ref_;
+  tel_.target_heading_rad = heading_ref_;
+  tel_.pitch_cmd_rad = pitch_cmd;
+  tel_.roll_cmd_rad = roll_cmd;
+  tel_.tilt_cmd_rad = tilt_cmd_;
+  tel_.blend = w;
+}
+
+}  // namespace evtol::fcs

@@ -1,0 +1,243 @@
+// evtol_stub: the flight-control stub as a DDS participant. One control cycle per
+// SensorSample (a frame it has already answered gets the same answer again, so a
+// lockstep sim's republished frame costs nothing and runs stay deterministic); a frame
+// number that goes backwards (a sim RESET) restarts the controller. It may start
+// before or after the sim: it just waits for samples. Prints its mode changes and any
+// abort; writes the controller log (flight_control_stub/controller_log.h).
+//
+//   evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE]
+//              [--vehicle ID] [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S]
+//              [--log-level LEVEL]
+// Exit 0: stopped by a signal, or the mission finished with --exit-when-done;
+// 1: DDS failure, or aborted / not finished by --wall-s; 2: bad input.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <spdlog/spdlog.h>
+
+#include "evtol_msgs/actuator_commandPubSubTypes.h"
+#include "evtol_msgs/sensor_samplePubSubTypes.h"
+#include "flight_control_stub/controller_log.h"
+#include "flight_control_stub/flight_controller.h"
+#include "idl/dds_context.h"
+#include "sim_core/math/units.h"
+#include "sim_core/node/conversions.h"
+
+namespace {
+
+using namespace eprosima::fastdds::dds;
+namespace msg = evtol_msgs::msg;
+namespace fcs = evtol::fcs;
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+struct Options {
+  std::string controller, mission, profiles, log, name = "evtol_stub", level = "info";
+  int domain = 0;
+  std::uint32_t vehicle = 1;
+  bool exit_when_done = false;
+  double wall_s = 0.0;
+};
+
+msg::FlightMode to_msg(fcs::Mode m) {
+  switch (m) {
+    case fcs::Mode::kOnGround: return msg::FLIGHT_MODE_ON_GROUND;
+    case fcs::Mode::kTakeoff: return msg::FLIGHT_MODE_TAKEOFF;
+    case fcs::Mode::kClimb: return msg::FLIGHT_MODE_CLIMB;
+    case fcs::Mode::kHover: return msg::FLIGHT_MODE_HOVER;
+    case fcs::Mode::kTransition: return msg::FLIGHT_MODE_TRANSITION;
+    case fcs::Mode::kFixedWing: return msg::FLIGHT_MODE_FIXED_WING;
+    case fcs::Mode::kDeceleration: return msg::FLIGHT_MODE_DECELERATION;
+    case fcs::Mode::kBackTransition: return msg::FLIGHT_MODE_BACK_TRANSITION;
+    case fcs::Mode::kDescent: return msg::FLIGHT_MODE_DESCENT;
+    case fcs::Mode::kLanding: return msg::FLIGHT_MODE_LANDING;
+  }
+  return msg::FLIGHT_MODE_UNKNOWN;
+}
+
+class Stub : public DataReaderListener {
+ public:
+  Stub(const Options& o, fcs::ControllerConfig config, fcs::Mission mission, DataWriter* w, std::FILE* log)
+      : o_(o), config_(std::move(config)), mission_(std::move(mission)), w_(w), log_(log) {
+    restart();
+  }
+
+  void on_data_available(DataReader* reader) override {
+    msg::SensorSample s;
+    SampleInfo info;
+    while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || s.vehicle_id() != o_.vehicle) continue;
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (have_last_ && s.frame() == last_frame_) {  // republished: the same answer
+        w_->write(&last_);
+        continue;
+      }
+      if (have_last_ && s.frame() < last_frame_) {
+        spdlog::warn("frame {} after {}: the sim was reset; the controller starts over", s.frame(), last_frame_);
+        restart();
+      }
+      const fcs::ControllerOutput& out = fc_->step(evtol::from_msg(s));
+      last_ = evtol::to_msg(out.controls, o_.vehicle, s.frame(), s.sim_time_ns(), out.armed, o_.name);
+      last_.flight_mode(to_msg(out.mode));
+      last_frame_ = s.frame();
+      have_last_ = true;
+      w_->write(&last_);
+      if (log_) fcs::write_controller_log_row(log_, s.frame(), *fc_);
+      report(out);
+    }
+  }
+
+  bool finished() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return fc_->telemetry().finished;
+  }
+  bool aborted() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return fc_->telemetry().abort_reason.has_value();
+  }
+
+ private:
+  void restart() {
+    fc_ = std::make_unique<fcs::FlightController>(config_, mission_);
+    have_last_ = false;
+    reported_mode_.reset();
+    reported_abort_ = false;
+  }
+
+  void report(const fcs::ControllerOutput& out) {
+    const fcs::Estimate& e = fc_->estimate();
+    const fcs::Telemetry& t = fc_->telemetry();
+    if (!reported_mode_ || *reported_mode_ != out.mode) {
+      spdlog::info("t {:7.1f} s  {:<15}  leg {}  height {:6.1f} m  airspeed {:5.1f} m/s  pitch {:5.1f} deg  tilt {:4.1f} deg",
+                   e.time_s, fcs::to_string(out.mode), t.leg, e.height_m, e.airspeed_mps,
+                   evtol::rad_to_deg(e.euler.pitch_rad), evtol::rad_to_deg(t.tilt_cmd_rad));
+      reported_mode_ = out.mode;
+    }
+    if (t.abort_reason && !reported_abort_) {
+      spdlog::warn("t {:7.1f} s  ABORT to a hover: {}", e.time_s, *t.abort_reason);
+      reported_abort_ = true;
+    }
+    if (t.finished && !reported_finish_) {
+      spdlog::info("t {:7.1f} s  mission {} finished", e.time_s, mission_.name);
+      reported_finish_ = true;
+    }
+  }
+
+  Options o_;
+  fcs::ControllerConfig config_;
+  fcs::Mission mission_;
+  DataWriter* w_;
+  std::FILE* log_;
+  std::mutex mutex_;
+  std::unique_ptr<fcs::FlightController> fc_;
+  msg::ActuatorCommand last_;
+  std::uint64_t last_frame_ = 0;
+  bool have_last_ = false, reported_abort_ = false, reported_finish_ = false;
+  std::optional<fcs::Mode> reported_mode_;
+};
+
+[[noreturn]] void usage(const std::string& e) {
+  std::cerr << "evtol_stub: " << e << "\n"
+            << "usage: evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
+            << "                  [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S] [--log-level LEVEL]\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--controller") o.controller = value();
+      else if (a == "--mission") o.mission = value();
+      else if (a == "--domain") o.domain = std::stoi(value());
+      else if (a == "--dds-profiles") o.profiles = value();
+      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
+      else if (a == "--name") o.name = value();
+      else if (a == "--log") o.log = value();
+      else if (a == "--exit-when-done") o.exit_when_done = true;
+      else if (a == "--wall-s") o.wall_s = std::stod(value());
+      else if (a == "--log-level") o.level = value();
+      else usage("unknown argument '" + a + "'");
+    } catch (const std::logic_error&) {
+      usage(a + ": expected a number");
+    }
+  }
+  if (o.controller.empty() || o.mission.empty()) usage("--controller and --mission are required");
+  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [stub] [%l] %v");
+  fcs::ControllerConfig config;
+  fcs::Mission mission;
+  try {
+    config = fcs::load_controller_config(o.controller);
+    mission = fcs::load_mission_file(o.mission);
+    fcs::validate_mission(mission, config);
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_stub: mission refused before take-off: " << e.what() << "\n";
+    return 2;
+  }
+  std::FILE* log = nullptr;
+  if (!o.log.empty()) {
+    log = std::fopen(o.log.c_str(), "w");
+    if (!log) {
+      std::cerr << "evtol_stub: cannot write " << o.log << "\n";
+      return 2;
+    }
+    fcs::write_controller_log_header(log);
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  int rc = 0;
+  try {
+    std::unique_ptr<Stub> stub;  // outlives the participant that calls it
+    {
+      evtol::dds::Participant p(o.profiles.empty() ? evtol::dds::default_profiles_file() : o.profiles, o.domain, o.name);
+      DataWriter* w = p.writer(p.topic<msg::ActuatorCommandPubSubType>(evtol::dds::kActuatorsTopic),
+                               evtol::dds::kActuatorsWriter);
+      stub = std::make_unique<Stub>(o, config, mission, w, log);
+      p.reader(p.topic<msg::SensorSamplePubSubType>(evtol::dds::kSensorsTopic), evtol::dds::kSensorsReader, stub.get());
+      spdlog::info("mission {} ({} legs) loaded; waiting for sensor samples on domain {}", mission.name,
+                   mission.legs.size(), o.domain);
+      const auto t0 = std::chrono::steady_clock::now();
+      while (!g_stop.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (o.exit_when_done && stub->finished()) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last answers go out
+          break;
+        }
+        if (o.wall_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wall_s) {
+          spdlog::error("--wall-s {} reached before the mission finished", o.wall_s);
+          rc = 1;
+          break;
+        }
+      }
+    }
+    if (stub->aborted()) rc = 1;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    rc = 1;
+  }
+  if (log) std::fclose(log);
+  return rc;
+}

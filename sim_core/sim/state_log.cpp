@@ -1,0 +1,29 @@
+#include "sim_core/sim/state_log.h"
+
+namespace evtol {
+
+void write_state_log_header(std::FILE* f, const Aircraft& a) {
+  std::fprintf(f, "frame,time_s,n_m,e_m,d_m,u_mps,v_mps,w_mps,qw,qx,qy,qz,p_radps,q_radps,r_radps");
+  const int nr = a.rotor_count();
+  for (int i = 0; i < nr; ++i) std::fprintf(f, ",tilt%d_rad", i);
+  for (int i = 0; i < nr; ++i) std::fprintf(f, ",speed%d_cmd_radps,coll%d_cmd_rad,tilt%d_cmd_rad", i, i, i);
+  for (int i = 0; i < a.control_surface_count(); ++i) std::fprintf(f, ",defl%d_cmd_rad", i);
+  std::fprintf(f, ",wow\n");
+}
+
+void write_state_log_row(std::FILE* f, Simulation& sim, const AircraftControls& applied) {
+  const StateVector& x = sim.state();
+  const Aircraft& a = sim.aircraft();
+  std::fprintf(f, "%llu,%.9f", static_cast<unsigned long long>(sim.frame()), static_cast<double>(sim.time_ns()) * 1e-9);
+  for (int i = 0; i < 13; ++i) std::fprintf(f, ",%.17g", x[a.body_slice().offset + i]);
+  const int nr = a.rotor_count();
+  for (int i = 0; i < nr; ++i) std::fprintf(f, ",%.17g", x[a.joint_slice(i).offset]);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(nr); ++i) {
+    std::fprintf(f, ",%.17g,%.17g,%.17g", applied.rotor_speed_radps[i], applied.rotor_collective_rad[i],
+                 applied.tilt_cmd_rad[i]);
+  }
+  for (double d : applied.deflection_rad) std::fprintf(f, ",%.17g", d);
+  std::fprintf(f, ",%d\n", sim.truth().loads.weight_on_wheels ? 1 : 0);
+}
+
+}  // namespace evtol
