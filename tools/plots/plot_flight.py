@@ -114,6 +114,7 @@ def main():
     ap.add_argument("--label2", default="")
     ap.add_argument("--t0", type=float, default=None)
     ap.add_argument("--t1", type=float, default=None)
+    ap.add_argument("--wall-ms", type=float, default=None, help="wall time of the run, for the real-time factor")
     a = ap.parse_args()
     s = series(read_csv(a.state))
     ctl = read_csv(a.controller)
@@ -140,6 +141,9 @@ def main():
     fig.tight_layout()
     fig.savefig(a.png, dpi=90)
     res = figures(s, ctl)
+    if a.wall_ms:
+        res["wall_time_s"] = a.wall_ms / 1000.0
+        res["faster_than_real_time_x"] = res["flight_time_s"] / (a.wall_ms / 1000.0)
     text = "\n".join(f"{k}: {v:.3f}" if isinstance(v, float) else f"{k}: {v}" for k, v in res.items())
     print(text)
     if a.summary:
