@@ -13,6 +13,9 @@ namespace {
 
 double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
+// How much the tail's damping is trusted at an airspeed: none below 20 m/s, all from 40.
+double fw_surface_weight(double airspeed_mps) { return std::clamp((airspeed_mps - 20.0) / 20.0, 0.0, 1.0); }
+
 double toward(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);
 }
@@ -283,7 +286,11 @@ void FlightController::compute_controls(const Estimate& e, double dt) {
   const double yaw_axis_mr = pi(mr.yaw_rate, yaw_rate_cmd - om.z(), i_.mr_yaw, dt, wm, hold);
   const double v_scale = fw.reference_speed_mps / std::max(airspeed, 0.5 * fw.reference_speed_mps);
   const double q_scale = v_scale * v_scale;
+  // The tail's pitch-rate damping acts at every tilt (its integrator with the fixed-wing
+  // weight): in the last part of the back-transition the rotors' differential
+  // collective alone leaves the short period of a winged aircraft at 30 m/s underdamped.
   const double pitch_axis_fw = q_scale * pi(fw.pitch_rate, q_cmd - om.y(), i_.fw_pitch, dt, w, hold);
+  const double pitch_weight_fw = std::max(w, fw_surface_weight(airspeed));
   const double roll_axis_fw = q_scale * pi(fw.roll_rate, p_cmd - om.x(), i_.fw_roll, dt, w, hold);
   const double yaw_axis_fw =
       q_scale * (fw.yaw_damper_rad_per_radps * (yaw_rate_cmd - om.z()) + fw.sideslip_to_yaw * e.sideslip_rad);
@@ -303,7 +310,7 @@ void FlightController::compute_controls(const Estimate& e, double dt) {
     const MixerAxes& m = c_.surface_mix[k];
     // The yaw damper acts at every tilt (the tail has some dynamic pressure from 20 m/s
     // on and the paper layout's weathercock stability is marginal).
-    const double d = m.pitch * (p_trim + w * pitch_axis_fw) + w * m.roll * roll_axis_fw + m.yaw * yaw_axis_fw;
+    const double d = m.pitch * (p_trim + pitch_weight_fw * pitch_axis_fw) + w * m.roll * roll_axis_fw + m.yaw * yaw_axis_fw;
     u.deflection_rad[k] = std::clamp(d, -c_.envelope.surface_limit_rad, c_.envelope.surface_limit_rad);
   }
 

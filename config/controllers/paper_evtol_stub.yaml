@@ -43,7 +43,7 @@ controller:
     speed_to_pitch_deg_per_mps: 2.0
     speed_integral_deg_per_m: 0.2
     max_pitch_down_deg: 8
-    max_pitch_up_deg: 8
+    max_pitch_up_deg: 5
     lateral_to_roll_deg_per_mps: 2.0
     max_roll_deg: 10
     height_to_climb_per_s: 0.5
