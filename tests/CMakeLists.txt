@@ -88,4 +88,9 @@ endfunction()
 evtol_node_gtest(node_tests unit/conversions_test.cpp)
 evtol_node_gtest(integration_tests integration/sim_node_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)
+
+# The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
+evtol_node_gtest(flight_tests integration/flight_test.cpp)
+target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>")
+add_dependencies(flight_tests evtol_sim evtol_stub)
 add_dependencies(unit_tests evtol_analyze evtol_fit_correction)

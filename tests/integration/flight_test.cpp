@@ -1,0 +1,222 @@
+// The whole flight over DDS (issue acceptance, paper 5.2): evtol_sim in lockstep and
+// evtol_stub as two processes on a private loopback domain fly the paper profile;
+// the assertions read what the sim applied and integrated (its state log) and the
+// stub's mode and targets (its log), joined on the frame number.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/data_file.h"
+#include "support/process.h"
+
+namespace evtol {
+namespace {
+
+int test_domain() { return 100 + static_cast<int>(getpid() % 100); }
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int col(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  double num(std::size_t row, int c) const { return std::stod(rows[row][static_cast<std::size_t>(c)]); }
+};
+
+Csv read_csv(const std::string& path) {
+  Csv c;
+  std::ifstream f(path);
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    return out;
+  };
+  if (std::getline(f, line)) c.header = split(line);
+  while (std::getline(f, line)) {
+    if (!line.empty()) c.rows.push_back(split(line));
+  }
+  return c;
+}
+
+struct FlightRecord {
+  std::vector<double> t, h, speed, pitch_rate_deg_s, yaw_deg, climb;
+  std::vector<int> wow;
+  std::vector<std::string> mode;
+  std::vector<double> target_speed, target_height, target_heading;
+  std::vector<int> leg;
+};
+
+// Joins the state log (frame k: state at the end of frame k) with the controller log
+// (frame k: the cycle that answered frame k's sample).
+FlightRecord join(const Csv& s, const Csv& c) {
+  std::map<long, std::size_t> ctl;
+  const int cf = c.col("frame");
+  for (std::size_t i = 0; i < c.rows.size(); ++i) ctl[std::stol(c.rows[i][static_cast<std::size_t>(cf)])] = i;
+  FlightRecord r;
+  const int f = s.col("frame"), t = s.col("time_s"), d = s.col("d_m"), u = s.col("u_mps"), v = s.col("v_mps"),
+            w = s.col("w_mps"), qw = s.col("qw"), qx = s.col("qx"), qy = s.col("qy"), qz = s.col("qz"),
+            q = s.col("q_radps"), wow = s.col("wow");
+  const int mode = c.col("mode"), ts = c.col("target_speed_mps"), th = c.col("target_height_m"),
+            tp = c.col("target_heading_deg"), leg = c.col("leg");
+  const double d0 = s.num(0, d);
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const auto it = ctl.find(std::stol(s.rows[i][static_cast<std::size_t>(f)]));
+    if (it == ctl.end()) continue;
+    const double a = s.num(i, qw), b = s.num(i, qx), cc = s.num(i, qy), dd = s.num(i, qz);
+    const double uu = s.num(i, u), vv = s.num(i, v), ww = s.num(i, w);
+    // Vertical (NED down) component of the body velocity.
+    const double vd = 2 * (b * dd - a * cc) * uu + 2 * (cc * dd + a * b) * vv + (1 - 2 * (b * b + cc * cc)) * ww;
+    r.t.push_back(s.num(i, t));
+    r.h.push_back(d0 - s.num(i, d));
+    r.speed.push_back(std::sqrt(uu * uu + vv * vv + ww * ww));
+    r.climb.push_back(-vd);
+    r.pitch_rate_deg_s.push_back(s.num(i, q) * 180.0 / M_PI);
+    r.yaw_deg.push_back(std::atan2(2 * (a * dd + b * cc), 1 - 2 * (cc * cc + dd * dd)) * 180.0 / M_PI);
+    r.wow.push_back(std::stoi(s.rows[i][static_cast<std::size_t>(wow)]));
+    const std::size_t k = it->second;
+    r.mode.push_back(c.rows[k][static_cast<std::size_t>(mode)]);
+    r.target_speed.push_back(c.num(k, ts));
+    r.target_height.push_back(c.num(k, th));
+    r.target_heading.push_back(c.num(k, tp));
+    r.leg.push_back(std::stoi(c.rows[k][static_cast<std::size_t>(leg)]));
+  }
+  return r;
+}
+
+struct Flight {
+  int stub_rc = -1;
+  std::string stub_log;
+  FlightRecord rec;
+};
+
+Flight fly(const std::string& tag, bool interference) {
+  const std::string dir = std::filesystem::temp_directory_path() / ("evtol_flight_" + tag + "_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string domain = std::to_string(test_domain());
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", test::source_path("config/scenarios/paper_ground.yaml"), "--mode",
+                     "lockstep", "--domain", domain, "--interference", interference ? "on" : "off", "--state-log",
+                     dir + "/state.csv", "--frames", "40000"},
+                    dir + "/sim.log");
+  test::Process stub({EVTOL_STUB_EXE, "--controller", test::source_path("config/controllers/paper_evtol_stub.yaml"),
+                      "--mission", test::source_path("config/missions/paper_profile.yaml"), "--domain", domain, "--log",
+                      dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
+                     dir + "/stub.log");
+  Flight f;
+  f.stub_rc = stub.wait(420.0);
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
+  f.stub_log = stub.log();
+  f.rec = join(read_csv(dir + "/state.csv"), read_csv(dir + "/controller.csv"));
+  std::filesystem::remove_all(dir);
+  return f;
+}
+
+TEST(WholeFlight, PaperProfileInLockstepOverDds) {
+  const Flight f = fly("on", true);
+  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
+  const FlightRecord& r = f.rec;
+  ASSERT_GT(r.t.size(), 10000u);
+  // Fixed-wing cruise at 80 +- 2 m/s, height within 5 m of the target once there.
+  double cruise_min = 1e9, cruise_max = 0.0, band = 0.0, max_transition_q = 0.0;
+  bool reached = false;
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if (r.mode[i] == "fixed_wing" && r.target_speed[i] == 80.0) {
+      if (r.speed[i] > 79.0) reached = true;
+      if (reached) {
+        cruise_min = std::min(cruise_min, r.speed[i]);
+        cruise_max = std::max(cruise_max, r.speed[i]);
+        band = std::max(band, std::abs(r.h[i] - r.target_height[i]));
+      }
+    }
+    if (r.mode[i] == "transition" || r.mode[i] == "back_transition") {
+      max_transition_q = std::max(max_transition_q, std::abs(r.pitch_rate_deg_s[i]));
+    }
+  }
+  std::printf("  cruise %.2f-%.2f m/s, height within %.2f m; transition |q| max %.2f deg/s\n", cruise_min, cruise_max,
+              band, max_transition_q);
+  EXPECT_TRUE(reached);
+  EXPECT_GT(cruise_min, 78.0);
+  EXPECT_LT(cruise_max, 82.0);
+  EXPECT_LT(band, 5.0);
+  EXPECT_LT(max_transition_q, 5.0) << "paper 5.2: |pitch rate| under 5 deg/s through the transition";
+  // Heading hold and the heading-change leg: the leg to 90 deg ends with the aircraft there.
+  bool heading_done = false;
+  double hold_error = 0.0;
+  for (std::size_t i = 1; i < r.t.size(); ++i) {
+    if (r.leg[i - 1] == 3 && r.leg[i] == 4) {
+      std::printf("  heading leg done at t %.1f s, heading %.2f deg\n", r.t[i], r.yaw_deg[i]);
+      EXPECT_NEAR(r.yaw_deg[i], 90.0, 3.5);
+      heading_done = true;
+    }
+    if (r.leg[i] == 2 && r.mode[i] == "fixed_wing") hold_error = std::max(hold_error, std::abs(r.yaw_deg[i]));
+  }
+  EXPECT_TRUE(heading_done);
+  std::printf("  heading hold in the cruise leg within %.2f deg of 0\n", hold_error);
+  EXPECT_LT(hold_error, 3.5);
+  // Touchdown under 1 m/s of sink, then at rest on the gear.
+  bool airborne = false, touched = false;
+  for (std::size_t i = 1; i < r.t.size(); ++i) {
+    if (!r.wow[i]) airborne = true;
+    if (airborne && r.wow[i] && !touched) {
+      touched = true;
+      std::printf("  touchdown at t %.1f s, sink %.3f m/s\n", r.t[i], -r.climb[i - 1]);
+      EXPECT_LT(-r.climb[i - 1], 1.0);
+    }
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_EQ(r.wow.back(), 1);
+  EXPECT_LT(r.speed.back(), 0.05) << "at rest on the gear";
+  EXPECT_EQ(r.mode.back(), "on_ground");
+}
+
+TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {
+  const Flight f = fly("off", false);
+  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
+  EXPECT_EQ(f.rec.wow.back(), 1);
+  EXPECT_EQ(f.rec.mode.back(), "on_ground");
+  double vmax = 0.0;
+  for (double v : f.rec.speed) vmax = std::max(vmax, v);
+  EXPECT_NEAR(vmax, 80.0, 2.0);
+}
+
+TEST(WholeFlight, AMissionTheAircraftCannotFlyIsRefusedBeforeTakeOff) {
+  const std::string dir = std::filesystem::temp_directory_path() / ("evtol_badmission_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string too_fast = dir + "/too_fast.yaml", too_low = dir + "/too_low.yaml";
+  std::ofstream(too_fast) << "mission:\n  name: fast\n  start: ground\n  legs:\n    - {takeoff: {height_m: 30}}\n"
+                             "    - {fly: {speed_mps: 95}}\n    - {land: {}}\n";
+  std::ofstream(too_low) << "mission:\n  name: low\n  start: ground\n  legs:\n    - {takeoff: {height_m: 30}}\n"
+                            "    - {fly: {speed_mps: 60, height_m: -5}}\n    - {land: {}}\n";
+  for (const auto& [file, expect] : {std::pair{too_fast, std::string("speed_mps 95")},
+                                     std::pair{too_low, std::string("below the lowest flight height")}}) {
+    test::Process stub({EVTOL_STUB_EXE, "--controller", test::source_path("config/controllers/paper_evtol_stub.yaml"),
+                        "--mission", file, "--domain", std::to_string(test_domain())},
+                       dir + "/stub.log");
+    EXPECT_EQ(stub.wait(20.0), 2);
+    const std::string log = stub.log();
+    EXPECT_NE(log.find("refused before take-off"), std::string::npos) << log;
+    EXPECT_NE(log.find(expect), std::string::npos) << log;
+    EXPECT_NE(log.find("legs[1]"), std::string::npos) << log;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace evtol
