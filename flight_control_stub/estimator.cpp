@@ -91,7 +91,7 @@ void Estimator::update(const SensorFrame& s) {
     // A heading error is a rotation about NED down, expressed in body axes.
     err_heading = q.conjugate() * Vec3(0.0, 0.0, dpsi);
   }
-  gyro_bias_ -= p_.gyro_bias_gain_radps2 * err * dt;
+  gyro_bias_ -= p_.gyro_bias_gain_radps2 * (err + err_heading) * dt;
   const Vec3 omega = gyro - gyro_bias_;
   const Vec3 omega_corr = omega + p_.attitude_gain_radps * err + p_.heading_gain_radps * err_heading;
   const double angle = omega_corr.norm() * dt;

@@ -106,16 +106,17 @@ struct Flight {
   FlightRecord rec;
 };
 
-Flight fly(const std::string& tag, bool interference) {
+Flight fly(const std::string& tag, bool interference, const std::string& mode = "lockstep",
+           const std::string& mission = "config/missions/paper_profile.yaml") {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_flight_" + tag + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string domain = std::to_string(test_domain());
   test::Process sim({EVTOL_SIM_EXE, "--scenario", test::source_path("config/scenarios/paper_ground.yaml"), "--mode",
-                     "lockstep", "--domain", domain, "--interference", interference ? "on" : "off", "--state-log",
+                     mode, "--domain", domain, "--interference", interference ? "on" : "off", "--state-log",
                      dir + "/state.csv", "--frames", "40000"},
                     dir + "/sim.log");
   test::Process stub({EVTOL_STUB_EXE, "--controller", test::source_path("config/controllers/paper_evtol_stub.yaml"),
-                      "--mission", test::source_path("config/missions/paper_profile.yaml"), "--domain", domain, "--log",
+                      "--mission", test::source_path(mission), "--domain", domain, "--log",
                       dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
                      dir + "/stub.log");
   Flight f;
@@ -194,6 +195,18 @@ TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {
   double vmax = 0.0;
   for (double v : f.rec.speed) vmax = std::max(vmax, v);
   EXPECT_NEAR(vmax, 80.0, 2.0);
+}
+
+TEST(WholeFlight, AHopInARealtimeSim) {
+  // The stub in a realtime sim (50 Hz wall clock): a 45 s hop lands.
+  const Flight f = fly("rt", true, "realtime", "config/missions/hover_hop.yaml");
+  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
+  EXPECT_EQ(f.rec.wow.back(), 1);
+  EXPECT_EQ(f.rec.mode.back(), "on_ground");
+  double hmax = 0.0;
+  for (double h : f.rec.h) hmax = std::max(hmax, h);
+  EXPECT_NEAR(hmax, 20.0, 2.0);
+  EXPECT_GT(f.rec.t.back(), 40.0);
 }
 
 TEST(WholeFlight, AMissionTheAircraftCannotFlyIsRefusedBeforeTakeOff) {

@@ -2,8 +2,11 @@
 // command moves the aircraft the way it says, and only that way), the estimator
 // against truth, the mission and config checks.
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -16,7 +19,11 @@
 #include "sim_core/config/config_node.h"
 #include "sim_core/math/units.h"
 #include "sim_core/sim/simulation.h"
+#include "support/config_error.h"
 #include "support/data_file.h"
+
+#include <filesystem>
+#include <fstream>
 
 namespace evtol::fcs {
 namespace {
@@ -98,6 +105,117 @@ TEST(FlightControllerMixer, SurfaceAxesAtCruise) {
     // The surfaces' pitch axis is the trim's pitch control: + is nose up, deflection -1.
     EXPECT_GT(axis == 1 ? -r[1] : r[axis], 0.0) << "axis " << axis;
   }
+}
+
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()) + ".yaml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string mission_error(const std::string& legs) {
+  const std::string path = write_temp("mission_", "mission:\n  name: m\n  start: ground\n  legs:\n" + legs);
+  const std::string e = test::config_error_of([&] { validate_mission(load_mission_file(path), paper_config()); });
+  std::filesystem::remove(path);
+  return e;
+}
+
+TEST(Mission, BadMissionsAreRefusedWithTheLegAndKey) {
+  EXPECT_EQ(mission_error("    - {takeoff: {height_m: 30}}\n    - {fly: {speed_mps: 80}}\n    - {land: {}}\n"),
+            "(no error)");
+  EXPECT_NE(mission_error("    - {fly: {speed_mps: 10}}\n").find("must begin with a takeoff"), std::string::npos);
+  EXPECT_NE(mission_error("    - {takeoff: {height_m: 30}}\n    - {fly: {speed_mps: 86}}\n").find(
+                "legs[1] (fly, line 6): speed_mps 86"),
+            std::string::npos);
+  EXPECT_NE(mission_error("    - {takeoff: {height_m: 30}}\n    - {fly: {height_m: 10}}\n").find("below the lowest"),
+            std::string::npos);
+  EXPECT_NE(mission_error("    - {takeoff: {height_m: 30}}\n    - {fly: {heading_deg: 400}}\n").find("[0, 360)"),
+            std::string::npos);
+  EXPECT_NE(mission_error("    - {takeoff: {height_m: 30}}\n    - {fly: {sped_mps: 10}}\n").find("sped_mps"),
+            std::string::npos);
+  EXPECT_NE(mission_error("    - {takeoff: {height_m: 30}}\n    - {land: {}}\n    - {fly: {speed_mps: 10}}\n")
+                .find("land must be the last leg"),
+            std::string::npos);
+  EXPECT_NE(mission_error("    - {takeoff: {height_m: 30}}\n    - {hover: {}}\n").find("takeoff, fly or land"),
+            std::string::npos);
+}
+
+TEST(ControllerConfig, AMixerEntryTheAircraftDoesNotHaveIsAnError) {
+  std::ifstream in(test::source_path("config/controllers/paper_evtol_stub.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string from = "      aileron_left: {pitch: 0, roll: 1, yaw: 0}\n";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), from + "      flap: {pitch: 0, roll: 0, yaw: 0}\n");
+  // Keep the relative aircraft path valid: write next to the shipped file.
+  const std::string path = test::source_path("config/controllers/.test_bad_mixer.yaml");
+  std::ofstream(path) << text;
+  const std::string e = test::config_error_of([&] { load_controller_config(path); });
+  std::filesystem::remove(path);
+  EXPECT_NE(e.find("flap"), std::string::npos) << e;
+}
+
+// In-process flights (no DDS): the library against the simulation.
+struct InProcess {
+  Simulation sim;
+  FlightController fc;
+  InProcess(const std::string& scenario, ControllerConfig c, const std::string& mission)
+      : sim(load_scenario_file(test::source_path(scenario))), fc(std::move(c), load_mission_file(test::source_path(mission))) {}
+  void run(double seconds) {
+    const long n = std::lround(seconds / 0.02);
+    for (long k = 0; k < n; ++k) {
+      const ControllerOutput& out = fc.step(sim.sensors());
+      AircraftControls u = out.controls;
+      if (!out.armed) std::fill(u.rotor_speed_radps.begin(), u.rotor_speed_radps.end(), 0.0);
+      sim.set_controls(u);
+      sim.step_frame();
+    }
+  }
+};
+
+TEST(FlightController, TheEstimateFollowsTruthInATransition) {
+  InProcess f("config/scenarios/paper_ground.yaml", paper_config(), "config/missions/paper_profile.yaml");
+  double tilt = 0.0, heading = 0.0, vel = 0.0, height = 0.0;
+  const double h0 = -f.sim.truth().pos_ned_m.z();
+  for (int s = 0; s < 140; ++s) {  // take-off, climb, hover, transition to fixed-wing flight
+    f.run(1.0);
+    const VehicleTruth& t = f.sim.truth();
+    const Estimate& e = f.fc.estimate();
+    tilt = std::max({tilt, std::abs(e.euler.roll_rad - t.euler.roll_rad), std::abs(e.euler.pitch_rad - t.euler.pitch_rad)});
+    heading = std::max(heading, std::abs(std::remainder(e.euler.yaw_rad - t.euler.yaw_rad, 2.0 * kPi)));
+    vel = std::max(vel, (t.vel_ned_mps - e.vel_ned_mps).norm());
+    height = std::max(height, std::abs((-t.pos_ned_m.z() - h0) - e.height_m));
+  }
+  std::printf("  over 140 s: roll/pitch error max %.3f deg, heading %.3f deg, velocity %.3f m/s, height %.3f m\n",
+              rad_to_deg(tilt), rad_to_deg(heading), vel, height);
+  EXPECT_GT(f.sim.truth().true_airspeed_mps, 50.0) << "the flight got to fixed-wing speed";
+  // Sensor-level bounds (config/sensors/hil_default.yaml): accelerometer bias 0.02 m/s^2
+  // (0.12 deg of tilt) and the GNSS-derived acceleration's lag (0.1 s latency plus a
+  // 0.3 s filter, while the acceleration changes by 1 m/s^2 in the transition) give up
+  // to 0.7 deg of tilt here; a tilt error turns into tan(inclination) = 2 times as much heading
+  // error through the 64 deg inclined field; GNSS velocity noise 0.05 m/s, baro 0.12 m.
+  EXPECT_LT(rad_to_deg(tilt), 1.0);
+  EXPECT_LT(rad_to_deg(heading), 1.5);
+  EXPECT_LT(vel, 0.5);
+  EXPECT_LT(height, 1.0);
+}
+
+TEST(FlightController, ALegThatOverrunsAbortsToAHoverWithTheReason) {
+  ControllerConfig c = paper_config();
+  c.envelope.max_leg_s = 8.0;  // the take-off to 30 m needs about 20 s
+  InProcess f("config/scenarios/paper_ground.yaml", c, "config/missions/paper_profile.yaml");
+  f.run(60.0);
+  ASSERT_TRUE(f.fc.telemetry().abort_reason.has_value());
+  EXPECT_NE(f.fc.telemetry().abort_reason->find("leg 0 (takeoff) not done in 8 s"), std::string::npos)
+      << *f.fc.telemetry().abort_reason;
+  // A hover at the envelope's lowest height, not the rest of the mission.
+  const VehicleTruth& t = f.sim.truth();
+  EXPECT_NEAR(-t.pos_ned_m.z(), c.envelope.min_height_m, 2.0);
+  EXPECT_LT(t.vel_ned_mps.norm(), 0.5);
+  EXPECT_EQ(f.fc.output().mode, Mode::kHover);
+  EXPECT_TRUE(f.fc.output().armed);
 }
 
 }  // namespace
