@@ -106,6 +106,7 @@ void FlightController::advance_leg(const Estimate& e, double dt) {
   const double v_fwd = e.vel_ned_mps.x() * std::cos(psi) + e.vel_ned_mps.y() * std::sin(psi);
   const double speed = (1.0 - w) * v_fwd + w * e.airspeed_mps;
   tel_.speed_mps = speed;
+  if (!landed_ && leg_ >= mission_.legs.size()) tel_.finished = true;  // the last leg held; keep holding it
   if (landed_ || leg_ >= mission_.legs.size()) return;
 
   // Envelope checks (airborne only).

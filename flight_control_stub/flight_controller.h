@@ -51,7 +51,7 @@ struct Telemetry {
   double pitch_cmd_rad = 0.0, roll_cmd_rad = 0.0;
   double tilt_cmd_rad = 0.0, blend = 0.0;
   double speed_mps = 0.0;  // the blended speed the laws hold
-  bool finished = false;
+  bool finished = false;  // landed and disarmed, or the last (fly) leg held
   std::optional<std::string> abort_reason;
 };
 

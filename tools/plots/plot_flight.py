@@ -114,6 +114,8 @@ def main():
     ap.add_argument("--label2", default="")
     ap.add_argument("--t0", type=float, default=None)
     ap.add_argument("--t1", type=float, default=None)
+    ap.add_argument("--pulse-at", type=float, default=None,
+                    help="paper 5.3: report the pitch excursion in the 4 s after this time (and its ratio to --compare)")
     ap.add_argument("--wall-ms", type=float, default=None, help="wall time of the run, for the real-time factor")
     a = ap.parse_args()
     s = series(read_csv(a.state))
@@ -141,6 +143,15 @@ def main():
     fig.tight_layout()
     fig.savefig(a.png, dpi=90)
     res = figures(s, ctl)
+    if a.pulse_at is not None:
+        def excursion(ser):
+            i0 = min(range(len(ser["t"])), key=lambda i: abs(ser["t"][i] - a.pulse_at))
+            win = [i for i in range(len(ser["t"])) if a.pulse_at <= ser["t"][i] <= a.pulse_at + 4.0]
+            return max(abs(ser["pitch"][i] - ser["pitch"][i0]) for i in win), max(abs(ser["q"][i]) for i in win)
+        res["pulse_pitch_excursion_deg"], res["pulse_max_pitch_rate_deg_s"] = excursion(s)
+        if s2:
+            res["compare_pulse_pitch_excursion_deg"], res["compare_pulse_max_pitch_rate_deg_s"] = excursion(s2)
+            res["pulse_pitch_excursion_ratio"] = res["pulse_pitch_excursion_deg"] / res["compare_pulse_pitch_excursion_deg"]
     if a.wall_ms:
         res["wall_time_s"] = a.wall_ms / 1000.0
         res["faster_than_real_time_x"] = res["flight_time_s"] / (a.wall_ms / 1000.0)
