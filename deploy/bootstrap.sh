@@ -11,6 +11,20 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   valgrind xfoil python3 python3-matplotlib
 )
+# Node.js and npm for the independent protocol peers the tests talk to (tests/peers);
+# Debian's, unless a node with npm is already there.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
+
+# The npm test tooling, pinned by tests/peers/package-lock.json (not our code; not in git).
+install_peers() {
+  if [ ! -d tests/peers/node_modules/node-mavlink ]; then
+    echo "bootstrap: npm ci in tests/peers"
+    (cd tests/peers && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+cd "$(dirname "$0")/.."
 
 missing=()
 for p in "${packages[@]}"; do
@@ -19,6 +33,7 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "bootstrap: all ${#packages[@]} packages present"
+  install_peers
   exit 0
 fi
 
@@ -31,3 +46,4 @@ echo "bootstrap: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_peers

@@ -128,7 +128,16 @@ void Estimator::update(const SensorFrame& s) {
 
   e_.airspeed_mps = s.air.true_airspeed_mps;
   e_.angle_of_attack_rad = s.air.angle_of_attack_rad;
-  e_.sideslip_rad = s.vanes_present ? s.air.sideslip_rad : 0.0;
+  if (s.vanes_present) {
+    e_.sideslip_rad = s.air.sideslip_rad;
+  } else {
+    // No vanes (e.g. behind a MAVLink link, whose HIL_SENSOR has no fields for them):
+    // the sideslip of the inertial velocity in body axes, exact in still air and off
+    // by about crosswind / airspeed in wind.
+    const Vec3 v_body = e_.q_ned_body.conjugate() * e_.vel_ned_mps;
+    const double v = v_body.norm();
+    e_.sideslip_rad = v > 5.0 ? std::asin(std::clamp(v_body.y() / v, -1.0, 1.0)) : 0.0;
+  }
   e_.valid = true;
 }
 

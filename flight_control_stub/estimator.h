@@ -44,7 +44,8 @@ struct Estimate {
   double height_m = 0.0;       // up, above the reference
   double climb_rate_mps = 0.0; // up
   double airspeed_mps = 0.0;   // true airspeed from the pitot-static system
-  double angle_of_attack_rad = 0.0, sideslip_rad = 0.0;  // vanes
+  double angle_of_attack_rad = 0.0;  // vane; 0 without one
+  double sideslip_rad = 0.0;  // vane, or from the inertial velocity without one (estimator.cpp)
   Vec3 accel_ned_mps2 = Vec3::Zero();  // from the GNSS velocity, filtered
   double time_s = 0.0;
 };

@@ -159,7 +159,7 @@ void FlightController::advance_leg(const Estimate& e, double dt) {
       if (w >= 0.999) {
         out_.mode = speed_ref_ < speed - 2.0 ? Mode::kDeceleration : Mode::kFixedWing;
       } else if (w > 0.001) {
-        out_.mode = speed_ref_ >= speed ? Mode::kTransition : Mode::kBackTransition;
+        out_.mode = accelerating ? Mode::kTransition : Mode::kBackTransition;  // by the leg: no chatter while the ref waits
       } else if (std::abs(height_ref_ - e.height_m) > 3.0 || std::abs(dh) > 3.0) {
         out_.mode = dh > 0.0 ? Mode::kClimb : Mode::kDescent;
       } else if (speed_ref_ > speed + 1.0) {

@@ -5,10 +5,16 @@ target_include_directories(evtol_mavlink PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_mavlink PRIVATE evtol_warnings)
 
 # Sim samples -> HIL messages (needs the library's sample structs, not DDS).
-add_library(evtol_mavlink_hil mavlink/hil_messages.cpp mavlink/channel_map.cpp)
+add_library(evtol_mavlink_hil mavlink/hil_messages.cpp mavlink/hil_receiver.cpp mavlink/hil_session.cpp
+            mavlink/channel_map.cpp)
 target_link_libraries(evtol_mavlink_hil PUBLIC evtol_mavlink sim_core PRIVATE evtol_warnings)
 
-# Raw serial ports (termios) for the adapters.
-add_library(evtol_serial serial/serial_port.cpp)
+# Byte links to a flight controller: raw serial ports (termios), the board end of a
+# pseudo-terminal, TCP (PX4's simulator convention).
+add_library(evtol_serial serial/serial_port.cpp link/pty_link.cpp link/tcp_link.cpp link/open_link.cpp)
 target_include_directories(evtol_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_serial PRIVATE evtol_warnings)
+
+# The adapter processes (the only part of io_adapters that links Fast DDS).
+add_executable(mavlink_serial_adapter node/mavlink_adapter.cpp)
+target_link_libraries(mavlink_serial_adapter PRIVATE evtol_mavlink_hil evtol_serial evtol_node evtol_warnings)

@@ -64,7 +64,7 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 
 # Protocol codecs (io_adapters, no DDS).
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
-  unit/serial_port_test.cpp)
+  unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
@@ -91,6 +91,20 @@ add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 
 # The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
 evtol_node_gtest(flight_tests integration/flight_test.cpp)
-target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>")
-add_dependencies(flight_tests evtol_sim evtol_stub)
+target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
+    EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>")
+add_dependencies(flight_tests evtol_sim evtol_stub evtol_stub_fc mavlink_serial_adapter)
+
+# mavlink_serial_adapter between evtol_sim and a peer on the wire: node-mavlink (an
+# independent implementation, installed in tests/peers by deploy/bootstrap.sh) and a
+# board on a pseudo-terminal.
+find_program(EVTOL_NODE node)
+if(NOT EVTOL_NODE)
+  set(EVTOL_NODE "")
+endif()
+evtol_node_gtest(adapter_tests integration/mavlink_adapter_test.cpp)
+target_link_libraries(adapter_tests PRIVATE evtol_mavlink_hil evtol_serial)
+target_compile_definitions(adapter_tests PRIVATE EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
+    EVTOL_NODE_EXE="${EVTOL_NODE}")
+add_dependencies(adapter_tests evtol_sim mavlink_serial_adapter)
 add_dependencies(unit_tests evtol_analyze evtol_fit_correction)

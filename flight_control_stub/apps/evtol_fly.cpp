@@ -4,7 +4,7 @@
 //
 //   evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV]
 //             [--controller-log CSV] [--max-s S] [--interference on|off]
-//             [--disconnect-at S --disconnect-s S --elevator-deg D --elevator-s S]
+//             [--pulse-at S --elevator-deg D]
 // Exit 0: the mission finished (landed, or its last leg held); 1: aborted or not
 // finished in --max-s; 2: bad input.
 

@@ -51,6 +51,7 @@ ChannelMap load_channel_map(const std::string& path) {
       }
     }
     ch.scale = cr.required_double("scale") * unit;
+    if (ch.scale == 0.0) cr.required("scale").fail("must not be 0");
     ch.offset = cr.required_double("offset") * unit;
     ch.min = cr.required_double("min") * unit;
     ch.max = cr.required_double("max") * unit;
@@ -103,6 +104,26 @@ MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, c
   out.armed = (static_cast<int>(msg.get("mode")) & 128) != 0;
   if (!out.armed) std::fill(c.rotor_speed_radps.begin(), c.rotor_speed_radps.end(), 0.0);
   return out;
+}
+
+Message encode_actuator_controls(const ChannelMap& map, const AircraftControls& c, bool armed,
+                                 std::uint64_t time_usec) {
+  Message m(hil_actuator_controls());
+  m.set_u64("time_usec", time_usec);
+  for (const ChannelMapping& ch : map.channels) {
+    const auto k = static_cast<std::size_t>(ch.index.front());
+    double v = 0.0;
+    switch (ch.drives) {
+      case Actuator::kRotorSpeed: v = c.rotor_speed_radps.at(k); break;
+      case Actuator::kCollective: v = c.rotor_collective_rad.at(k); break;
+      case Actuator::kTilt: v = c.tilt_cmd_rad.at(k); break;
+      case Actuator::kSurface: v = c.deflection_rad.at(k); break;
+    }
+    m.set("controls", std::clamp((v - ch.offset) / ch.scale, -1.0, 1.0), ch.control);
+  }
+  m.set("mode", armed ? 129 : 1);
+  m.set_u64("flags", 1);
+  return m;
 }
 
 }  // namespace evtol::mavlink

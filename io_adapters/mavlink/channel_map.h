@@ -53,4 +53,12 @@ struct MappedCommand {
 MappedCommand map_actuator_controls(const ChannelMap& map, const Message& hil_actuator_controls,
                                     const Aircraft& aircraft);
 
+// The inverse, for a controller that sends HIL_ACTUATOR_CONTROLS (the stub as a flight
+// controller behind a wire): control = (value - offset) / scale, clamped to -1..1, from
+// the first actuator of each channel; time_usec is that of the HIL_SENSOR answered (PX4's
+// lockstep does the same); mode = 1 (custom mode) | 128 when armed, flags = 1 (lockstep).
+// An actuator with no channel cannot be carried: map_actuator_controls gives its default.
+Message encode_actuator_controls(const ChannelMap& map, const AircraftControls& controls, bool armed,
+                                 std::uint64_t time_usec);
+
 }  // namespace evtol::mavlink

@@ -10,27 +10,30 @@
 #include <stdexcept>
 #include <string>
 
+#include "io_adapters/link/byte_link.h"
+
 namespace evtol::io {
 
-class SerialError : public std::runtime_error {
+class SerialError : public LinkError {
  public:
-  using std::runtime_error::runtime_error;
+  using LinkError::LinkError;
 };
 
-class SerialPort {
+class SerialPort : public ByteLink {
  public:
   // Opens `device` (e.g. /dev/ttyUSB0, or a pty) at `baud`; throws SerialError naming
   // the device and the reason (no such device, unsupported baud, termios failure).
   SerialPort(const std::string& device, int baud);
-  ~SerialPort();
+  ~SerialPort() override;
   SerialPort(const SerialPort&) = delete;
   SerialPort& operator=(const SerialPort&) = delete;
 
   // Writes all bytes (retrying short writes); throws SerialError on failure.
-  void write(std::span<const std::uint8_t> bytes);
+  void write(std::span<const std::uint8_t> bytes) override;
   // Reads what is available within timeout_ms (0: do not wait) into `out`; returns the
   // count (0 on timeout). Throws SerialError if the port has gone (hang-up).
-  std::size_t read(std::span<std::uint8_t> out, int timeout_ms);
+  std::size_t read(std::span<std::uint8_t> out, int timeout_ms) override;
+  std::string describe() const override { return "serial " + device_ + " " + std::to_string(baud_) + " 8N1"; }
 
   const std::string& device() const { return device_; }
   int baud() const { return baud_; }

@@ -86,6 +86,33 @@ SensorFrame from_msg(const SensorSample& m) {
   return s;
 }
 
+VehicleTruth from_msg(const VehicleState& m) {
+  VehicleTruth t;
+  t.frame = m.frame();
+  t.time_ns = m.sim_time_ns();
+  t.pos_ned_m = from_msg(m.position_ned_m());
+  t.geodetic.latitude_deg = m.latitude_deg();
+  t.geodetic.longitude_deg = m.longitude_deg();
+  t.geodetic.altitude_msl_m = m.altitude_msl_m();
+  t.q_ned_body = Quat(m.q_ned_body().w(), m.q_ned_body().x(), m.q_ned_body().y(), m.q_ned_body().z());
+  t.euler.roll_rad = m.roll_rad();
+  t.euler.pitch_rad = m.pitch_rad();
+  t.euler.yaw_rad = m.yaw_rad();
+  t.vel_ned_mps = from_msg(m.vel_ned_mps());
+  t.vel_body_mps = from_msg(m.vel_body_mps());
+  t.omega_body_radps = from_msg(m.omega_body_radps());
+  t.accel_ned_mps2 = from_msg(m.accel_ned_mps2());
+  t.specific_force_body_mps2 = from_msg(m.specific_force_body_mps2());
+  t.true_airspeed_mps = m.true_airspeed_mps();
+  t.angle_of_attack_rad = m.angle_of_attack_rad();
+  t.sideslip_rad = m.sideslip_rad();
+  t.rotor_speed_radps = m.rotor_speed_radps();
+  t.rotor_thrust_n = m.rotor_thrust_n();
+  t.tilt_rad = m.tilt_rad();
+  t.surface_deflection_rad = m.surface_deflection_rad();
+  return t;
+}
+
 VehicleState to_msg(const VehicleTruth& t, std::uint32_t vehicle_id) {
   VehicleState m;
   m.vehicle_id(vehicle_id);

@@ -21,6 +21,9 @@ evtol_msgs::msg::SensorSample to_msg(const SensorFrame& s, std::uint32_t vehicle
 SensorFrame from_msg(const evtol_msgs::msg::SensorSample& m);
 
 evtol_msgs::msg::VehicleState to_msg(const VehicleTruth& t, std::uint32_t vehicle_id);
+// The kinematic part of the truth (time, position, attitude, velocities, rates,
+// accelerations, air data, actuator positions); the loads are left zero.
+VehicleTruth from_msg(const evtol_msgs::msg::VehicleState& m);
 
 // A command for `frame` from controls (what a controller sends).
 evtol_msgs::msg::ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std::uint64_t frame,

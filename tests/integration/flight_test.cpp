@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,35 +103,66 @@ FlightRecord join(const Csv& s, const Csv& c) {
 
 struct Flight {
   int stub_rc = -1;
-  std::string stub_log;
+  std::string stub_log, adapter_log;
   FlightRecord rec;
 };
 
+// How the controller reaches the sim: the stub on DDS, or the stub as a flight
+// controller behind mavlink_serial_adapter on a pseudo-terminal (921600 baud) or TCP.
+enum class Chain { kDds, kMavlinkPty, kMavlinkTcp };
+
 Flight fly(const std::string& tag, bool interference, const std::string& mode = "lockstep",
-           const std::string& mission = "config/missions/paper_profile.yaml") {
+           const std::string& mission = "config/missions/paper_profile.yaml", Chain chain = Chain::kDds) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_flight_" + tag + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string domain = std::to_string(test_domain());
+  const std::string controller = test::source_path("config/controllers/paper_evtol_stub.yaml");
+  const std::string channels = test::source_path("config/mavlink/paper_evtol_channels.yaml");
+  std::unique_ptr<test::Process> stub, adapter;
+  if (chain == Chain::kDds) {
+    stub = std::make_unique<test::Process>(
+        std::vector<std::string>{EVTOL_STUB_EXE, "--controller", controller, "--mission", test::source_path(mission),
+                                 "--domain", domain, "--log", dir + "/controller.csv", "--exit-when-done", "--wall-s",
+                                 "400"},
+        dir + "/stub.log");
+  } else {
+    // A port of our own for TCP (PX4's 4560 may be taken on a shared machine).
+    const std::string tcp = "127.0.0.1:" + std::to_string(45600 + getpid() % 1000);
+    const std::string pty = dir + "/ttyFC";
+    stub = std::make_unique<test::Process>(
+        std::vector<std::string>{EVTOL_STUB_FC_EXE, "--controller", controller, "--mission", test::source_path(mission),
+                                 "--channel-map", channels, "--link",
+                                 chain == Chain::kMavlinkPty ? "pty:" + pty : "tcp:" + tcp, "--log",
+                                 dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
+        dir + "/stub.log");
+    adapter = std::make_unique<test::Process>(
+        std::vector<std::string>{EVTOL_ADAPTER_EXE, "--link",
+                                 chain == Chain::kMavlinkPty ? "serial:" + pty + ":921600" : "tcp-listen:" + tcp,
+                                 "--channel-map", channels, "--aircraft",
+                                 test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", domain},
+        dir + "/adapter.log");
+  }
   test::Process sim({EVTOL_SIM_EXE, "--scenario", test::source_path("config/scenarios/paper_ground.yaml"), "--mode",
                      mode, "--domain", domain, "--interference", interference ? "on" : "off", "--state-log",
                      dir + "/state.csv", "--frames", "40000"},
                     dir + "/sim.log");
-  test::Process stub({EVTOL_STUB_EXE, "--controller", test::source_path("config/controllers/paper_evtol_stub.yaml"),
-                      "--mission", test::source_path(mission), "--domain", domain, "--log",
-                      dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
-                     dir + "/stub.log");
   Flight f;
-  f.stub_rc = stub.wait(420.0);
+  f.stub_rc = stub->wait(420.0);
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
-  f.stub_log = stub.log();
+  if (adapter) {
+    adapter->signal(SIGTERM);
+    EXPECT_EQ(adapter->wait(10.0), 0) << adapter->log();
+    f.adapter_log = adapter->log();
+  }
+  f.stub_log = stub->log();
   f.rec = join(read_csv(dir + "/state.csv"), read_csv(dir + "/controller.csv"));
   std::filesystem::remove_all(dir);
   return f;
 }
 
-TEST(WholeFlight, PaperProfileInLockstepOverDds) {
-  const Flight f = fly("on", true);
+// The issue's acceptance on the paper profile (paper 5.2, Fig. 21).
+void check_paper_profile(const Flight& f) {
   ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
   const FlightRecord& r = f.rec;
   ASSERT_GT(r.t.size(), 10000u);
@@ -185,6 +217,30 @@ TEST(WholeFlight, PaperProfileInLockstepOverDds) {
   EXPECT_EQ(r.wow.back(), 1);
   EXPECT_LT(r.speed.back(), 0.05) << "at rest on the gear";
   EXPECT_EQ(r.mode.back(), "on_ground");
+}
+
+TEST(WholeFlight, PaperProfileInLockstepOverDds) { check_paper_profile(fly("on", true)); }
+
+// Issue 7's HIL chain: evtol_sim -> DDS -> mavlink_serial_adapter -> pseudo-terminal at
+// 921600 baud -> the stub as a flight controller (MAVLink only) -> back. The same flight
+// and the same acceptance; the adapter saw no bad frames and answered every sample.
+TEST(WholeFlight, PaperProfileThroughTheMavlinkSerialChain) {
+  const Flight f = fly("mavlink", true, "lockstep", "config/missions/paper_profile.yaml", Chain::kMavlinkPty);
+  check_paper_profile(f);
+  EXPECT_NE(f.adapter_log.find("crc errors 0, unknown ids 0"), std::string::npos) << f.adapter_log;
+  EXPECT_NE(f.stub_log.find("crc errors 0, unknown ids 0"), std::string::npos) << f.stub_log;
+}
+
+// The PX4 simulator convention over TCP (the adapter listens, the controller connects), a
+// hop in a realtime sim.
+TEST(WholeFlight, AHopThroughMavlinkOverTcpInARealtimeSim) {
+  const Flight f = fly("tcp", true, "realtime", "config/missions/hover_hop.yaml", Chain::kMavlinkTcp);
+  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
+  EXPECT_EQ(f.rec.wow.back(), 1);
+  EXPECT_EQ(f.rec.mode.back(), "on_ground");
+  double hmax = 0.0;
+  for (double h : f.rec.h) hmax = std::max(hmax, h);
+  EXPECT_NEAR(hmax, 20.0, 2.0);
 }
 
 TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {

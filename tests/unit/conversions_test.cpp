@@ -117,6 +117,15 @@ TEST(Conversions, VehicleStateCarriesTruthAndPerPartLoads) {
   EXPECT_EQ(m.total().force_body_n().z(), -18000.0 - 1613.0);
   EXPECT_EQ(m.gear().force_body_n().z(), -1613.0);
   EXPECT_TRUE(m.weight_on_wheels());
+  // Back to the truth's kinematics (what the MAVLink adapter sends as HIL_STATE_QUATERNION).
+  const VehicleTruth back = from_msg(m);
+  EXPECT_EQ(back.frame, 42u);
+  EXPECT_EQ(back.time_ns, t.time_ns);
+  EXPECT_EQ(back.q_ned_body.coeffs(), t.q_ned_body.coeffs());
+  EXPECT_EQ(back.pos_ned_m, t.pos_ned_m);
+  EXPECT_EQ(back.euler.pitch_rad, 0.2);
+  EXPECT_EQ(back.rotor_thrust_n, t.rotor_thrust_n);
+  EXPECT_EQ(back.tilt_rad, t.tilt_rad);
 }
 
 class CommandTest : public ::testing::Test {

@@ -30,20 +30,22 @@ const Aircraft& paper() {
 TEST(MavlinkChannelMap, MapsEveryControlWithScaleOffsetAndLimits) {
   const ChannelMap map = load_channel_map(kMap);
   Message m(hil_actuator_controls());
-  m.set("controls", -0.25, 0);  // collective 0: 15 - 5 = 10 deg
-  m.set("controls", 1.0, 5);    // collective 5: 35 deg
-  m.set("controls", 0.0, 6);    // rotor speed 100 rad/s
-  m.set("controls", 1.0, 7);    // tilt 90 deg
-  m.set("controls", -0.5, 10);  // ruddervator right -7.5 deg
-  m.set("controls", 3.0, 11);   // beyond 1: clamped to 15 deg
+  m.set("controls", -0.25, 0);  // collective 0: 20 - 6.25 = 13.75 deg
+  m.set("controls", 1.0, 5);    // collective 5: 45 deg
+  m.set("controls", -1.0, 6);   // tilt 0: -10 deg
+  m.set("controls", 1.0, 7);    // tilt 1: 95 deg
+  m.set("controls", -0.5, 14);  // ruddervator right -7.5 deg
+  m.set("controls", 3.0, 15);   // beyond 1: clamped to 15 deg
   m.set("mode", 128 + 1);       // armed
   const MappedCommand c = map_actuator_controls(map, m, paper());
   EXPECT_TRUE(c.armed);
-  EXPECT_NEAR(c.controls.rotor_collective_rad[0], deg_to_rad(10.0), 1e-6);
-  EXPECT_NEAR(c.controls.rotor_collective_rad[1], deg_to_rad(15.0), 1e-6);  // control 1 is 0
-  EXPECT_NEAR(c.controls.rotor_collective_rad[5], deg_to_rad(35.0), 1e-6);
-  for (double w : c.controls.rotor_speed_radps) EXPECT_DOUBLE_EQ(w, 100.0);
-  for (double t : c.controls.tilt_cmd_rad) EXPECT_NEAR(t, deg_to_rad(90.0), 1e-9);
+  EXPECT_NEAR(c.controls.rotor_collective_rad[0], deg_to_rad(13.75), 1e-6);
+  EXPECT_NEAR(c.controls.rotor_collective_rad[1], deg_to_rad(20.0), 1e-6);  // control 1 is 0
+  EXPECT_NEAR(c.controls.rotor_collective_rad[5], deg_to_rad(45.0), 1e-6);
+  for (double w : c.controls.rotor_speed_radps) EXPECT_DOUBLE_EQ(w, 100.0);  // no channel: the default
+  EXPECT_NEAR(c.controls.tilt_cmd_rad[0], deg_to_rad(-10.0), 1e-6);
+  EXPECT_NEAR(c.controls.tilt_cmd_rad[1], deg_to_rad(95.0), 1e-6);
+  EXPECT_NEAR(c.controls.tilt_cmd_rad[2], deg_to_rad(42.5), 1e-6);
   EXPECT_NEAR(c.controls.deflection_rad[2], deg_to_rad(-7.5), 1e-6);
   EXPECT_NEAR(c.controls.deflection_rad[3], deg_to_rad(15.0), 1e-9);
   m.set("mode", 1);  // disarmed: the rotors stop
@@ -67,10 +69,41 @@ TEST(MavlinkChannelMap, BadMapsAreRefusedWithTheKeyNamed) {
   EXPECT_NE(with("index: [5]", "index: [4]").find("collective_deg 4 is driven by two channels"), std::string::npos);
   EXPECT_NE(with("{control: 1,", "{control: 0,").find("control 0 is mapped twice"), std::string::npos);
   EXPECT_NE(with("drives: tilt_deg", "drives: flaps").find("drives: must be one of"), std::string::npos);
+  EXPECT_NE(with("scale: 52.5", "scale: 0").find("channel_map.channels[6].scale: must not be 0"), std::string::npos);
   // A map for another aircraft is refused when used.
   ChannelMap other = load_channel_map(kMap);
   other.rotors = 4;
   EXPECT_THROW(map_actuator_controls(other, Message(hil_actuator_controls()), paper()), std::invalid_argument);
+}
+
+// The controller side (the stub as a flight controller): what it encodes, the sim side
+// maps back to the same controls, within the float32 resolution of the wire.
+TEST(MavlinkChannelMap, EncodedControlsMapBackToTheSameActuators) {
+  const ChannelMap map = load_channel_map(kMap);
+  AircraftControls u = paper().make_controls();
+  for (std::size_t i = 0; i < u.rotor_collective_rad.size(); ++i) {
+    u.rotor_speed_radps[i] = 100.0;
+    u.rotor_collective_rad[i] = deg_to_rad(30.0 + static_cast<double>(i));
+    u.tilt_cmd_rad[i] = deg_to_rad(88.0 + 0.5 * static_cast<double>(i));
+  }
+  for (std::size_t k = 0; k < u.deflection_rad.size(); ++k) u.deflection_rad[k] = deg_to_rad(-3.0 + 2.0 * static_cast<double>(k));
+  const Message m = encode_actuator_controls(map, u, true, 1234567);
+  EXPECT_EQ(m.get_u64("time_usec"), 1234567u);
+  EXPECT_EQ(m.get("mode"), 129.0);
+  EXPECT_EQ(m.get_u64("flags"), 1u);
+  const MappedCommand back = map_actuator_controls(map, m, paper());
+  EXPECT_TRUE(back.armed);
+  for (std::size_t i = 0; i < u.rotor_collective_rad.size(); ++i) {
+    EXPECT_NEAR(back.controls.rotor_collective_rad[i], u.rotor_collective_rad[i], 1e-7);
+    EXPECT_NEAR(back.controls.tilt_cmd_rad[i], u.tilt_cmd_rad[i], 1e-7);
+    EXPECT_EQ(back.controls.rotor_speed_radps[i], 100.0);
+  }
+  for (std::size_t k = 0; k < u.deflection_rad.size(); ++k) EXPECT_NEAR(back.controls.deflection_rad[k], u.deflection_rad[k], 1e-7);
+  // Beyond a channel's range: the wire carries the limit.
+  u.rotor_collective_rad[0] = deg_to_rad(60.0);
+  EXPECT_NEAR(map_actuator_controls(map, encode_actuator_controls(map, u, true, 0), paper()).controls.rotor_collective_rad[0],
+              deg_to_rad(45.0), 1e-7);
+  EXPECT_EQ(encode_actuator_controls(map, u, false, 0).get("mode"), 1.0);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "io_adapters/mavlink/frame.h"
+#include "io_adapters/mavlink/hil_receiver.h"
+#include "sim_core/sensors/air_data.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
 
@@ -96,6 +98,51 @@ TEST(MavlinkHil, EncodedHilFramesDecodeToTheSameValues) {
   EXPECT_EQ(frames[0].header.component_id, 200);
   EXPECT_EQ(frames[0].message.get("abs_pressure"), sensor.get("abs_pressure"));
   EXPECT_EQ(frames[0].message.get("fields_updated"), sensor.get("fields_updated"));
+}
+
+// The far side (hil_receiver.h): what a flight controller rebuilds from the wire is the
+// sim's sample within the wire's resolution (float32, degE7, mm, cm/s), the GNSS bit on
+// the sample after a HIL_GPS only, and the airspeeds by the isentropic relation.
+TEST(MavlinkHil, ReceiverRebuildsTheSampleFromTheWire) {
+  SensorFrame s = sample();
+  s.new_mask |= kSensorAirData | kSensorMag;
+  Parser parser;
+  HilReceiver rx;
+  for (const Message& m : {hil_gps_from(s), hil_sensor_from(s)}) {
+    for (const ParsedFrame& f : parser.push(encode_v2(m, 0, 1, 1))) {
+      if (f.header.message_id == hil_gps().id) rx.on_hil_gps(f.message);
+      if (f.header.message_id == hil_sensor().id) rx.on_hil_sensor(f.message);
+    }
+  }
+  const SensorFrame& r = rx.last();
+  EXPECT_EQ(r.time_ns, s.time_ns);
+  EXPECT_EQ(r.new_mask, s.new_mask);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.imu.specific_force_body_mps2[i], s.imu.specific_force_body_mps2[i], 1e-6);
+    EXPECT_NEAR(r.imu.angular_rate_body_radps[i], s.imu.angular_rate_body_radps[i], 1e-8);
+    EXPECT_NEAR(r.magnetic_field_body_gauss[i], s.magnetic_field_body_gauss[i], 1e-7);
+    EXPECT_NEAR(r.gnss.vel_ned_mps[i], s.gnss.vel_ned_mps[i], 0.005);
+  }
+  EXPECT_NEAR(r.baro.pressure_pa, s.baro.pressure_pa, 0.01);
+  EXPECT_NEAR(r.baro.temperature_k, s.baro.temperature_k, 1e-4);
+  EXPECT_NEAR(r.baro.pressure_altitude_m, s.baro.pressure_altitude_m, 1e-4);
+  EXPECT_NEAR(r.air.differential_pressure_pa, 1500.0, 1e-3);
+  // 1500 Pa: 49.3 m/s indicated (sea-level ISA); true at 95460 Pa and 281.15 K.
+  EXPECT_NEAR(r.air.indicated_airspeed_mps, air_data::airspeed_from_impact_pressure(1500.0, 101325.0, 288.15), 1e-4);
+  EXPECT_NEAR(r.air.true_airspeed_mps, air_data::airspeed_from_impact_pressure(1500.0, 95460.0, 281.15), 1e-4);
+  EXPECT_NEAR(r.air.true_airspeed_mps, std::sqrt(2.0 * 1500.0 / (95460.0 / (287.05287 * 281.15))), 0.3)
+      << "near the incompressible 0.5 rho V^2";
+  EXPECT_FALSE(r.vanes_present);
+  EXPECT_EQ(r.gnss.fix_type, 3);
+  EXPECT_EQ(r.gnss.satellites, 14);
+  EXPECT_EQ(r.gnss.fix_time_ns, s.gnss.fix_time_ns);
+  EXPECT_NEAR(r.gnss.position.latitude_deg, s.gnss.position.latitude_deg, 1e-7);
+  EXPECT_NEAR(r.gnss.position.longitude_deg, s.gnss.position.longitude_deg, 1e-7);
+  EXPECT_NEAR(r.gnss.position.altitude_msl_m, s.gnss.position.altitude_msl_m, 1e-3);
+  EXPECT_NEAR(r.gnss.horizontal_accuracy_m, 1.0, 1e-9);
+  // The next HIL_SENSOR without a HIL_GPS before it has no GNSS bit.
+  EXPECT_EQ(rx.on_hil_sensor(hil_sensor_from(s)).new_mask & kSensorGnss, 0u);
+  EXPECT_EQ(rx.last().frame, 1u);
 }
 
 }  // namespace

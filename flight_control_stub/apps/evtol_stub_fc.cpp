@@ -1,0 +1,301 @@
+// evtol_stub_fc: the flight-control stub as a "flight controller" on the far side of a
+// wire, speaking the MAVLink HIL an autopilot board speaks (issue 7's HIL chain:
+// evtol_sim -> DDS -> mavlink_serial_adapter -> serial / pty / TCP -> this -> back).
+// No DDS here: it sees HIL_SENSOR and HIL_GPS only (io_adapters/mavlink/hil_receiver.h),
+// runs one control cycle per HIL_SENSOR and answers it with HIL_ACTUATOR_CONTROLS
+// carrying the same time_usec (PX4's lockstep convention), through the channel map's
+// inverse. A HIL_SENSOR with the time it has just answered gets the same answer again;
+// time going backwards (a sim reset) restarts the controller. HEARTBEAT once per sim
+// second, with SAFETY_ARMED when armed.
+//
+//   evtol_stub_fc --controller FILE --mission FILE --channel-map FILE --link SPEC
+//                 [--frame-s S] [--log CSV] [--exit-when-done] [--wall-s S]
+//                 [--connect-s S] [--log-level LEVEL]
+//   SPEC: pty:PATH (the board end of a pseudo-terminal; the adapter opens PATH),
+//         serial:DEVICE[:BAUD], tcp:HOST:PORT (PX4-style, to an adapter listening).
+// The controller log's frame column is time / --frame-s (0.02, the sim's frame).
+// Exit 0: stopped by a signal, or the mission finished with --exit-when-done;
+// 1: aborted, link failure, or not finished by --wall-s; 2: bad input.
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "flight_control_stub/controller_log.h"
+#include "flight_control_stub/flight_controller.h"
+#include "io_adapters/link/open_link.h"
+#include "io_adapters/mavlink/channel_map.h"
+#include "io_adapters/mavlink/frame.h"
+#include "io_adapters/mavlink/hil_receiver.h"
+#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/math/units.h"
+
+namespace {
+
+namespace fcs = evtol::fcs;
+namespace mav = evtol::mavlink;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+struct Options {
+  std::string controller, mission, channel_map, link, log, level = "info";
+  double frame_s = 0.02, wall_s = 0.0, connect_s = 30.0;
+  bool exit_when_done = false;
+};
+
+[[noreturn]] void usage(const std::string& e) {
+  std::cerr << "evtol_stub_fc: " << e << "\n"
+            << "usage: evtol_stub_fc --controller FILE --mission FILE --channel-map FILE --link SPEC [--frame-s S]\n"
+            << "                     [--log CSV] [--exit-when-done] [--wall-s S] [--connect-s S] [--log-level LEVEL]\n"
+            << "  SPEC: pty:PATH | serial:DEVICE[:BAUD] | tcp:HOST:PORT\n";
+  std::exit(2);
+}
+
+// The flight controller behind the wire: bytes in, bytes out.
+class WireController {
+ public:
+  WireController(const Options& o, fcs::ControllerConfig config, fcs::Mission mission, mav::ChannelMap map,
+                 const evtol::Aircraft& aircraft, std::FILE* log)
+      : o_(o), config_(std::move(config)), mission_(std::move(mission)), map_(std::move(map)), aircraft_(aircraft),
+        log_(log) {
+    restart();
+  }
+
+  // The bytes to send back for what came in.
+  std::vector<std::uint8_t> receive(std::span<const std::uint8_t> bytes) {
+    std::vector<std::uint8_t> out;
+    for (const mav::ParsedFrame& f : parser_.push(bytes)) {
+      const std::uint32_t id = f.header.message_id;
+      if (id == mav::hil_gps().id) {
+        rx_->on_hil_gps(f.message);
+      } else if (id == mav::hil_sensor().id) {
+        const std::uint64_t t = f.message.get_u64("time_usec");
+        if (have_last_ && t == last_time_usec_) {  // the sample again: the same answer
+          out.insert(out.end(), last_.begin(), last_.end());
+          continue;
+        }
+        if (have_last_ && t < last_time_usec_) {
+          spdlog::warn("sample time {} us after {} us: the sim was reset; the controller starts over", t,
+                       last_time_usec_);
+          restart();
+        }
+        cycle(f.message, t);
+        out.insert(out.end(), last_.begin(), last_.end());
+      }
+    }
+    return out;
+  }
+
+  bool finished() const { return fc_->telemetry().finished; }
+  bool aborted() const { return fc_->telemetry().abort_reason.has_value(); }
+  const mav::ParserStats& parser_stats() const { return parser_.stats(); }
+
+ private:
+  void restart() {
+    fc_ = std::make_unique<fcs::FlightController>(config_, mission_);
+    rx_ = std::make_unique<mav::HilReceiver>();
+    have_last_ = false;
+    reported_mode_.reset();
+    next_heartbeat_ns_ = 0;
+  }
+
+  void cycle(const mav::Message& hil_sensor, std::uint64_t t_usec) {
+    evtol::SensorFrame s = rx_->on_hil_sensor(hil_sensor);
+    s.frame = static_cast<std::uint64_t>(std::llround(static_cast<double>(s.time_ns) * 1e-9 / o_.frame_s));
+    const fcs::ControllerOutput& out = fc_->step(s);
+    last_.clear();
+    if (s.time_ns >= next_heartbeat_ns_) {
+      mav::Message h(mav::heartbeat());
+      h.set("type", 21);       // MAV_TYPE_VTOL_TILTROTOR
+      h.set("autopilot", 0);   // MAV_AUTOPILOT_GENERIC
+      h.set("base_mode", 1 + 32 + (out.armed ? 128 : 0));  // custom mode, HIL, armed
+      h.set("system_status", out.armed ? 4 : 3);           // active / standby
+      h.set("mavlink_version", 3);
+      append(h);
+      next_heartbeat_ns_ = s.time_ns + 1000000000;
+    }
+    const mav::Message cmd = mav::encode_actuator_controls(map_, out.controls, out.armed, t_usec);
+    append(cmd);
+    check_carried(cmd, out);
+    last_time_usec_ = t_usec;
+    have_last_ = true;
+    if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
+    report(out);
+  }
+
+  void append(const mav::Message& m) {
+    const std::vector<std::uint8_t> f = mav::encode_v2(m, seq_.next(), 1, 1);
+    last_.insert(last_.end(), f.begin(), f.end());
+  }
+
+  // A channel map that cannot carry what the controller commands is said once, loudly.
+  void check_carried(const mav::Message& cmd, const fcs::ControllerOutput& out) {
+    if (warned_map_ || !out.armed) return;
+    const mav::MappedCommand back = mav::map_actuator_controls(map_, cmd, aircraft_);
+    const auto& u = out.controls;
+    for (std::size_t i = 0; i < u.rotor_collective_rad.size(); ++i) {
+      const double dc = std::abs(back.controls.rotor_collective_rad[i] - u.rotor_collective_rad[i]);
+      const double dt = std::abs(back.controls.tilt_cmd_rad[i] - u.tilt_cmd_rad[i]);
+      const double dw = std::abs(back.controls.rotor_speed_radps[i] - u.rotor_speed_radps[i]);
+      if (dc > 1e-4 || dt > 1e-4 || dw > 0.01) {
+        spdlog::error("the channel map cannot carry rotor {}'s command (collective {:.2f} deg, tilt {:.2f} deg, speed "
+                      "{:.1f} rad/s arrive as {:.2f}, {:.2f}, {:.1f})",
+                      i, evtol::rad_to_deg(u.rotor_collective_rad[i]), evtol::rad_to_deg(u.tilt_cmd_rad[i]),
+                      u.rotor_speed_radps[i], evtol::rad_to_deg(back.controls.rotor_collective_rad[i]),
+                      evtol::rad_to_deg(back.controls.tilt_cmd_rad[i]), back.controls.rotor_speed_radps[i]);
+        warned_map_ = true;
+        return;
+      }
+    }
+  }
+
+  void report(const fcs::ControllerOutput& out) {
+    const fcs::Estimate& e = fc_->estimate();
+    const fcs::Telemetry& t = fc_->telemetry();
+    if (!reported_mode_ || *reported_mode_ != out.mode) {
+      spdlog::info("t {:7.1f} s  {:<15}  leg {}  height {:6.1f} m  airspeed {:5.1f} m/s  pitch {:5.1f} deg  tilt {:4.1f} deg",
+                   e.time_s, fcs::to_string(out.mode), t.leg, e.height_m, e.airspeed_mps,
+                   evtol::rad_to_deg(e.euler.pitch_rad), evtol::rad_to_deg(t.tilt_cmd_rad));
+      reported_mode_ = out.mode;
+    }
+    if (t.abort_reason && !reported_abort_) {
+      spdlog::warn("t {:7.1f} s  ABORT to a hover: {}", e.time_s, *t.abort_reason);
+      reported_abort_ = true;
+    }
+    if (t.finished && !reported_finish_) {
+      spdlog::info("t {:7.1f} s  mission {} finished", e.time_s, mission_.name);
+      reported_finish_ = true;
+    }
+  }
+
+  Options o_;
+  fcs::ControllerConfig config_;
+  fcs::Mission mission_;
+  mav::ChannelMap map_;
+  const evtol::Aircraft& aircraft_;
+  std::FILE* log_;
+  std::unique_ptr<fcs::FlightController> fc_;
+  std::unique_ptr<mav::HilReceiver> rx_;
+  mav::Parser parser_;
+  mav::SequenceCounter seq_;
+  std::vector<std::uint8_t> last_;
+  std::uint64_t last_time_usec_ = 0;
+  std::int64_t next_heartbeat_ns_ = 0;
+  bool have_last_ = false, warned_map_ = false, reported_abort_ = false, reported_finish_ = false;
+  std::optional<fcs::Mode> reported_mode_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--controller") o.controller = value();
+      else if (a == "--mission") o.mission = value();
+      else if (a == "--channel-map") o.channel_map = value();
+      else if (a == "--link") o.link = value();
+      else if (a == "--frame-s") o.frame_s = std::stod(value());
+      else if (a == "--log") o.log = value();
+      else if (a == "--exit-when-done") o.exit_when_done = true;
+      else if (a == "--wall-s") o.wall_s = std::stod(value());
+      else if (a == "--connect-s") o.connect_s = std::stod(value());
+      else if (a == "--log-level") o.level = value();
+      else usage("unknown argument '" + a + "'");
+    } catch (const std::logic_error&) {
+      usage(a + ": expected a number");
+    }
+  }
+  if (o.controller.empty() || o.mission.empty() || o.channel_map.empty() || o.link.empty()) {
+    usage("--controller, --mission, --channel-map and --link are required");
+  }
+  if (!(o.frame_s > 0.0)) usage("--frame-s must be > 0");
+  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [stub-fc] [%l] %v");
+  fcs::ControllerConfig config;
+  fcs::Mission mission;
+  mav::ChannelMap map;
+  std::unique_ptr<evtol::Aircraft> aircraft;
+  try {
+    config = fcs::load_controller_config(o.controller);
+    mission = fcs::load_mission_file(o.mission);
+    fcs::validate_mission(mission, config);
+    aircraft = std::make_unique<evtol::Aircraft>(evtol::load_aircraft_file(config.aircraft_file));
+    map = mav::load_channel_map(o.channel_map);
+    if (map.rotors != aircraft->rotor_count() || map.surfaces != aircraft->control_surface_count()) {
+      throw std::invalid_argument(o.channel_map + ": a map for " + std::to_string(map.rotors) + " rotors and " +
+                                  std::to_string(map.surfaces) + " surfaces; the aircraft has " +
+                                  std::to_string(aircraft->rotor_count()) + " and " +
+                                  std::to_string(aircraft->control_surface_count()));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_stub_fc: mission refused before take-off: " << e.what() << "\n";
+    return 2;
+  }
+  std::FILE* log = nullptr;
+  if (!o.log.empty()) {
+    log = std::fopen(o.log.c_str(), "w");
+    if (!log) {
+      std::cerr << "evtol_stub_fc: cannot write " << o.log << "\n";
+      return 2;
+    }
+    fcs::write_controller_log_header(log);
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  int rc = 0;
+  try {
+    WireController wc(o, config, mission, map, *aircraft, log);
+    std::unique_ptr<evtol::io::ByteLink> link = evtol::io::open_link(o.link, static_cast<int>(o.connect_s * 1000));
+    spdlog::info("mission {} ({} legs) loaded; flight controller on {}", mission.name, mission.legs.size(),
+                 link->describe());
+    const auto t0 = Clock::now();
+    std::optional<Clock::time_point> done_at;
+    std::uint8_t buf[4096];
+    while (!g_stop.load()) {
+      const std::size_t n = link->read(buf, 20);
+      if (n > 0) {
+        const std::vector<std::uint8_t> out = wc.receive({buf, n});
+        if (!out.empty()) link->write(out);
+      }
+      const auto now = Clock::now();
+      if (o.exit_when_done && wc.finished()) {
+        if (!done_at) done_at = now;
+        if (now - *done_at > std::chrono::milliseconds(300)) break;  // the last answers are out
+      }
+      if (o.wall_s > 0 && std::chrono::duration<double>(now - t0).count() > o.wall_s) {
+        spdlog::error("--wall-s {} reached before the mission finished", o.wall_s);
+        rc = 1;
+        break;
+      }
+    }
+    const mav::ParserStats& p = wc.parser_stats();
+    spdlog::info("link done: {} frames, crc errors {}, unknown ids {}, skipped bytes {}", p.frames, p.crc_errors,
+                 p.unknown_messages, p.skipped_bytes);
+    if (wc.aborted()) rc = 1;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    rc = 1;
+  }
+  if (log) std::fclose(log);
+  return rc;
+}

@@ -1,0 +1,75 @@
+#pragma once
+// The simulator's side of a MAVLink HIL session, without the wire or DDS (the adapter
+// process is a thin loop around it; io_adapters/node/mavlink_adapter.cpp):
+//   encode_sample(frame k): the bytes for one sensor sample, HIL_GPS first when the
+//     sample has a new fix, then HIL_SENSOR, HIL_STATE_QUATERNION (truth) every
+//     state_every_frames frames, and SYSTEM_TIME and HEARTBEAT once per heartbeat_period_s
+//     of sim time. All timestamps are sim time.
+//   receive(bytes): the commands in them. Each HIL_ACTUATOR_CONTROLS answers the latest
+//     sample whose time_usec is not after its own (PX4's lockstep echoes the sample's
+//     time: the answer to HIL_SENSOR k is the command for frame k); one older than every
+//     sample still remembered is stale and dropped.
+// Counters for the adapter's status line: nothing bad on the wire is silent.
+
+#include <cstdint>
+#include <deque>
+#include <span>
+#include <vector>
+
+#include "io_adapters/mavlink/channel_map.h"
+#include "io_adapters/mavlink/frame.h"
+#include "sim_core/sensors/sensor_suite.h"
+#include "sim_core/sim/vehicle_truth.h"
+
+namespace evtol::mavlink {
+
+struct HilSessionConfig {
+  int state_every_frames = 1;      // HIL_STATE_QUATERNION rate divider; 0: never
+  double heartbeat_period_s = 1.0;
+  std::uint8_t system_id = 1, component_id = 51;
+};
+
+struct HilAnswer {
+  std::uint64_t frame = 0;
+  std::int64_t sim_time_ns = 0;
+  MappedCommand command;
+};
+
+struct HilSessionStats {
+  std::uint64_t samples_sent = 0, bytes_sent = 0, bytes_received = 0, answers = 0, stale_answers = 0,
+                bad_answers = 0, heartbeats_received = 0, other_messages = 0;
+};
+
+class HilSimSession {
+ public:
+  // The map is checked against the aircraft here (std::invalid_argument on a mismatch).
+  HilSimSession(ChannelMap map, const Aircraft& aircraft, HilSessionConfig config = {});
+
+  std::vector<std::uint8_t> encode_sample(const SensorFrame& s, const VehicleTruth* truth);
+  std::vector<HilAnswer> receive(std::span<const std::uint8_t> bytes);
+  // Forget the samples sent (a sim reset: frame numbers start again).
+  void reset();
+
+  const HilSessionStats& stats() const { return stats_; }
+  const ParserStats& parser_stats() const { return parser_.stats(); }
+  // The autopilot's last HEARTBEAT base_mode (0 before one came).
+  std::uint8_t peer_base_mode() const { return peer_base_mode_; }
+
+ private:
+  struct Sent {
+    std::uint64_t time_usec, frame;
+    std::int64_t time_ns;
+  };
+  void append(std::vector<std::uint8_t>& out, const Message& m);
+  ChannelMap map_;
+  const Aircraft& aircraft_;
+  HilSessionConfig config_;
+  Parser parser_;
+  SequenceCounter seq_;
+  std::deque<Sent> sent_;
+  std::int64_t next_heartbeat_ns_ = 0;
+  std::uint8_t peer_base_mode_ = 0;
+  HilSessionStats stats_;
+};
+
+}  // namespace evtol::mavlink
