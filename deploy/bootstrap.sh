@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   valgrind xfoil python3 python3-matplotlib
+  python3-can python3-canmatrix python3-serial
+  clang libclang-rt-14-dev
 )
 # Node.js and npm for the independent protocol peers the tests talk to (tests/peers);
 # Debian's, unless a node with npm is already there.

@@ -15,6 +15,13 @@ add_library(evtol_serial serial/serial_port.cpp link/pty_link.cpp link/tcp_link.
 target_include_directories(evtol_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_serial PRIVATE evtol_warnings)
 
+# CAN: SLCAN codec and port, DBC files, HIL over CAN by the DBC's layout (no DDS).
+add_library(evtol_can can/slcan.cpp can/slcan_port.cpp can/socketcan.cpp can/can_port.cpp can/dbc.cpp
+            can/can_hil.cpp)
+target_link_libraries(evtol_can PUBLIC sim_core evtol_serial PRIVATE evtol_warnings)
+
 # The adapter processes (the only part of io_adapters that links Fast DDS).
 add_executable(mavlink_serial_adapter node/mavlink_adapter.cpp)
 target_link_libraries(mavlink_serial_adapter PRIVATE evtol_mavlink_hil evtol_serial evtol_node evtol_warnings)
+add_executable(can_adapter node/can_adapter.cpp)
+target_link_libraries(can_adapter PRIVATE evtol_can evtol_serial evtol_node evtol_warnings)

@@ -64,9 +64,10 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 
 # Protocol codecs (io_adapters, no DDS).
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
-  unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp)
+  unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
+  unit/socketcan_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
 gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
@@ -92,19 +93,20 @@ add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 # The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
 evtol_node_gtest(flight_tests integration/flight_test.cpp)
 target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
-    EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>")
-add_dependencies(flight_tests evtol_sim evtol_stub evtol_stub_fc mavlink_serial_adapter)
+    EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
+    EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>")
+add_dependencies(flight_tests evtol_sim evtol_stub evtol_stub_fc mavlink_serial_adapter can_adapter)
 
-# mavlink_serial_adapter between evtol_sim and a peer on the wire: node-mavlink (an
-# independent implementation, installed in tests/peers by deploy/bootstrap.sh) and a
-# board on a pseudo-terminal.
+# The adapters between evtol_sim and a peer on the wire: node-mavlink (an independent
+# implementation, installed in tests/peers by deploy/bootstrap.sh), a board on a
+# pseudo-terminal, python-can with canmatrix (Debian packages).
 find_program(EVTOL_NODE node)
 if(NOT EVTOL_NODE)
   set(EVTOL_NODE "")
 endif()
-evtol_node_gtest(adapter_tests integration/mavlink_adapter_test.cpp)
+evtol_node_gtest(adapter_tests integration/mavlink_adapter_test.cpp integration/can_adapter_test.cpp)
 target_link_libraries(adapter_tests PRIVATE evtol_mavlink_hil evtol_serial)
 target_compile_definitions(adapter_tests PRIVATE EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
-    EVTOL_NODE_EXE="${EVTOL_NODE}")
-add_dependencies(adapter_tests evtol_sim mavlink_serial_adapter)
+    EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>" EVTOL_NODE_EXE="${EVTOL_NODE}")
+add_dependencies(adapter_tests evtol_sim mavlink_serial_adapter can_adapter)
 add_dependencies(unit_tests evtol_analyze evtol_fit_correction)

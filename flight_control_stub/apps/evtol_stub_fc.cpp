@@ -1,18 +1,23 @@
 // evtol_stub_fc: the flight-control stub as a "flight controller" on the far side of a
 // wire, speaking the MAVLink HIL an autopilot board speaks (issue 7's HIL chain:
-// evtol_sim -> DDS -> mavlink_serial_adapter -> serial / pty / TCP -> this -> back).
-// No DDS here: it sees HIL_SENSOR and HIL_GPS only (io_adapters/mavlink/hil_receiver.h),
+// evtol_sim -> DDS -> mavlink_serial_adapter -> serial / pty / TCP -> this -> back), or
+// CAN frames by a DBC over SLCAN (--protocol can: evtol_sim -> DDS -> can_adapter ->
+// SLCAN -> this; io_adapters/can/can_hil.h, the sync frame ends a sample, the status
+// frame ends the answer).
+// No DDS here: with MAVLink it sees HIL_SENSOR and HIL_GPS only (io_adapters/mavlink/hil_receiver.h),
 // runs one control cycle per HIL_SENSOR and answers it with HIL_ACTUATOR_CONTROLS
 // carrying the same time_usec (PX4's lockstep convention), through the channel map's
 // inverse. A HIL_SENSOR with the time it has just answered gets the same answer again;
 // time going backwards (a sim reset) restarts the controller. HEARTBEAT once per sim
 // second, with SAFETY_ARMED when armed.
 //
-//   evtol_stub_fc --controller FILE --mission FILE --channel-map FILE --link SPEC
+//   evtol_stub_fc --controller FILE --mission FILE --link SPEC
+//                 (--channel-map FILE | --protocol can --dbc FILE [--bitrate BPS] [--slcan-role host|device])
 //                 [--frame-s S] [--log CSV] [--exit-when-done] [--wall-s S]
 //                 [--connect-s S] [--log-level LEVEL]
 //   SPEC: pty:PATH (the board end of a pseudo-terminal; the adapter opens PATH),
-//         serial:DEVICE[:BAUD], tcp:HOST:PORT (PX4-style, to an adapter listening).
+//         serial:DEVICE[:BAUD], tcp:HOST:PORT (PX4-style, to an adapter listening; MAVLink),
+//         socketcan:IFNAME (CAN).
 // The controller log's frame column is time / --frame-s (0.02, the sim's frame).
 // Exit 0: stopped by a signal, or the mission finished with --exit-when-done;
 // 1: aborted, link failure, or not finished by --wall-s; 2: bad input.
@@ -32,6 +37,9 @@
 #include <spdlog/spdlog.h>
 
 #include "flight_control_stub/controller_log.h"
+#include "io_adapters/can/can_hil.h"
+#include "io_adapters/can/can_port.h"
+#include "io_adapters/can/slcan.h"
 #include "flight_control_stub/flight_controller.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/channel_map.h"
@@ -50,15 +58,17 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
 struct Options {
-  std::string controller, mission, channel_map, link, log, level = "info";
+  std::string controller, mission, channel_map, link, log, level = "info", protocol = "mavlink", dbc, role;
   double frame_s = 0.02, wall_s = 0.0, connect_s = 30.0;
+  int bitrate = 500000;
   bool exit_when_done = false;
 };
 
 [[noreturn]] void usage(const std::string& e) {
   std::cerr << "evtol_stub_fc: " << e << "\n"
-            << "usage: evtol_stub_fc --controller FILE --mission FILE --channel-map FILE --link SPEC [--frame-s S]\n"
-            << "                     [--log CSV] [--exit-when-done] [--wall-s S] [--connect-s S] [--log-level LEVEL]\n"
+            << "usage: evtol_stub_fc --controller FILE --mission FILE --link SPEC\n"
+            << "           (--channel-map FILE | --protocol can --dbc FILE [--bitrate BPS] [--slcan-role host|device])\n"
+            << "           [--frame-s S] [--log CSV] [--exit-when-done] [--wall-s S] [--connect-s S] [--log-level LEVEL]\n"
             << "  SPEC: pty:PATH | serial:DEVICE[:BAUD] | tcp:HOST:PORT\n";
   std::exit(2);
 }
@@ -101,6 +111,27 @@ class WireController {
   bool finished() const { return fc_->telemetry().finished; }
   bool aborted() const { return fc_->telemetry().abort_reason.has_value(); }
   const mav::ParserStats& parser_stats() const { return parser_.stats(); }
+
+  // CAN: one control cycle per complete sample; the command frames for it.
+  std::vector<evtol::can::CanFrame> can_cycle(evtol::can::CanFcSession& session, const evtol::can::CanFrame& f) {
+    const std::optional<evtol::SensorFrame> got = session.receive(f);
+    if (!got) return {};
+    const std::uint64_t t = static_cast<std::uint64_t>(got->time_ns / 1000);
+    if (have_last_ && t == last_time_usec_) return last_can_;  // the sample again: the same answer
+    if (have_last_ && t < last_time_usec_) {
+      spdlog::warn("sample time {} us after {} us: the sim was reset; the controller starts over", t, last_time_usec_);
+      restart();
+    }
+    evtol::SensorFrame s = *got;
+    s.frame = static_cast<std::uint64_t>(std::llround(static_cast<double>(s.time_ns) * 1e-9 / o_.frame_s));
+    const fcs::ControllerOutput& out = fc_->step(s);
+    last_can_ = session.encode_command(out.controls, out.armed, t);
+    last_time_usec_ = t;
+    have_last_ = true;
+    if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
+    report(out);
+    return last_can_;
+  }
 
  private:
   void restart() {
@@ -191,6 +222,7 @@ class WireController {
   mav::Parser parser_;
   mav::SequenceCounter seq_;
   std::vector<std::uint8_t> last_;
+  std::vector<evtol::can::CanFrame> last_can_;
   std::uint64_t last_time_usec_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
   bool have_last_ = false, warned_map_ = false, reported_abort_ = false, reported_finish_ = false;
@@ -211,6 +243,10 @@ int main(int argc, char** argv) {
       if (a == "--controller") o.controller = value();
       else if (a == "--mission") o.mission = value();
       else if (a == "--channel-map") o.channel_map = value();
+      else if (a == "--protocol") o.protocol = value();
+      else if (a == "--dbc") o.dbc = value();
+      else if (a == "--bitrate") o.bitrate = std::stoi(value());
+      else if (a == "--slcan-role") o.role = value();
       else if (a == "--link") o.link = value();
       else if (a == "--frame-s") o.frame_s = std::stod(value());
       else if (a == "--log") o.log = value();
@@ -223,9 +259,11 @@ int main(int argc, char** argv) {
       usage(a + ": expected a number");
     }
   }
-  if (o.controller.empty() || o.mission.empty() || o.channel_map.empty() || o.link.empty()) {
-    usage("--controller, --mission, --channel-map and --link are required");
-  }
+  if (o.controller.empty() || o.mission.empty() || o.link.empty()) usage("--controller, --mission and --link are required");
+  if (o.protocol != "mavlink" && o.protocol != "can") usage("--protocol: expected mavlink or can");
+  if (o.protocol == "mavlink" && o.channel_map.empty()) usage("--channel-map is required with MAVLink");
+  if (o.protocol == "can" && o.dbc.empty()) usage("--dbc is required with --protocol can");
+  if (!o.role.empty() && o.role != "host" && o.role != "device") usage("--slcan-role: expected host or device");
   if (!(o.frame_s > 0.0)) usage("--frame-s must be > 0");
   spdlog::set_level(spdlog::level::from_str(o.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [stub-fc] [%l] %v");
@@ -233,13 +271,20 @@ int main(int argc, char** argv) {
   fcs::Mission mission;
   mav::ChannelMap map;
   std::unique_ptr<evtol::Aircraft> aircraft;
+  std::unique_ptr<evtol::can::CanHilLayout> layout;
   try {
     config = fcs::load_controller_config(o.controller);
     mission = fcs::load_mission_file(o.mission);
     fcs::validate_mission(mission, config);
     aircraft = std::make_unique<evtol::Aircraft>(evtol::load_aircraft_file(config.aircraft_file));
-    map = mav::load_channel_map(o.channel_map);
-    if (map.rotors != aircraft->rotor_count() || map.surfaces != aircraft->control_surface_count()) {
+    if (o.protocol == "can") {
+      layout = std::make_unique<evtol::can::CanHilLayout>(evtol::can::load_dbc(o.dbc), aircraft->rotor_count(),
+                                                           aircraft->control_surface_count());
+      evtol::can::slcan_bitrate_command(o.bitrate);
+    } else {
+      map = mav::load_channel_map(o.channel_map);
+    }
+    if (!layout && (map.rotors != aircraft->rotor_count() || map.surfaces != aircraft->control_surface_count())) {
       throw std::invalid_argument(o.channel_map + ": a map for " + std::to_string(map.rotors) + " rotors and " +
                                   std::to_string(map.surfaces) + " surfaces; the aircraft has " +
                                   std::to_string(aircraft->rotor_count()) + " and " +
@@ -265,17 +310,36 @@ int main(int argc, char** argv) {
   int rc = 0;
   try {
     WireController wc(o, config, mission, map, *aircraft, log);
-    std::unique_ptr<evtol::io::ByteLink> link = evtol::io::open_link(o.link, static_cast<int>(o.connect_s * 1000));
-    spdlog::info("mission {} ({} legs) loaded; flight controller on {}", mission.name, mission.legs.size(),
-                 link->describe());
+    std::unique_ptr<evtol::io::ByteLink> link;
+    std::unique_ptr<evtol::can::CanPort> can_port;
+    std::unique_ptr<evtol::can::CanFcSession> can_session;
+    if (layout) {
+      // A board with a CAN port behind a pty plays the dongle (device seat); on a real
+      // serial port it is the host of its dongle; or a kernel CAN interface.
+      can_port = evtol::can::open_can_port(o.link, o.role, o.bitrate, static_cast<int>(o.connect_s * 1000));
+      can_session = std::make_unique<evtol::can::CanFcSession>(*layout);
+    } else {
+      link = evtol::io::open_link(o.link, static_cast<int>(o.connect_s * 1000));
+    }
+    spdlog::info("mission {} ({} legs) loaded; flight controller on {} ({})", mission.name, mission.legs.size(),
+                 can_port ? can_port->describe() : link->describe(), can_port ? "CAN" : "MAVLink");
     const auto t0 = Clock::now();
     std::optional<Clock::time_point> done_at;
     std::uint8_t buf[4096];
     while (!g_stop.load()) {
-      const std::size_t n = link->read(buf, 20);
-      if (n > 0) {
-        const std::vector<std::uint8_t> out = wc.receive({buf, n});
-        if (!out.empty()) link->write(out);
+      if (can_port) {
+        std::vector<evtol::can::CanFrame> out;
+        for (const evtol::can::CanFrame& f : can_port->receive(20)) {
+          const std::vector<evtol::can::CanFrame> answer = wc.can_cycle(*can_session, f);
+          out.insert(out.end(), answer.begin(), answer.end());
+        }
+        can_port->send(out);
+      } else {
+        const std::size_t n = link->read(buf, 20);
+        if (n > 0) {
+          const std::vector<std::uint8_t> out = wc.receive({buf, n});
+          if (!out.empty()) link->write(out);
+        }
       }
       const auto now = Clock::now();
       if (o.exit_when_done && wc.finished()) {
@@ -288,9 +352,16 @@ int main(int argc, char** argv) {
         break;
       }
     }
-    const mav::ParserStats& p = wc.parser_stats();
-    spdlog::info("link done: {} frames, crc errors {}, unknown ids {}, skipped bytes {}", p.frames, p.crc_errors,
-                 p.unknown_messages, p.skipped_bytes);
+    if (can_port) {
+      const evtol::can::CanPortStats p = can_port->port_stats();
+      const evtol::can::CanHilStats& c = can_session->stats();
+      spdlog::info("link done: {} frames, bad lines {}, unknown ids {}, wrong lengths {}, saturated {}",
+                   p.frames_received, p.bad_input, c.unknown_ids, c.wrong_lengths, c.saturated);
+    } else {
+      const mav::ParserStats& p = wc.parser_stats();
+      spdlog::info("link done: {} frames, crc errors {}, unknown ids {}, skipped bytes {}", p.frames, p.crc_errors,
+                   p.unknown_messages, p.skipped_bytes);
+    }
     if (wc.aborted()) rc = 1;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -108,8 +108,9 @@ struct Flight {
 };
 
 // How the controller reaches the sim: the stub on DDS, or the stub as a flight
-// controller behind mavlink_serial_adapter on a pseudo-terminal (921600 baud) or TCP.
-enum class Chain { kDds, kMavlinkPty, kMavlinkTcp };
+// controller behind mavlink_serial_adapter on a pseudo-terminal (921600 baud) or TCP, or
+// behind can_adapter (CAN frames by config/can/paper_evtol.dbc, SLCAN on a pty).
+enum class Chain { kDds, kMavlinkPty, kMavlinkTcp, kCanPty };
 
 Flight fly(const std::string& tag, bool interference, const std::string& mode = "lockstep",
            const std::string& mission = "config/missions/paper_profile.yaml", Chain chain = Chain::kDds) {
@@ -125,6 +126,18 @@ Flight fly(const std::string& tag, bool interference, const std::string& mode = 
                                  "--domain", domain, "--log", dir + "/controller.csv", "--exit-when-done", "--wall-s",
                                  "400"},
         dir + "/stub.log");
+  } else if (chain == Chain::kCanPty) {
+    const std::string pty = dir + "/ttyCAN", dbc = test::source_path("config/can/paper_evtol.dbc");
+    stub = std::make_unique<test::Process>(
+        std::vector<std::string>{EVTOL_STUB_FC_EXE, "--controller", controller, "--mission", test::source_path(mission),
+                                 "--protocol", "can", "--dbc", dbc, "--link", "pty:" + pty, "--log",
+                                 dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
+        dir + "/stub.log");
+    adapter = std::make_unique<test::Process>(
+        std::vector<std::string>{EVTOL_CAN_ADAPTER_EXE, "--link", "serial:" + pty + ":921600", "--dbc", dbc,
+                                 "--aircraft", test::source_path("config/aircraft/paper_evtol.yaml"), "--domain",
+                                 domain},
+        dir + "/adapter.log");
   } else {
     // A port of our own for TCP (PX4's 4560 may be taken on a shared machine).
     const std::string tcp = "127.0.0.1:" + std::to_string(45600 + getpid() % 1000);
@@ -229,6 +242,17 @@ TEST(WholeFlight, PaperProfileThroughTheMavlinkSerialChain) {
   check_paper_profile(f);
   EXPECT_NE(f.adapter_log.find("crc errors 0, unknown ids 0"), std::string::npos) << f.adapter_log;
   EXPECT_NE(f.stub_log.find("crc errors 0, unknown ids 0"), std::string::npos) << f.stub_log;
+}
+
+// The CAN chain: evtol_sim -> DDS -> can_adapter -> SLCAN on a pseudo-terminal -> the stub
+// as a flight controller decoding the DBC's frames -> back.
+TEST(WholeFlight, PaperProfileThroughTheCanChain) {
+  const Flight f = fly("can", true, "lockstep", "config/missions/paper_profile.yaml", Chain::kCanPty);
+  check_paper_profile(f);
+  EXPECT_NE(f.adapter_log.find("stale 0, incomplete 0, unknown ids 0, wrong lengths 0, saturated 0, bad lines 0, BEL errors 0"),
+            std::string::npos)
+      << f.adapter_log;
+  EXPECT_NE(f.stub_log.find("bad lines 0, unknown ids 0, wrong lengths 0, saturated 0"), std::string::npos) << f.stub_log;
 }
 
 // The PX4 simulator convention over TCP (the adapter listens, the controller connects), a

@@ -1,0 +1,20 @@
+# libFuzzer targets for the wire parsers (issue 7: MAVLink, SLCAN, DBC). A build of their
+# own with clang (tests/fuzz/run_fuzz.sh), compiled from the parsers' sources alone so the
+# rest of the project does not need clang:
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
+cmake_minimum_required(VERSION 3.20)
+project(evtol_fuzz CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+set(flags -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+function(evtol_fuzzer name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${root})
+  target_compile_options(${name} PRIVATE ${flags})
+  target_link_options(${name} PRIVATE ${flags})
+endfunction()
+evtol_fuzzer(mavlink_parser_fuzz mavlink_parser_fuzz.cpp ${root}/io_adapters/mavlink/frame.cpp
+             ${root}/io_adapters/mavlink/message.cpp)
+evtol_fuzzer(slcan_parser_fuzz slcan_parser_fuzz.cpp ${root}/io_adapters/can/slcan.cpp)
+evtol_fuzzer(dbc_parser_fuzz dbc_parser_fuzz.cpp ${root}/io_adapters/can/dbc.cpp)

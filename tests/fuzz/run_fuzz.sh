@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (build-fuzz/) and runs each for a bounded time
+# from seeds we write here (golden MAVLink frames, SLCAN lines, the shipped DBC).
+#   tests/fuzz/run_fuzz.sh [SECONDS_PER_TARGET]   (default 20; run_tests.sh calls it)
+# Exit non-zero when a target finds a crash, a hang or a sanitizer error (its input is
+# kept in build-fuzz/artifacts/).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-20}
+cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ > /dev/null
+cmake --build build-fuzz -j2
+mkdir -p build-fuzz/seeds/mavlink build-fuzz/seeds/slcan build-fuzz/seeds/dbc build-fuzz/artifacts
+# Seeds: the golden frames' hex as bytes, SLCAN examples, the shipped DBC.
+python=$(command -v /usr/bin/python3 || command -v python3)
+"$python" - <<'PY'
+import re
+text = open("../shared/specs/mavlink_golden_frames.txt").read() if __import__("os").path.exists("../shared/specs/mavlink_golden_frames.txt") else ""
+for i, line in enumerate(text.splitlines()):
+    m = re.search(r"\):\s*((?:[0-9A-F]{2}\s*)+)$", line)
+    if m:
+        open("build-fuzz/seeds/mavlink/golden%d" % i, "wb").write(bytes.fromhex(m.group(1)))
+# HEARTBEAT sys 1 comp 1 seq 0 (the first golden frame), so there is a seed without ../shared.
+open("build-fuzz/seeds/mavlink/heartbeat", "wb").write(bytes.fromhex("FD09000000010100000000000000020C810403638C"))
+for i, l in enumerate(["t1230\r", "t4563112233\r", "T12ABCDEF2AA55\r", "r1230\r", "b0109" + "A5" * 12 + "\r", "z\r\x07S6\rO\r"]):
+    open("build-fuzz/seeds/slcan/s%d" % i, "w").write(l)
+PY
+cp config/can/paper_evtol.dbc build-fuzz/seeds/dbc/
+for t in mavlink slcan dbc; do
+  echo "fuzz: ${t}_parser_fuzz for ${seconds} s"
+  rc=0
+  build-fuzz/${t}_parser_fuzz -max_total_time="$seconds" -timeout=5 -rss_limit_mb=1024 -print_final_stats=1 \
+    -artifact_prefix=build-fuzz/artifacts/ build-fuzz/seeds/$t > build-fuzz/$t.log 2>&1 || rc=$?
+  grep -E "^(stat::number_of_executed_units|SUMMARY)" build-fuzz/$t.log || true
+  if [ "$rc" -ne 0 ]; then
+    tail -30 build-fuzz/$t.log >&2
+    echo "fuzz: ${t}_parser_fuzz found a problem (input in build-fuzz/artifacts/)" >&2
+    exit 1
+  fi
+done
+echo "fuzz: no findings"
