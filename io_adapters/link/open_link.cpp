@@ -4,6 +4,7 @@
 
 #include "io_adapters/link/pty_link.h"
 #include "io_adapters/link/tcp_link.h"
+#include "io_adapters/link/udp_link.h"
 #include "io_adapters/serial/serial_port.h"
 
 namespace evtol::io {
@@ -37,7 +38,8 @@ std::unique_ptr<ByteLink> open_link(const std::string& spec, int timeout_ms) {
   const std::string kind = spec.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
   if (colon == std::string::npos || rest.empty()) {
-    throw std::invalid_argument("link '" + spec + "': expected serial:DEVICE[:BAUD], pty:PATH, tcp-listen:HOST:PORT or tcp:HOST:PORT");
+    throw std::invalid_argument("link '" + spec + "': expected serial:DEVICE[:BAUD], pty:PATH, tcp-listen:HOST:PORT, tcp:HOST:PORT, "
+                                "udp:HOST:PORT or udp-bind:HOST:PORT");
   }
   if (kind == "serial") {
     const auto c = rest.rfind(':');
@@ -55,7 +57,16 @@ std::unique_ptr<ByteLink> open_link(const std::string& spec, int timeout_ms) {
     const auto [host, port] = host_port(rest, spec);
     return TcpLink::connect(host, port, timeout_ms);
   }
-  throw std::invalid_argument("link '" + spec + "': unknown kind '" + kind + "' (serial, pty, tcp-listen, tcp)");
+  if (kind == "udp") {
+    const auto [host, port] = host_port(rest, spec);
+    return UdpLink::to(host, port);
+  }
+  if (kind == "udp-bind") {
+    const auto [host, port] = host_port(rest, spec);
+    return UdpLink::bind(host, port);
+  }
+  throw std::invalid_argument("link '" + spec + "': unknown kind '" + kind +
+                              "' (serial, pty, tcp-listen, tcp, udp, udp-bind)");
 }
 
 }  // namespace evtol::io

@@ -4,6 +4,8 @@
 //   pty:PATH               the board end of a pseudo-terminal; PATH links to its slave
 //   tcp-listen:HOST:PORT   the simulator side of PX4's convention (127.0.0.1:4560)
 //   tcp:HOST:PORT          the autopilot side
+//   udp:HOST:PORT          the simulator side of PX4's UDP mode (-u PORT): sends to the autopilot
+//   udp-bind:HOST:PORT     the autopilot side: binds, answers the last sender
 // Throws std::invalid_argument for a malformed spec (saying what was expected) and
 // LinkError when the link cannot be opened within timeout_ms.
 

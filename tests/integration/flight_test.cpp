@@ -110,7 +110,7 @@ struct Flight {
 // How the controller reaches the sim: the stub on DDS, or the stub as a flight
 // controller behind mavlink_serial_adapter on a pseudo-terminal (921600 baud) or TCP, or
 // behind can_adapter (CAN frames by config/can/paper_evtol.dbc, SLCAN on a pty).
-enum class Chain { kDds, kMavlinkPty, kMavlinkTcp, kCanPty };
+enum class Chain { kDds, kMavlinkPty, kMavlinkTcp, kMavlinkUdp, kCanPty };
 
 Flight fly(const std::string& tag, bool interference, const std::string& mode = "lockstep",
            const std::string& mission = "config/missions/paper_profile.yaml", Chain chain = Chain::kDds) {
@@ -142,16 +142,19 @@ Flight fly(const std::string& tag, bool interference, const std::string& mode = 
     // A port of our own for TCP (PX4's 4560 may be taken on a shared machine).
     const std::string tcp = "127.0.0.1:" + std::to_string(45600 + getpid() % 1000);
     const std::string pty = dir + "/ttyFC";
+    const std::string fc_link = chain == Chain::kMavlinkPty   ? "pty:" + pty
+                                : chain == Chain::kMavlinkTcp ? "tcp:" + tcp
+                                                              : "udp-bind:" + tcp;
+    const std::string sim_link = chain == Chain::kMavlinkPty   ? "serial:" + pty + ":921600"
+                                 : chain == Chain::kMavlinkTcp ? "tcp-listen:" + tcp
+                                                               : "udp:" + tcp;
     stub = std::make_unique<test::Process>(
         std::vector<std::string>{EVTOL_STUB_FC_EXE, "--controller", controller, "--mission", test::source_path(mission),
-                                 "--channel-map", channels, "--link",
-                                 chain == Chain::kMavlinkPty ? "pty:" + pty : "tcp:" + tcp, "--log",
+                                 "--channel-map", channels, "--link", fc_link, "--log",
                                  dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
         dir + "/stub.log");
     adapter = std::make_unique<test::Process>(
-        std::vector<std::string>{EVTOL_ADAPTER_EXE, "--link",
-                                 chain == Chain::kMavlinkPty ? "serial:" + pty + ":921600" : "tcp-listen:" + tcp,
-                                 "--channel-map", channels, "--aircraft",
+        std::vector<std::string>{EVTOL_ADAPTER_EXE, "--link", sim_link, "--channel-map", channels, "--aircraft",
                                  test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", domain},
         dir + "/adapter.log");
   }
@@ -259,6 +262,17 @@ TEST(WholeFlight, PaperProfileThroughTheCanChain) {
 // hop in a realtime sim.
 TEST(WholeFlight, AHopThroughMavlinkOverTcpInARealtimeSim) {
   const Flight f = fly("tcp", true, "realtime", "config/missions/hover_hop.yaml", Chain::kMavlinkTcp);
+  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
+  EXPECT_EQ(f.rec.wow.back(), 1);
+  EXPECT_EQ(f.rec.mode.back(), "on_ground");
+  double hmax = 0.0;
+  for (double h : f.rec.h) hmax = std::max(hmax, h);
+  EXPECT_NEAR(hmax, 20.0, 2.0);
+}
+
+// PX4's UDP mode (the autopilot binds, the simulator sends first), a hop in lockstep.
+TEST(WholeFlight, AHopThroughMavlinkOverUdpInLockstep) {
+  const Flight f = fly("udp", true, "lockstep", "config/missions/hover_hop.yaml", Chain::kMavlinkUdp);
   ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
   EXPECT_EQ(f.rec.wow.back(), 1);
   EXPECT_EQ(f.rec.mode.back(), "on_ground");

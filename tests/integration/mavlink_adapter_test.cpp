@@ -26,6 +26,7 @@
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/uart_model.h"
 
 namespace evtol {
 namespace {
@@ -187,6 +188,25 @@ class Board {
     return last_;
   }
   void write(const std::vector<std::uint8_t>& b) { link_.write(b); }
+  // The answer for a sample time, as bytes.
+  std::vector<std::uint8_t> answer_bytes(std::uint64_t time_usec) {
+    AircraftControls u = aircraft_.make_controls();
+    for (double& c : u.rotor_collective_rad) c = deg_to_rad(5.0);
+    return mavlink::encode_v2(mavlink::encode_actuator_controls(map_, u, true, time_usec), seq_.next(), 1, 1);
+  }
+  // Reads for timeout_s; the sample times seen (parsed at the right baud).
+  std::vector<std::uint64_t> listen(double timeout_s) {
+    std::vector<std::uint64_t> times;
+    std::uint8_t buf[4096];
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < until) {
+      const std::size_t n = link_.read(buf, 20);
+      for (const mavlink::ParsedFrame& f : parser_.push({buf, n})) {
+        if (f.header.message_id == mavlink::hil_sensor().id) times.push_back(f.message.get_u64("time_usec"));
+      }
+    }
+    return times;
+  }
 
  private:
   io::PtyLink link_;
@@ -236,6 +256,51 @@ TEST(MavlinkAdapter, GarbageIsCountedAndAVanishedSerialDeviceIsReconnected) {
   EXPECT_NE(log.find("link lost"), std::string::npos) << log;
   EXPECT_NE(log.find("link reconnects 1"), std::string::npos) << log;
   EXPECT_EQ(log.find("crc errors 0,"), std::string::npos) << "the garbage was counted: " << log;
+  EXPECT_NE(sim.log().find("no command for frame"), std::string::npos) << sim.log();
+  std::filesystem::remove_all(dir);
+}
+
+// The controller's UART at 115200 while the adapter's runs at 921600: every answer arrives
+// as what a UART at the wrong rate makes of it (tests/support/uart_model.h). The adapter
+// counts the garbage, publishes no command from it, stays up; the sim runs on its
+// no-command policy.
+TEST(MavlinkAdapter, ABaudMismatchIsCountedGarbageNeverACommand) {
+  // The model first: the same rate is the identity, a mismatch is not.
+  const std::vector<std::uint8_t> probe{0xFD, 0x00, 0x55, 0xAA, 0x7E, 0x81};
+  EXPECT_EQ(test::uart_as_received(probe, 921600, 921600), probe);
+  EXPECT_NE(test::uart_as_received(probe, 115200, 921600), probe);
+  const std::string dir = std::filesystem::temp_directory_path() / ("evtol_baud_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string domain = std::to_string(test_domain() + 2);
+  const std::string tty = dir + "/ttyFC";
+  Board board(tty);
+  test::Process adapter({EVTOL_ADAPTER_EXE, "--link", "serial:" + tty + ":921600", "--channel-map",
+                         test::source_path("config/mavlink/paper_evtol_channels.yaml"), "--aircraft",
+                         test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", domain},
+                        dir + "/adapter.log");
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", test::source_path("config/scenarios/paper_ground.yaml"), "--mode",
+                     "lockstep", "--domain", domain, "--frames", "100000"},
+                    dir + "/sim.log");
+  const std::vector<std::uint64_t> seen = board.listen(4.0);
+  ASSERT_FALSE(seen.empty()) << adapter.log();
+  for (int burst = 0; burst < 20; ++burst) {  // answers to every sample seen, garbled by the baud mismatch
+    std::vector<std::uint8_t> sent;
+    for (std::uint64_t t : seen) {
+      const std::vector<std::uint8_t> a = board.answer_bytes(t);
+      sent.insert(sent.end(), a.begin(), a.end());
+    }
+    board.write(test::uart_as_received(sent, 115200, 921600));
+    board.listen(0.05);
+  }
+  board.listen(1.0);
+  EXPECT_EQ(adapter.wait(0.0), -1) << "the adapter is still up";
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(30.0), 0);
+  adapter.signal(SIGTERM);
+  EXPECT_EQ(adapter.wait(10.0), 0);
+  const std::string log = adapter.log();
+  EXPECT_NE(log.find("samples sent, 0 commands published"), std::string::npos) << log;
+  EXPECT_EQ(log.find("skipped bytes 0,"), std::string::npos) << "the garbage was counted: " << log;
   EXPECT_NE(sim.log().find("no command for frame"), std::string::npos) << sim.log();
   std::filesystem::remove_all(dir);
 }

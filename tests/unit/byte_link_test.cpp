@@ -79,6 +79,21 @@ TEST(TcpLink, SimulatorListensAutopilotConnectsBytesCrossAndAPeerClosing) {
       LinkError);
 }
 
+TEST(UdpLink, TheSimulatorSendsFirstAndTheAutopilotAnswersTheSender) {
+  const int port = 48000 + static_cast<int>(getpid() % 1000);
+  std::unique_ptr<ByteLink> autopilot = open_link("udp-bind:127.0.0.1:" + std::to_string(port), 100);
+  const std::vector<std::uint8_t> early{9, 9};
+  autopilot->write(early);  // no peer yet: dropped, not an error
+  std::unique_ptr<ByteLink> sim = open_link("udp:127.0.0.1:" + std::to_string(port), 100);
+  const std::vector<std::uint8_t> frame(200, 0x5A);
+  sim->write(frame);
+  EXPECT_EQ(read_n(*autopilot, frame.size()), frame);
+  const std::vector<std::uint8_t> reply{1, 2, 3, 4};
+  autopilot->write(reply);
+  EXPECT_EQ(read_n(*sim, reply.size()), reply);
+  EXPECT_THROW(open_link("udp-bind:127.0.0.1:" + std::to_string(port), 100), LinkError) << "the port is taken";
+}
+
 TEST(OpenLink, MalformedSpecsAndUnreachablePeersAreRefusedWithTheReason) {
   auto error = [](const std::string& spec) {
     try {
@@ -94,7 +109,8 @@ TEST(OpenLink, MalformedSpecsAndUnreachablePeersAreRefusedWithTheReason) {
   EXPECT_NE(error("tcp:localhost:4560").find("'localhost' is not an IPv4 address"), std::string::npos);
   EXPECT_NE(error("tcp:127.0.0.1:99999").find("out of 1..65535"), std::string::npos);
   EXPECT_NE(error("tcp:127.0.0.1:1").find("cannot connect within 100 ms"), std::string::npos);
-  EXPECT_NE(error("udp:127.0.0.1:14550").find("unknown kind 'udp'"), std::string::npos);
+  EXPECT_NE(error("udpx:127.0.0.1:14550").find("unknown kind 'udpx'"), std::string::npos);
+  EXPECT_NE(error("udp:127.0.0.1").find("expected HOST:PORT"), std::string::npos);
 }
 
 }  // namespace
