@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "io_adapters/mavlink/crc.h"
 #include "io_adapters/mavlink/hil_messages.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/math/units.h"
@@ -116,6 +117,45 @@ TEST(HilSession, BadBytesAreCountedAndTheGoodFramesAroundThemStillArrive) {
   EXPECT_GE(p.unknown_messages, 1u);
   EXPECT_GE(p.skipped_bytes, noise.size());
   EXPECT_EQ(session.stats().answers, got.size());
+}
+
+// A frame whose CRC is right but whose payload is longer than its message allows, and a
+// HIL_ACTUATOR_CONTROLS checked with another message's CRC_EXTRA (a peer on another
+// dialect version): both counted, neither applied.
+TEST(HilSession, OversizeFramesAndAWrongCrcExtraAreCounted) {
+  HilSimSession session(map(), paper());
+  session.encode_sample(sample(1, false), nullptr);
+  auto framed = [](std::uint32_t id, const std::vector<std::uint8_t>& payload, std::uint8_t crc_extra) {
+    std::vector<std::uint8_t> f;
+    f.reserve(12 + payload.size());
+    for (const std::uint32_t b : {0xFDu, static_cast<std::uint32_t>(payload.size()), 0u, 0u, 0u, 1u, 1u, id & 0xFFu,
+                                  (id >> 8) & 0xFFu, (id >> 16) & 0xFFu}) {
+      f.push_back(static_cast<std::uint8_t>(b));
+    }
+    for (const std::uint8_t b : payload) f.push_back(b);
+    std::uint16_t crc = 0xFFFF;
+    for (std::size_t i = 1; i < f.size(); ++i) crc_accumulate(f[i], crc);
+    crc_accumulate(crc_extra, crc);
+    f.push_back(static_cast<std::uint8_t>(crc & 0xFF));
+    f.push_back(static_cast<std::uint8_t>(crc >> 8));
+    return f;
+  };
+  // HEARTBEAT is 9 bytes long; 40 with a valid CRC is oversize.
+  const std::vector<std::uint8_t> oversize = framed(heartbeat().id, std::vector<std::uint8_t>(40, 1), heartbeat().crc_extra);
+  const std::vector<std::uint8_t> good = answer(20000);
+  std::vector<std::uint8_t> payload;
+  for (std::size_t i = 10; i + 2 < good.size(); ++i) payload.push_back(good[i]);
+  const std::vector<std::uint8_t> wrong_extra =
+      framed(hil_actuator_controls().id, payload, static_cast<std::uint8_t>(hil_actuator_controls().crc_extra + 1));
+  std::vector<std::uint8_t> wire;
+  for (const auto* part : {&oversize, &wrong_extra, &good}) {
+    for (const std::uint8_t b : *part) wire.push_back(b);
+  }
+  const std::vector<HilAnswer> a = session.receive(wire);
+  EXPECT_EQ(session.parser_stats().oversize_payloads, 1u);
+  EXPECT_EQ(session.parser_stats().crc_errors, 1u);
+  ASSERT_EQ(a.size(), 1u) << "only the good frame";
+  EXPECT_EQ(a[0].frame, 1u);
 }
 
 TEST(HilSession, AMapForAnotherAircraftIsRefused) {
