@@ -3,7 +3,7 @@
 # transition, 80 m/s cruise with a heading change, deceleration, back-transition,
 # landing; paper 5.2, Fig. 21) with evtol_sim and the flight-control stub over DDS,
 # lockstep by default:
-#   deploy/run_main.sh [--realtime] [--interference off]
+#   deploy/run_main.sh [--realtime] [--interference off] [--chain dds|mavlink|can]
 # Prints the stub's progress while it flies and writes out/flight/ (state and
 # controller logs as CSV, flight.png, summary.txt). The analysis tables of the earlier
 # main job are in deploy/run_analysis.sh.
@@ -11,5 +11,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/bootstrap.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build -j2 --target evtol_sim evtol_stub
+cmake --build build -j2 --target evtol_sim evtol_stub evtol_stub_fc mavlink_serial_adapter can_adapter
 ./deploy/fly.sh "$@"

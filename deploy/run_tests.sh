@@ -7,5 +7,5 @@ cd "$(dirname "$0")/.."
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j2
 ctest --test-dir build --output-on-failure -j2
-# The wire parsers under libFuzzer for a bounded time (tests/fuzz; 20 s per target).
-tests/fuzz/run_fuzz.sh 20
+# The wire parsers under libFuzzer, a fixed seed and input count (tests/fuzz; ~20 s per target).
+tests/fuzz/run_fuzz.sh

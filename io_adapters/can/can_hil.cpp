@@ -81,6 +81,7 @@ std::pair<std::string, int> indexed(const std::string& n) {
   for (std::size_t i = u + 1; i < n.size(); ++i) {
     if (n[i] < '0' || n[i] > '9') return {n, -1};
   }
+  if (n.size() - u - 1 > 6) return {n, -1};  // no aircraft has a million rotors: not an index
   return {n.substr(0, u), std::stoi(n.substr(u + 1))};
 }
 

@@ -37,6 +37,17 @@ double number(const std::string& s, const std::string& where, const char* what) 
   return v;
 }
 
+// A decimal integer from a regex group (digits only) that fits `max`.
+std::uint64_t integer(const std::string& digits, const std::string& where, const char* what, std::uint64_t max) {
+  std::uint64_t v = 0;
+  for (char c : digits) {
+    const auto d = static_cast<std::uint64_t>(c - '0');
+    if (v > (max - d) / 10) throw DbcError(where + ": " + what + " " + digits + " is too large (at most " + std::to_string(max) + ")");
+    v = v * 10 + d;
+  }
+  return v;
+}
+
 // The byte-and-bit positions a signal covers, as bit indices 0..8*len-1 (bit n = byte
 // n/8, bit n%8), in order from its least to its most significant bit.
 std::vector<int> bits_of(const DbcSignal& s) {
@@ -175,14 +186,14 @@ Dbc parse_dbc(const std::string& text, const std::string& file) {
       std::smatch m;
       if (!std::regex_match(l, m, bo)) throw DbcError(where() + ": expected BO_ <id> <name>: <length> <transmitter>");
       DbcMessage msg;
-      const std::uint64_t id = std::stoull(m[1]);
+      const std::uint64_t id = integer(m[1], where(), "id", 0xFFFFFFFFu);
       msg.extended = (id & 0x80000000u) != 0;
       msg.id = static_cast<std::uint32_t>(id & 0x1FFFFFFFu);
       if (id > 0xFFFFFFFFu || (!msg.extended && msg.id > 0x7FF)) {
         throw DbcError(where() + ": id " + m[1].str() + " is neither an 11-bit id nor a 29-bit id with bit 31 set");
       }
       msg.name = m[2];
-      msg.length = std::stoi(m[3]);
+      msg.length = static_cast<int>(integer(m[3], where(), "length", 64));
       if (msg.length < 0 || msg.length > 64 || dlc_for_length(msg.length, true) < 0) {
         throw DbcError(where() + ": message " + msg.name + ": length " + m[3].str() + " is not a CAN or CAN FD length");
       }
@@ -204,8 +215,8 @@ Dbc parse_dbc(const std::string& text, const std::string& file) {
       if (m[2].matched) throw DbcError(where() + ": signal " + m[1].str() + ": multiplexed signals are not supported");
       DbcSignal s;
       s.name = m[1];
-      s.start_bit = std::stoi(m[3]);
-      s.length = std::stoi(m[4]);
+      s.start_bit = static_cast<int>(integer(m[3], where(), "start bit", 511));
+      s.length = static_cast<int>(integer(m[4], where(), "length", 64));
       s.little_endian = m[5] == "1";
       s.is_signed = m[6] == "-";
       s.factor = number(m[7], where(), "factor");
@@ -245,14 +256,14 @@ Dbc parse_dbc(const std::string& text, const std::string& file) {
     {
       std::smatch m;
       if (std::regex_match(l, m, cycle)) {
-        const std::uint64_t id = std::stoull(m[1]);
+        const std::uint64_t id = integer(m[1], where(), "id", 0xFFFFFFFFu);
         const bool ext = (id & 0x80000000u) != 0;
         DbcMessage* msg = nullptr;
         for (DbcMessage& d : db.messages) {
           if (d.id == static_cast<std::uint32_t>(id & 0x1FFFFFFFu) && d.extended == ext) msg = &d;
         }
         if (!msg) throw DbcError(where() + ": GenMsgCycleTime for id " + m[1].str() + ", which no BO_ defines");
-        msg->cycle_time_ms = std::stoi(m[2]);
+        msg->cycle_time_ms = static_cast<int>(integer(m[2], where(), "cycle time", 3600000));
         continue;
       }
     }

@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (build-fuzz/) and runs each for a bounded time
-# from seeds we write here (golden MAVLink frames, SLCAN lines, the shipped DBC).
-#   tests/fuzz/run_fuzz.sh [SECONDS_PER_TARGET]   (default 20; run_tests.sh calls it)
+# Builds the libFuzzer targets with clang (build-fuzz/) and runs each from seeds we write
+# here (golden MAVLink frames, SLCAN lines, the shipped DBC).
+#   tests/fuzz/run_fuzz.sh             the test command's run: a fixed seed and a fixed number
+#                                      of inputs per target (about 20 s each on 2 cores), so
+#                                      the same tree gives the same run
+#   tests/fuzz/run_fuzz.sh SECONDS     exploring: random seed, SECONDS per target
 # Exit non-zero when a target finds a crash, a hang or a sanitizer error (its input is
-# kept in build-fuzz/artifacts/).
+# kept in build-fuzz/artifacts/). The first CI run found one: std::stoi throwing on a
+# DBC number too large for an int (now a DbcError, tests/unit/can_codec_test.cpp).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-seconds=${1:-20}
+seconds=${1:-}
+declare -A runs=([mavlink]=120000 [slcan]=300000 [dbc]=100000)
 cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ > /dev/null
 cmake --build build-fuzz -j2
 mkdir -p build-fuzz/seeds/mavlink build-fuzz/seeds/slcan build-fuzz/seeds/dbc build-fuzz/artifacts
@@ -26,9 +31,15 @@ for i, l in enumerate(["t1230\r", "t4563112233\r", "T12ABCDEF2AA55\r", "r1230\r"
 PY
 cp config/can/paper_evtol.dbc build-fuzz/seeds/dbc/
 for t in mavlink slcan dbc; do
-  echo "fuzz: ${t}_parser_fuzz for ${seconds} s"
+  if [ -n "$seconds" ]; then
+    limit=(-max_total_time="$seconds")
+    echo "fuzz: ${t}_parser_fuzz for ${seconds} s"
+  else
+    limit=(-runs="${runs[$t]}" -seed=1)
+    echo "fuzz: ${t}_parser_fuzz, ${runs[$t]} inputs from seed 1"
+  fi
   rc=0
-  build-fuzz/${t}_parser_fuzz -max_total_time="$seconds" -timeout=5 -rss_limit_mb=1024 -print_final_stats=1 \
+  build-fuzz/${t}_parser_fuzz "${limit[@]}" -timeout=5 -rss_limit_mb=1024 -print_final_stats=1 \
     -artifact_prefix=build-fuzz/artifacts/ build-fuzz/seeds/$t > build-fuzz/$t.log 2>&1 || rc=$?
   grep -E "^(stat::number_of_executed_units|SUMMARY)" build-fuzz/$t.log || true
   if [ "$rc" -ne 0 ]; then

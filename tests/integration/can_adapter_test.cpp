@@ -18,6 +18,7 @@
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/state_log_csv.h"
 
 namespace evtol {
 namespace {
@@ -85,34 +86,23 @@ TEST(CanAdapter, PythonCanAndCanmatrixDecodeOurFramesAndTheirCommandsReachTheSim
       EXPECT_EQ(t[i] - t[i - 1], 20000) << i;
     }
   }
-  // What the sim applied: the peer's commands, at the DBC's resolution.
-  std::ifstream state(dir + "/state.csv");
-  std::string line, cell;
-  std::getline(state, line);
-  std::vector<std::string> header;
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) header.push_back(cell);
-  auto col = [&](const std::string& n) {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == n) return i;
-    }
-    ADD_FAILURE() << "no column " << n;
-    return std::size_t{0};
-  };
-  int rows = 0;
-  std::getline(state, line);  // frame 0 ran before the first answer
-  while (std::getline(state, line)) {
-    std::vector<double> r;
-    for (std::stringstream ss(line); std::getline(ss, cell, ',');) r.push_back(std::stod(cell));
+  // What the sim applied: the peer's commands, at the DBC's resolution (frame 0 ran before
+  // the first answer).
+  const test::StateLogCsv s = test::read_state_log_csv(dir + "/state.csv");
+  std::size_t rows = 0;
+  for (std::size_t k = 1; k < s.rows.size(); ++k, ++rows) {
+    const std::vector<double>& r = s.rows[k];
     for (int i = 0; i < 6; ++i) {
       const std::string n = std::to_string(i);
-      ASSERT_NEAR(r[col("coll" + n + "_cmd_rad")], deg_to_rad(2.0 + i), deg_to_rad(0.001)) << line;
-      ASSERT_NEAR(r[col("tilt" + n + "_cmd_rad")], deg_to_rad(2.0 * i), deg_to_rad(0.0025));
-      ASSERT_EQ(r[col("speed" + n + "_cmd_radps")], 100.0);
+      ASSERT_NEAR(r[s.col("coll" + n + "_cmd_rad")], deg_to_rad(2.0 + i), deg_to_rad(0.001)) << "frame " << k;
+      ASSERT_NEAR(r[s.col("tilt" + n + "_cmd_rad")], deg_to_rad(2.0 * i), deg_to_rad(0.0025));
+      ASSERT_EQ(r[s.col("speed" + n + "_cmd_radps")], 100.0);
     }
-    for (int k = 0; k < 4; ++k) ASSERT_NEAR(r[col("defl" + std::to_string(k) + "_cmd_rad")], deg_to_rad(k + 1.0), deg_to_rad(0.0005));
-    ++rows;
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_NEAR(r[s.col("defl" + std::to_string(j) + "_cmd_rad")], deg_to_rad(j + 1.0), deg_to_rad(0.0005));
+    }
   }
-  EXPECT_GE(rows, kSamples - 2);
+  EXPECT_GE(rows, static_cast<std::size_t>(kSamples - 2));
   const std::string log = adapter.log();
   EXPECT_NE(log.find("stale 0, incomplete 0, unknown ids 0, wrong lengths 0, saturated 0, bad lines 0, BEL errors 0"), std::string::npos)
       << log;

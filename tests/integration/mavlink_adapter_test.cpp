@@ -26,6 +26,7 @@
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/state_log_csv.h"
 #include "support/uart_model.h"
 
 namespace evtol {
@@ -53,32 +54,6 @@ double json_number(const std::string& json, const std::string& object, const std
     return NAN;
   }
   return std::stod(json.substr(k + key.size() + 3));
-}
-
-struct StateLog {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::size_t col(const std::string& n) const {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == n) return i;
-    }
-    ADD_FAILURE() << "no column " << n;
-    return 0;
-  }
-};
-
-StateLog read_state_log(const std::string& path) {
-  StateLog s;
-  std::ifstream f(path);
-  std::string line, cell;
-  std::getline(f, line);
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) s.header.push_back(cell);
-  while (std::getline(f, line)) {
-    std::vector<double> r;
-    for (std::stringstream ss(line); std::getline(ss, cell, ',');) r.push_back(std::stod(cell));
-    s.rows.push_back(r);
-  }
-  return s;
 }
 
 TEST(MavlinkAdapter, AnIndependentPeerDecodesEverythingWeSendAndItsCommandsReachTheSim) {
@@ -145,7 +120,7 @@ TEST(MavlinkAdapter, AnIndependentPeerDecodesEverythingWeSendAndItsCommandsReach
 
   // The sim applied the peer's commands (rotor i collective 2 + i deg, tilt 2 i deg,
   // surface k (k + 1) deg, armed at the map's 100 rad/s) from the first answered frame on.
-  const StateLog s = read_state_log(dir + "/state.csv");
+  const test::StateLogCsv s = test::read_state_log_csv(dir + "/state.csv");
   ASSERT_GE(s.rows.size(), static_cast<std::size_t>(kSamples - 1));
   for (std::size_t r = 1; r < s.rows.size(); ++r) {
     for (int i = 0; i < 6; ++i) {

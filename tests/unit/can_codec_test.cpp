@@ -159,6 +159,11 @@ TEST(Dbc, ErrorsNameTheFileAndLine) {
   EXPECT_NE(dbc_error(head + "CM_ \"never closed\n").find("not closed with ';'"), std::string::npos);
   EXPECT_NE(dbc_error(" SG_ x : 0|8@1+ (1,0) [0|0] \"\" B\n").find("bad.dbc:1: SG_ outside a BO_"), std::string::npos);
   EXPECT_THROW(load_dbc("/nonexistent.dbc"), DbcError);
+  // Numbers too large for their field (found by tests/fuzz/dbc_parser_fuzz).
+  EXPECT_NE(dbc_error(head + " SG_ x : 99999999999|8@1+ (1,0) [0|0] \"\" B\n").find("bad.dbc:4: start bit 99999999999 is too large"),
+            std::string::npos);
+  EXPECT_NE(dbc_error("BO_ 999999999999999999999 M: 2 A\n").find("bad.dbc:1: id 999999999999999999999 is too large"),
+            std::string::npos);
 }
 
 const Aircraft& paper() {
