@@ -16,6 +16,7 @@ void SlcanPort::send(const std::vector<CanFrame>& frames) {
   std::string out;
   for (const CanFrame& f : frames) out += slcan_encode(f);
   if (out.empty()) return;
+  const std::lock_guard<std::mutex> lock(write_mutex_);
   link_->write({reinterpret_cast<const std::uint8_t*>(out.data()), out.size()});
   bytes_sent_ += out.size();
 }
@@ -39,6 +40,7 @@ std::vector<CanFrame> SlcanPort::receive(int timeout_ms) {
     }
   }
   if (!reply.empty()) {
+    const std::lock_guard<std::mutex> lock(write_mutex_);
     link_->write({reinterpret_cast<const std::uint8_t*>(reply.data()), reply.size()});
     bytes_sent_ += reply.size();
   }

@@ -7,7 +7,9 @@
 //     acknowledges each frame it is sent with z, so a host such as python-can's slcan
 //     interface can sit on the other end of a pseudo-terminal.
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "io_adapters/can/can_port.h"
@@ -36,7 +38,9 @@ class SlcanPort : public CanPort {
   std::unique_ptr<io::ByteLink> link_;
   SlcanRole role_;
   SlcanParser parser_;
-  std::uint64_t bytes_sent_ = 0, bytes_received_ = 0;
+  // send() and receive() (the device seat's replies) may run on two threads.
+  std::mutex write_mutex_;
+  std::atomic<std::uint64_t> bytes_sent_{0}, bytes_received_{0};
 };
 
 }  // namespace evtol::can
