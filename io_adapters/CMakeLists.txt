@@ -21,8 +21,14 @@ add_library(evtol_can can/slcan.cpp can/slcan_port.cpp can/socketcan.cpp can/can
             can/can_hil.cpp)
 target_link_libraries(evtol_can PUBLIC sim_core evtol_serial PRIVATE evtol_warnings)
 
+# FlightGear's native FDM packet (a rendering client's wire format; no DDS).
+add_library(evtol_flightgear flightgear/net_fdm.cpp)
+target_link_libraries(evtol_flightgear PUBLIC sim_core PRIVATE evtol_warnings)
+
 # The adapter processes (the only part of io_adapters that links Fast DDS).
 add_executable(mavlink_serial_adapter node/mavlink_adapter.cpp)
 target_link_libraries(mavlink_serial_adapter PRIVATE evtol_mavlink_hil evtol_serial evtol_node evtol_warnings)
 add_executable(can_adapter node/can_adapter.cpp)
 target_link_libraries(can_adapter PRIVATE evtol_can evtol_serial evtol_node evtol_warnings)
+add_executable(flightgear_bridge node/flightgear_bridge.cpp)
+target_link_libraries(flightgear_bridge PRIVATE evtol_flightgear evtol_serial evtol_node evtol_warnings)

@@ -65,9 +65,9 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 # Protocol codecs (io_adapters, no DDS).
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
   unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
-  unit/socketcan_test.cpp)
+  unit/socketcan_test.cpp unit/net_fdm_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_flightgear evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
 gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
@@ -104,9 +104,11 @@ find_program(EVTOL_NODE node)
 if(NOT EVTOL_NODE)
   set(EVTOL_NODE "")
 endif()
-evtol_node_gtest(adapter_tests integration/mavlink_adapter_test.cpp integration/can_adapter_test.cpp)
+evtol_node_gtest(adapter_tests integration/mavlink_adapter_test.cpp integration/can_adapter_test.cpp
+  integration/flightgear_bridge_test.cpp)
 target_link_libraries(adapter_tests PRIVATE evtol_mavlink_hil evtol_serial)
 target_compile_definitions(adapter_tests PRIVATE EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
-    EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>" EVTOL_NODE_EXE="${EVTOL_NODE}")
-add_dependencies(adapter_tests evtol_sim mavlink_serial_adapter can_adapter)
+    EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>" EVTOL_NODE_EXE="${EVTOL_NODE}"
+    EVTOL_FG_BRIDGE_EXE="$<TARGET_FILE:flightgear_bridge>")
+add_dependencies(adapter_tests evtol_sim evtol_echo_controller mavlink_serial_adapter can_adapter flightgear_bridge)
 add_dependencies(unit_tests evtol_analyze evtol_fit_correction)

@@ -1,0 +1,149 @@
+// flightgear_bridge: VehicleState -> FlightGear's native FDM packet (version 24, 408 bytes,
+// network byte order; io_adapters/flightgear/net_fdm.h) over UDP, so a FlightGear on this
+// or another machine draws the flight:
+//   fgfs --fdm=null --native-fdm=socket,in,50,,5502,udp
+// One packet per --every frames of sim time (default 1: 50 Hz at the paper's 20 ms frame).
+// A pluggable client: start and stop it at any time; it never writes to the sim.
+//
+//   flightgear_bridge [--host IPV4] [--port N] [--every N] [--domain N] [--dds-profiles FILE]
+//                     [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]
+// Exit 0: stopped by a signal or --wall-s; 1: DDS failure; 2: bad input.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <spdlog/spdlog.h>
+
+#include "evtol_msgs/vehicle_statePubSubTypes.h"
+#include "idl/dds_context.h"
+#include "io_adapters/flightgear/net_fdm.h"
+#include "io_adapters/link/udp_link.h"
+#include "sim_core/node/conversions.h"
+
+namespace {
+
+using namespace eprosima::fastdds::dds;
+std::atomic<bool> g_stop{false};
+
+struct Options {
+  std::string host = "127.0.0.1", profiles, name = "flightgear_bridge", level = "info";
+  int port = 5502, every = 1, domain = 0;
+  std::uint32_t vehicle = 1;
+  double wall_s = 0.0;
+};
+
+class Bridge : public DataReaderListener {
+ public:
+  Bridge(const Options& o, std::unique_ptr<evtol::io::UdpLink> link) : o_(o), link_(std::move(link)) {}
+  void on_data_available(DataReader* reader) override {
+    evtol_msgs::msg::VehicleState v;
+    SampleInfo info;
+    while (reader->take_next_sample(&v, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || v.vehicle_id() != o_.vehicle) continue;
+      if (v.frame() % static_cast<std::uint64_t>(o_.every) != 0 || (have_ && v.frame() == last_frame_)) continue;
+      evtol::flightgear::NetFdmExtras x;
+      x.weight_on_wheels = v.weight_on_wheels();
+      x.agl_m = -v.position_ned_m().z();  // above the origin's ground (flat field)
+      const auto packet = evtol::flightgear::encode_net_fdm(evtol::from_msg(v), x);
+      try {
+        link_->write(packet);
+        ++sent_;
+      } catch (const evtol::io::LinkError& e) {
+        ++failed_;
+        if (failed_ == 1) spdlog::warn("{}", e.what());
+      }
+      last_frame_ = v.frame();
+      have_ = true;
+    }
+  }
+  std::uint64_t sent() const { return sent_; }
+  std::uint64_t failed() const { return failed_; }
+
+ private:
+  Options o_;
+  std::unique_ptr<evtol::io::UdpLink> link_;
+  std::atomic<std::uint64_t> sent_{0}, failed_{0};
+  std::uint64_t last_frame_ = 0;
+  bool have_ = false;
+};
+
+[[noreturn]] void usage(const std::string& e) {
+  std::cerr << "flightgear_bridge: " << e << "\n"
+            << "usage: flightgear_bridge [--host IPV4] [--port N] [--every N] [--domain N] [--dds-profiles FILE]\n"
+            << "                         [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--host") o.host = value();
+      else if (a == "--port") o.port = std::stoi(value());
+      else if (a == "--every") o.every = std::stoi(value());
+      else if (a == "--domain") o.domain = std::stoi(value());
+      else if (a == "--dds-profiles") o.profiles = value();
+      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
+      else if (a == "--name") o.name = value();
+      else if (a == "--wall-s") o.wall_s = std::stod(value());
+      else if (a == "--log-level") o.level = value();
+      else usage("unknown argument '" + a + "'");
+    } catch (const std::logic_error&) {
+      usage(a + ": expected a number");
+    }
+  }
+  if (o.every < 1) usage("--every must be >= 1");
+  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [flightgear] [%l] %v");
+  std::unique_ptr<evtol::io::UdpLink> link;
+  try {
+    link = evtol::io::UdpLink::to(o.host, o.port);
+  } catch (const std::exception& e) {
+    std::cerr << "flightgear_bridge: " << e.what() << "\n";
+    return 2;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = [](int) { g_stop.store(true); };
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  try {
+    std::unique_ptr<Bridge> bridge;
+    {
+      evtol::dds::Participant p(o.profiles.empty() ? evtol::dds::default_profiles_file() : o.profiles, o.domain, o.name);
+      bridge = std::make_unique<Bridge>(o, std::move(link));
+      p.reader(p.topic<evtol_msgs::msg::VehicleStatePubSubType>(evtol::dds::kStateTopic), evtol::dds::kStateReader,
+               bridge.get());
+      spdlog::info("VehicleState of vehicle {} on domain {} -> FGNetFDM v24 to {}:{} every {} frames", o.vehicle,
+                   o.domain, o.host, o.port, o.every);
+      const auto t0 = std::chrono::steady_clock::now();
+      while (!g_stop.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (o.wall_s > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wall_s) {
+          break;
+        }
+      }
+    }
+    spdlog::info("done: {} packets sent, {} failed", bridge->sent(), bridge->failed());
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
