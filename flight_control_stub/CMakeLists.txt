@@ -1,6 +1,7 @@
 # The flight-control stub: a library with no DDS, sockets or clocks (DESIGN.md, layer
 # 2), its in-process runner, and (node/) the DDS participant around it.
-add_library(evtol_fcs estimator.cpp controller_config.cpp mission.cpp flight_controller.cpp controller_log.cpp)
+add_library(evtol_fcs estimator.cpp controller_config.cpp mission.cpp flight_controller.cpp controller_log.cpp
+            progress_log.cpp)
 target_include_directories(evtol_fcs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_fcs PUBLIC sim_core PRIVATE evtol_warnings)
 

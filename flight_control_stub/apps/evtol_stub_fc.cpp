@@ -41,6 +41,7 @@
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
 #include "flight_control_stub/flight_controller.h"
+#include "flight_control_stub/progress_log.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/channel_map.h"
 #include "io_adapters/mavlink/frame.h"
@@ -129,7 +130,7 @@ class WireController {
     last_time_usec_ = t;
     have_last_ = true;
     if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
-    report(out);
+    progress_.report(*fc_, out, mission_.name);
     return last_can_;
   }
 
@@ -138,7 +139,7 @@ class WireController {
     fc_ = std::make_unique<fcs::FlightController>(config_, mission_);
     rx_ = std::make_unique<mav::HilReceiver>();
     have_last_ = false;
-    reported_mode_.reset();
+    progress_.reset();
     next_heartbeat_ns_ = 0;
   }
 
@@ -163,7 +164,7 @@ class WireController {
     last_time_usec_ = t_usec;
     have_last_ = true;
     if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
-    report(out);
+    progress_.report(*fc_, out, mission_.name);
   }
 
   void append(const mav::Message& m) {
@@ -192,25 +193,6 @@ class WireController {
     }
   }
 
-  void report(const fcs::ControllerOutput& out) {
-    const fcs::Estimate& e = fc_->estimate();
-    const fcs::Telemetry& t = fc_->telemetry();
-    if (!reported_mode_ || *reported_mode_ != out.mode) {
-      spdlog::info("t {:7.1f} s  {:<15}  leg {}  height {:6.1f} m  airspeed {:5.1f} m/s  pitch {:5.1f} deg  tilt {:4.1f} deg",
-                   e.time_s, fcs::to_string(out.mode), t.leg, e.height_m, e.airspeed_mps,
-                   evtol::rad_to_deg(e.euler.pitch_rad), evtol::rad_to_deg(t.tilt_cmd_rad));
-      reported_mode_ = out.mode;
-    }
-    if (t.abort_reason && !reported_abort_) {
-      spdlog::warn("t {:7.1f} s  ABORT to a hover: {}", e.time_s, *t.abort_reason);
-      reported_abort_ = true;
-    }
-    if (t.finished && !reported_finish_) {
-      spdlog::info("t {:7.1f} s  mission {} finished", e.time_s, mission_.name);
-      reported_finish_ = true;
-    }
-  }
-
   Options o_;
   fcs::ControllerConfig config_;
   fcs::Mission mission_;
@@ -225,8 +207,8 @@ class WireController {
   std::vector<evtol::can::CanFrame> last_can_;
   std::uint64_t last_time_usec_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
-  bool have_last_ = false, warned_map_ = false, reported_abort_ = false, reported_finish_ = false;
-  std::optional<fcs::Mode> reported_mode_;
+  bool have_last_ = false, warned_map_ = false;
+  fcs::ProgressLog progress_;
 };
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "flight_control_stub/controller_log.h"
 #include "flight_control_stub/flight_controller.h"
+#include "flight_control_stub/progress_log.h"
 #include "idl/dds_context.h"
 #include "sim_core/math/units.h"
 #include "sim_core/node/conversions.h"
@@ -95,7 +96,7 @@ class Stub : public DataReaderListener {
       have_last_ = true;
       w_->write(&last_);
       if (log_) fcs::write_controller_log_row(log_, s.frame(), *fc_);
-      report(out);
+      progress_.report(*fc_, out, mission_.name);
     }
   }
 
@@ -112,27 +113,7 @@ class Stub : public DataReaderListener {
   void restart() {
     fc_ = std::make_unique<fcs::FlightController>(config_, mission_);
     have_last_ = false;
-    reported_mode_.reset();
-    reported_abort_ = false;
-  }
-
-  void report(const fcs::ControllerOutput& out) {
-    const fcs::Estimate& e = fc_->estimate();
-    const fcs::Telemetry& t = fc_->telemetry();
-    if (!reported_mode_ || *reported_mode_ != out.mode) {
-      spdlog::info("t {:7.1f} s  {:<15}  leg {}  height {:6.1f} m  airspeed {:5.1f} m/s  pitch {:5.1f} deg  tilt {:4.1f} deg",
-                   e.time_s, fcs::to_string(out.mode), t.leg, e.height_m, e.airspeed_mps,
-                   evtol::rad_to_deg(e.euler.pitch_rad), evtol::rad_to_deg(t.tilt_cmd_rad));
-      reported_mode_ = out.mode;
-    }
-    if (t.abort_reason && !reported_abort_) {
-      spdlog::warn("t {:7.1f} s  ABORT to a hover: {}", e.time_s, *t.abort_reason);
-      reported_abort_ = true;
-    }
-    if (t.finished && !reported_finish_) {
-      spdlog::info("t {:7.1f} s  mission {} finished", e.time_s, mission_.name);
-      reported_finish_ = true;
-    }
+    progress_.reset();
   }
 
   Options o_;
@@ -144,8 +125,8 @@ class Stub : public DataReaderListener {
   std::unique_ptr<fcs::FlightController> fc_;
   msg::ActuatorCommand last_;
   std::uint64_t last_frame_ = 0;
-  bool have_last_ = false, reported_abort_ = false, reported_finish_ = false;
-  std::optional<fcs::Mode> reported_mode_;
+  bool have_last_ = false;
+  fcs::ProgressLog progress_;
 };
 
 [[noreturn]] void usage(const std::string& e) {

@@ -12,21 +12,12 @@
 #include <cstring>
 #include <thread>
 
+#include "io_adapters/link/ipv4.h"
+
 namespace evtol::io {
 namespace {
 
 std::string why() { return std::strerror(errno); }
-
-sockaddr_in address(const std::string& host, int port, const std::string& what) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  if (port <= 0 || port > 65535) throw LinkError(what + ": port " + std::to_string(port) + " out of 1..65535");
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  if (::inet_pton(AF_INET, host.c_str(), &a.sin_addr) != 1) {
-    throw LinkError(what + ": '" + host + "' is not an IPv4 address");
-  }
-  return a;
-}
 
 void no_delay(int fd) {
   const int one = 1;
@@ -37,7 +28,7 @@ void no_delay(int fd) {
 
 std::unique_ptr<TcpLink> TcpLink::listen(const std::string& host, int port, int timeout_ms) {
   const std::string name = "tcp listen " + host + ":" + std::to_string(port);
-  const sockaddr_in a = address(host, port, name);
+  const sockaddr_in a = ipv4_address(host, port, name);
   const int s = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (s < 0) throw LinkError(name + ": socket: " + why());
   const int one = 1;
@@ -63,7 +54,7 @@ std::unique_ptr<TcpLink> TcpLink::listen(const std::string& host, int port, int 
 
 std::unique_ptr<TcpLink> TcpLink::connect(const std::string& host, int port, int timeout_ms) {
   const std::string name = "tcp " + host + ":" + std::to_string(port);
-  const sockaddr_in a = address(host, port, name);
+  const sockaddr_in a = ipv4_address(host, port, name);
   const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   std::string last = "timed out";
   do {

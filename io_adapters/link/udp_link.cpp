@@ -9,27 +9,18 @@
 #include <cerrno>
 #include <cstring>
 
+#include "io_adapters/link/ipv4.h"
+
 namespace evtol::io {
 namespace {
 
 std::string why() { return std::strerror(errno); }
 
-sockaddr_in address(const std::string& host, int port, const std::string& what) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  if (port <= 0 || port > 65535) throw LinkError(what + ": port " + std::to_string(port) + " out of 1..65535");
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  if (::inet_pton(AF_INET, host.c_str(), &a.sin_addr) != 1) {
-    throw LinkError(what + ": '" + host + "' is not an IPv4 address");
-  }
-  return a;
-}
-
 }  // namespace
 
 std::unique_ptr<UdpLink> UdpLink::to(const std::string& host, int port) {
   const std::string name = "udp " + host + ":" + std::to_string(port);
-  const sockaddr_in a = address(host, port, name);
+  const sockaddr_in a = ipv4_address(host, port, name);
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd < 0) throw LinkError(name + ": socket: " + why());
   if (::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
@@ -42,7 +33,7 @@ std::unique_ptr<UdpLink> UdpLink::to(const std::string& host, int port) {
 
 std::unique_ptr<UdpLink> UdpLink::bind(const std::string& host, int port) {
   const std::string name = "udp bind " + host + ":" + std::to_string(port);
-  const sockaddr_in a = address(host, port, name);
+  const sockaddr_in a = ipv4_address(host, port, name);
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd < 0) throw LinkError(name + ": socket: " + why());
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {

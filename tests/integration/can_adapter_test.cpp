@@ -18,6 +18,7 @@
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/test_domain.h"
 #include "support/state_log_csv.h"
 
 namespace evtol {
@@ -42,7 +43,7 @@ double json_number(const std::string& json, const std::string& key) {
 TEST(CanAdapter, PythonCanAndCanmatrixDecodeOurFramesAndTheirCommandsReachTheSim) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_canpeer_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const std::string domain = std::to_string(100 + (getpid() + 61) % 100);
+  const std::string domain = std::to_string(test::test_domain());
   const std::string tty = dir + "/ttyCAN", dbc = test::source_path("config/can/paper_evtol.dbc");
   constexpr int kSamples = 150;  // 3 s of sim time
   test::Process adapter({EVTOL_CAN_ADAPTER_EXE, "--link", "pty:" + tty, "--dbc", dbc, "--aircraft",
@@ -119,7 +120,7 @@ TEST(CanAdapter, ADbcWithAnErrorIsRefusedAtStartWithFileAndLine) {
   text.replace(text.find(from), from.size(), " SG_ specific_force_y_mps2 : 40|16@1-");  // past the 6 bytes
   std::ofstream(dir + "/bad.dbc") << text;
   test::Process adapter({EVTOL_CAN_ADAPTER_EXE, "--link", "pty:" + dir + "/tty", "--dbc", dir + "/bad.dbc", "--aircraft",
-                         test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", "199"},
+                         test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", std::to_string(test::test_domain())},
                         dir + "/adapter.log");
   EXPECT_EQ(adapter.wait(30.0), 2);
   const std::string log = adapter.log();

@@ -19,11 +19,12 @@
 
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/test_domain.h"
 
 namespace evtol {
 namespace {
 
-int test_domain() { return 100 + static_cast<int>(getpid() % 100); }
+using test::test_domain;
 
 struct Csv {
   std::vector<std::string> header;
@@ -140,7 +141,7 @@ Flight fly(const std::string& tag, bool interference, const std::string& mode = 
         dir + "/adapter.log");
   } else {
     // A port of our own for TCP (PX4's 4560 may be taken on a shared machine).
-    const std::string tcp = "127.0.0.1:" + std::to_string(45600 + getpid() % 1000);
+    const std::string tcp = "127.0.0.1:" + std::to_string(test::test_port(0));
     const std::string pty = dir + "/ttyFC";
     const std::string fc_link = chain == Chain::kMavlinkPty   ? "pty:" + pty
                                 : chain == Chain::kMavlinkTcp ? "tcp:" + tcp
@@ -235,6 +236,16 @@ void check_paper_profile(const Flight& f) {
   EXPECT_EQ(r.mode.back(), "on_ground");
 }
 
+// config/missions/hover_hop.yaml: up to 20 m and back onto the gear.
+void check_hop(const Flight& f) {
+  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
+  EXPECT_EQ(f.rec.wow.back(), 1);
+  EXPECT_EQ(f.rec.mode.back(), "on_ground");
+  double hmax = 0.0;
+  for (double h : f.rec.h) hmax = std::max(hmax, h);
+  EXPECT_NEAR(hmax, 20.0, 2.0);
+}
+
 TEST(WholeFlight, PaperProfileInLockstepOverDds) { check_paper_profile(fly("on", true)); }
 
 // Issue 7's HIL chain: evtol_sim -> DDS -> mavlink_serial_adapter -> pseudo-terminal at
@@ -261,24 +272,12 @@ TEST(WholeFlight, PaperProfileThroughTheCanChain) {
 // The PX4 simulator convention over TCP (the adapter listens, the controller connects), a
 // hop in a realtime sim.
 TEST(WholeFlight, AHopThroughMavlinkOverTcpInARealtimeSim) {
-  const Flight f = fly("tcp", true, "realtime", "config/missions/hover_hop.yaml", Chain::kMavlinkTcp);
-  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
-  EXPECT_EQ(f.rec.wow.back(), 1);
-  EXPECT_EQ(f.rec.mode.back(), "on_ground");
-  double hmax = 0.0;
-  for (double h : f.rec.h) hmax = std::max(hmax, h);
-  EXPECT_NEAR(hmax, 20.0, 2.0);
+  check_hop(fly("tcp", true, "realtime", "config/missions/hover_hop.yaml", Chain::kMavlinkTcp));
 }
 
 // PX4's UDP mode (the autopilot binds, the simulator sends first), a hop in lockstep.
 TEST(WholeFlight, AHopThroughMavlinkOverUdpInLockstep) {
-  const Flight f = fly("udp", true, "lockstep", "config/missions/hover_hop.yaml", Chain::kMavlinkUdp);
-  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
-  EXPECT_EQ(f.rec.wow.back(), 1);
-  EXPECT_EQ(f.rec.mode.back(), "on_ground");
-  double hmax = 0.0;
-  for (double h : f.rec.h) hmax = std::max(hmax, h);
-  EXPECT_NEAR(hmax, 20.0, 2.0);
+  check_hop(fly("udp", true, "lockstep", "config/missions/hover_hop.yaml", Chain::kMavlinkUdp));
 }
 
 TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {
@@ -294,12 +293,7 @@ TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {
 TEST(WholeFlight, AHopInARealtimeSim) {
   // The stub in a realtime sim (50 Hz wall clock): a 45 s hop lands.
   const Flight f = fly("rt", true, "realtime", "config/missions/hover_hop.yaml");
-  ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
-  EXPECT_EQ(f.rec.wow.back(), 1);
-  EXPECT_EQ(f.rec.mode.back(), "on_ground");
-  double hmax = 0.0;
-  for (double h : f.rec.h) hmax = std::max(hmax, h);
-  EXPECT_NEAR(hmax, 20.0, 2.0);
+  check_hop(f);
   EXPECT_GT(f.rec.t.back(), 40.0);
 }
 

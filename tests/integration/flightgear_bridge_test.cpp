@@ -17,6 +17,7 @@
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/test_domain.h"
 
 namespace evtol {
 namespace {
@@ -33,8 +34,8 @@ double json_number(const std::string& json, const std::string& key) {
 TEST(FlightGearBridge, PacketsAreFgNetFdmV24WithTheAircraftWhereTheSimHasIt) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_fg_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const std::string domain = std::to_string(100 + (getpid() + 83) % 100);
-  const std::string port = std::to_string(49000 + getpid() % 1000);
+  const std::string domain = std::to_string(test::test_domain());
+  const std::string port = std::to_string(test::test_port(0));
   test::Process listener({"/usr/bin/python3", test::source_path("tests/peers/fgnetfdm_listen.py"), port, "40",
                           dir + "/fg.json"},
                          dir + "/listener.log");

@@ -26,13 +26,14 @@
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
 #include "support/process.h"
+#include "support/test_domain.h"
 #include "support/state_log_csv.h"
 #include "support/uart_model.h"
 
 namespace evtol {
 namespace {
 
-int test_domain() { return 100 + static_cast<int>((getpid() + 37) % 100); }
+using test::test_domain;
 
 std::string read_file(const std::string& path) {
   std::ifstream f(path);
@@ -64,7 +65,7 @@ TEST(MavlinkAdapter, AnIndependentPeerDecodesEverythingWeSendAndItsCommandsReach
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_peer_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string domain = std::to_string(test_domain());
-  const std::string port = std::to_string(47000 + getpid() % 1000);
+  const std::string port = std::to_string(test::test_port(0));
   constexpr int kSamples = 250;  // 5 s of sim time
   test::Process adapter({EVTOL_ADAPTER_EXE, "--link", "tcp-listen:127.0.0.1:" + port, "--channel-map",
                          test::source_path("config/mavlink/paper_evtol_channels.yaml"), "--aircraft",
@@ -195,7 +196,7 @@ class Board {
 TEST(MavlinkAdapter, GarbageIsCountedAndAVanishedSerialDeviceIsReconnected) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_reconnect_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const std::string domain = std::to_string(test_domain() + 1);
+  const std::string domain = std::to_string(test_domain());
   const std::string tty = dir + "/ttyFC";
   auto board = std::make_unique<Board>(tty);
   test::Process adapter({EVTOL_ADAPTER_EXE, "--link", "serial:" + tty + ":921600", "--channel-map",
@@ -246,7 +247,7 @@ TEST(MavlinkAdapter, ABaudMismatchIsCountedGarbageNeverACommand) {
   EXPECT_NE(test::uart_as_received(probe, 115200, 921600), probe);
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_baud_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  const std::string domain = std::to_string(test_domain() + 2);
+  const std::string domain = std::to_string(test_domain());
   const std::string tty = dir + "/ttyFC";
   Board board(tty);
   test::Process adapter({EVTOL_ADAPTER_EXE, "--link", "serial:" + tty + ":921600", "--channel-map",

@@ -25,6 +25,7 @@
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
 #include "support/process.h"
+#include "support/test_domain.h"
 
 namespace evtol {
 namespace {
@@ -37,7 +38,7 @@ using Clock = std::chrono::steady_clock;
 const std::string kSource = EVTOL_SOURCE_DIR;
 const std::string kAircraft = kSource + "/config/aircraft/paper_evtol.yaml";
 
-int test_domain() { return 100 + static_cast<int>(getpid() % 100); }
+using test::test_domain;
 
 template <class T>
 class Collector : public DataReaderListener {

@@ -15,6 +15,7 @@
 #include "io_adapters/link/pty_link.h"
 #include "io_adapters/link/tcp_link.h"
 #include "io_adapters/serial/serial_port.h"
+#include "support/test_domain.h"
 
 namespace evtol::io {
 namespace {
@@ -59,7 +60,7 @@ TEST(PtyLink, AnAdapterOpensTheLinkPathClosesAndReconnects) {
 }
 
 TEST(TcpLink, SimulatorListensAutopilotConnectsBytesCrossAndAPeerClosing) {
-  const int port = 46000 + static_cast<int>(getpid() % 1000);
+  const int port = test::test_port(1);
   std::unique_ptr<ByteLink> autopilot;
   std::thread t([&] { autopilot = open_link("tcp:127.0.0.1:" + std::to_string(port), 5000); });
   std::unique_ptr<ByteLink> sim = open_link("tcp-listen:127.0.0.1:" + std::to_string(port), 5000);
@@ -80,7 +81,7 @@ TEST(TcpLink, SimulatorListensAutopilotConnectsBytesCrossAndAPeerClosing) {
 }
 
 TEST(UdpLink, TheSimulatorSendsFirstAndTheAutopilotAnswersTheSender) {
-  const int port = 48000 + static_cast<int>(getpid() % 1000);
+  const int port = test::test_port(2);
   std::unique_ptr<ByteLink> autopilot = open_link("udp-bind:127.0.0.1:" + std::to_string(port), 100);
   const std::vector<std::uint8_t> early{9, 9};
   autopilot->write(early);  // no peer yet: dropped, not an error
