@@ -17,28 +17,13 @@
 
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
+#include "support/peer_output.h"
 #include "support/process.h"
 #include "support/test_domain.h"
 #include "support/state_log_csv.h"
 
 namespace evtol {
 namespace {
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-double json_number(const std::string& json, const std::string& key) {
-  const std::size_t k = json.find("\"" + key + "\":");
-  if (k == std::string::npos) {
-    ADD_FAILURE() << "no " << key << " in the peer's output";
-    return NAN;
-  }
-  return std::stod(json.substr(k + key.size() + 3));
-}
 
 TEST(CanAdapter, PythonCanAndCanmatrixDecodeOurFramesAndTheirCommandsReachTheSim) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_canpeer_" + std::to_string(getpid()));
@@ -60,27 +45,23 @@ TEST(CanAdapter, PythonCanAndCanmatrixDecodeOurFramesAndTheirCommandsReachTheSim
   EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
   adapter.signal(SIGTERM);
   EXPECT_EQ(adapter.wait(10.0), 0) << adapter.log();
-  const std::string json = read_file(dir + "/peer.json");
+  const std::string json = test::read_text_file(dir + "/peer.json");
   EXPECT_NE(json.find("\"unknown\": []"), std::string::npos) << json.substr(0, 600);
   EXPECT_NE(json.find("\"wrong_length\": 0"), std::string::npos) << json.substr(0, 600);
-  EXPECT_GE(json_number(json, "SimSync"), kSamples);
-  EXPECT_GE(json_number(json, "ImuAccel"), kSamples);
-  EXPECT_GE(json_number(json, "GnssPosition"), kSamples / 5 - 1) << "the DBC's 100 ms cycle";
-  EXPECT_LE(json_number(json, "GnssPosition"), kSamples / 5 + 2);
+  EXPECT_GE(test::peer_number(json, "SimSync"), kSamples);
+  EXPECT_GE(test::peer_number(json, "ImuAccel"), kSamples);
+  EXPECT_GE(test::peer_number(json, "GnssPosition"), kSamples / 5 - 1) << "the DBC's 100 ms cycle";
+  EXPECT_LE(test::peer_number(json, "GnssPosition"), kSamples / 5 + 2);
   // On the ground at the origin (48.1 N, 11.6 E, 520 m, ISA 952.3 hPa, 284.8 K).
-  EXPECT_NEAR(json_number(json, "specific_force_z_mps2"), -9.81, 0.3);
-  EXPECT_NEAR(json_number(json, "static_pressure_pa"), 95232.0, 150.0);
-  EXPECT_NEAR(json_number(json, "static_temperature_k"), 284.77, 1.5);
-  EXPECT_NEAR(json_number(json, "pressure_altitude_m"), 520.0, 15.0);
-  EXPECT_NEAR(json_number(json, "latitude_deg"), 48.1, 2e-4);
-  EXPECT_NEAR(json_number(json, "longitude_deg"), 11.6, 2e-4);
-  EXPECT_EQ(json_number(json, "fix_type"), 3.0);
+  EXPECT_NEAR(test::peer_number(json, "specific_force_z_mps2"), -9.81, 0.3);
+  EXPECT_NEAR(test::peer_number(json, "static_pressure_pa"), 95232.0, 150.0);
+  EXPECT_NEAR(test::peer_number(json, "static_temperature_k"), 284.77, 1.5);
+  EXPECT_NEAR(test::peer_number(json, "pressure_altitude_m"), 520.0, 15.0);
+  EXPECT_NEAR(test::peer_number(json, "latitude_deg"), 48.1, 2e-4);
+  EXPECT_NEAR(test::peer_number(json, "longitude_deg"), 11.6, 2e-4);
+  EXPECT_EQ(test::peer_number(json, "fix_type"), 3.0);
   // Sync times: sim time, 20 ms apart.
-  const std::size_t t0 = json.find("\"sync_times_us\": [");
-  ASSERT_NE(t0, std::string::npos);
-  std::stringstream times(json.substr(t0 + 18, json.find(']', t0) - t0 - 18));
-  std::vector<long> t;
-  for (std::string cell; std::getline(times, cell, ',');) t.push_back(std::stol(cell));
+  const std::vector<long> t = test::peer_list(json, "sync_times_us");
   ASSERT_GE(t.size(), static_cast<std::size_t>(kSamples));
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (t[i] != t[i - 1]) {
@@ -114,7 +95,7 @@ TEST(CanAdapter, PythonCanAndCanmatrixDecodeOurFramesAndTheirCommandsReachTheSim
 TEST(CanAdapter, ADbcWithAnErrorIsRefusedAtStartWithFileAndLine) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_baddbc_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  std::string text = read_file(test::source_path("config/can/paper_evtol.dbc"));
+  std::string text = test::read_text_file(test::source_path("config/can/paper_evtol.dbc"));
   const std::string from = " SG_ specific_force_y_mps2 : 16|16@1-";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), " SG_ specific_force_y_mps2 : 40|16@1-");  // past the 6 bytes

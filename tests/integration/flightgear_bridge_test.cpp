@@ -16,20 +16,12 @@
 #include "io_adapters/flightgear/net_fdm.h"
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
+#include "support/peer_output.h"
 #include "support/process.h"
 #include "support/test_domain.h"
 
 namespace evtol {
 namespace {
-
-double json_number(const std::string& json, const std::string& key) {
-  const std::size_t k = json.find("\"" + key + "\":");
-  if (k == std::string::npos) {
-    ADD_FAILURE() << "no " << key;
-    return NAN;
-  }
-  return std::stod(json.substr(k + key.size() + 3));
-}
 
 TEST(FlightGearBridge, PacketsAreFgNetFdmV24WithTheAircraftWhereTheSimHasIt) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_fg_" + std::to_string(getpid()));
@@ -53,22 +45,19 @@ TEST(FlightGearBridge, PacketsAreFgNetFdmV24WithTheAircraftWhereTheSimHasIt) {
   EXPECT_EQ(bridge.wait(10.0), 0) << bridge.log();
   sim.wait(30.0);
   controller.wait(10.0);
-  std::ifstream f(dir + "/fg.json");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string json = ss.str();
-  EXPECT_EQ(json_number(json, "format_size"), 408.0);
-  EXPECT_EQ(json_number(json, "count"), 40.0);
+  const std::string json = test::read_text_file(dir + "/fg.json");
+  EXPECT_EQ(test::peer_number(json, "format_size"), 408.0);
+  EXPECT_EQ(test::peer_number(json, "count"), 40.0);
   EXPECT_NE(json.find("\"all_408\": true"), std::string::npos) << json.substr(0, 200);
-  EXPECT_EQ(json_number(json, "version"), 24.0);
-  EXPECT_NEAR(json_number(json, "latitude"), deg_to_rad(48.1), 1e-6);
-  EXPECT_NEAR(json_number(json, "longitude"), deg_to_rad(11.6), 1e-6);
-  EXPECT_NEAR(json_number(json, "altitude"), 520.0, 3.0);
-  EXPECT_NEAR(json_number(json, "phi"), 0.0, 0.02);
-  EXPECT_NEAR(json_number(json, "theta"), 0.0, 0.05);
-  EXPECT_EQ(json_number(json, "num_engines"), 4.0);
-  EXPECT_EQ(json_number(json, "wow0"), 1.0) << "at rest on the gear";
-  EXPECT_NEAR(json_number(json, "A_Z_pilot"), -9.81 / 0.3048, 1.0) << "gravity's reaction, ft/s^2";
+  EXPECT_EQ(test::peer_number(json, "version"), 24.0);
+  EXPECT_NEAR(test::peer_number(json, "latitude"), deg_to_rad(48.1), 1e-6);
+  EXPECT_NEAR(test::peer_number(json, "longitude"), deg_to_rad(11.6), 1e-6);
+  EXPECT_NEAR(test::peer_number(json, "altitude"), 520.0, 3.0);
+  EXPECT_NEAR(test::peer_number(json, "phi"), 0.0, 0.02);
+  EXPECT_NEAR(test::peer_number(json, "theta"), 0.0, 0.05);
+  EXPECT_EQ(test::peer_number(json, "num_engines"), 4.0);
+  EXPECT_EQ(test::peer_number(json, "wow0"), 1.0) << "at rest on the gear";
+  EXPECT_NEAR(test::peer_number(json, "A_Z_pilot"), -9.81 / 0.3048, 1.0) << "gravity's reaction, ft/s^2";
   std::filesystem::remove_all(dir);
 }
 

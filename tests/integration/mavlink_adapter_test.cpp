@@ -25,6 +25,7 @@
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/math/units.h"
 #include "support/data_file.h"
+#include "support/peer_output.h"
 #include "support/process.h"
 #include "support/test_domain.h"
 #include "support/state_log_csv.h"
@@ -34,28 +35,6 @@ namespace evtol {
 namespace {
 
 using test::test_domain;
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// The value after `"key":` in a flat JSON object (the peer writes plain numbers).
-double json_number(const std::string& json, const std::string& object, const std::string& key) {
-  const std::size_t o = json.find("\"" + object + "\"");
-  if (o == std::string::npos) {
-    ADD_FAILURE() << "no " << object << " in the peer's output";
-    return NAN;
-  }
-  const std::size_t k = json.find("\"" + key + "\":", o);
-  if (k == std::string::npos) {
-    ADD_FAILURE() << "no " << object << "." << key << " in the peer's output";
-    return NAN;
-  }
-  return std::stod(json.substr(k + key.size() + 3));
-}
 
 TEST(MavlinkAdapter, AnIndependentPeerDecodesEverythingWeSendAndItsCommandsReachTheSim) {
   ASSERT_FALSE(std::string(EVTOL_NODE_EXE).empty()) << "node was not found when the build was configured";
@@ -81,37 +60,33 @@ TEST(MavlinkAdapter, AnIndependentPeerDecodesEverythingWeSendAndItsCommandsReach
   EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
   adapter.signal(SIGTERM);
   EXPECT_EQ(adapter.wait(10.0), 0) << adapter.log();
-  const std::string json = read_file(dir + "/peer.json");
+  const std::string json = test::read_text_file(dir + "/peer.json");
 
   // Every frame decoded by the other implementation: no CRC (or CRC_EXTRA) errors, no
   // unknown ids, no sequence gaps.
   EXPECT_NE(json.find("\"crc_errors\": 0"), std::string::npos) << json.substr(0, 400);
   EXPECT_NE(json.find("\"unknown\": []"), std::string::npos) << json.substr(0, 400);
   EXPECT_NE(json.find("\"seq_gaps\": 0"), std::string::npos) << json.substr(0, 400);
-  EXPECT_GE(json_number(json, "counts", "HIL_SENSOR"), kSamples);
-  EXPECT_GE(json_number(json, "counts", "HIL_GPS"), kSamples / 5 - 1);  // 10 Hz
-  EXPECT_GE(json_number(json, "counts", "HIL_STATE_QUATERNION"), kSamples - 1);
-  EXPECT_GE(json_number(json, "counts", "SYSTEM_TIME"), 4);
-  EXPECT_GE(json_number(json, "counts", "HEARTBEAT"), 4);
+  EXPECT_GE(test::peer_number(json, "HIL_SENSOR", "counts"), kSamples);
+  EXPECT_GE(test::peer_number(json, "HIL_GPS", "counts"), kSamples / 5 - 1);  // 10 Hz
+  EXPECT_GE(test::peer_number(json, "HIL_STATE_QUATERNION", "counts"), kSamples - 1);
+  EXPECT_GE(test::peer_number(json, "SYSTEM_TIME", "counts"), 4);
+  EXPECT_GE(test::peer_number(json, "HEARTBEAT", "counts"), 4);
   // The values: on the ground at the origin (48.1 N, 11.6 E, 520 m MSL, ISA): gravity's
   // reaction on the z axis, 952.3 hPa and 11.6 degC at 520 m, the fix at the origin.
-  EXPECT_NEAR(json_number(json, "last", "zacc"), -9.81, 0.3);
-  EXPECT_NEAR(json_number(json, "last", "absPressure"), 952.3, 1.5);
-  EXPECT_NEAR(json_number(json, "last", "temperature"), 11.6, 1.5);
-  EXPECT_NEAR(json_number(json, "last", "pressureAlt"), 520.0, 15.0);
-  EXPECT_EQ(static_cast<int>(json_number(json, "first", "fieldsUpdated")) & 0x1FFF, 0x1FFF)
+  EXPECT_NEAR(test::peer_number(json, "zacc", "last"), -9.81, 0.3);
+  EXPECT_NEAR(test::peer_number(json, "absPressure", "last"), 952.3, 1.5);
+  EXPECT_NEAR(test::peer_number(json, "temperature", "last"), 11.6, 1.5);
+  EXPECT_NEAR(test::peer_number(json, "pressureAlt", "last"), 520.0, 15.0);
+  EXPECT_EQ(static_cast<int>(test::peer_number(json, "fieldsUpdated", "first")) & 0x1FFF, 0x1FFF)
       << "the first sample has every sensor new";
-  EXPECT_EQ(json_number(json, "last", "fixType"), 3.0);
-  EXPECT_NEAR(json_number(json, "last", "lat"), 48.1e7, 2e3);
-  EXPECT_NEAR(json_number(json, "last", "lon"), 11.6e7, 2e3);
-  EXPECT_NEAR(json_number(json, "last", "alt"), 520e3, 6e3);
-  EXPECT_EQ(json_number(json, "last", "type"), 21.0);  // HEARTBEAT: MAV_TYPE_VTOL_TILTROTOR
+  EXPECT_EQ(test::peer_number(json, "fixType", "last"), 3.0);
+  EXPECT_NEAR(test::peer_number(json, "lat", "last"), 48.1e7, 2e3);
+  EXPECT_NEAR(test::peer_number(json, "lon", "last"), 11.6e7, 2e3);
+  EXPECT_NEAR(test::peer_number(json, "alt", "last"), 520e3, 6e3);
+  EXPECT_EQ(test::peer_number(json, "type", "last"), 21.0);  // HEARTBEAT: MAV_TYPE_VTOL_TILTROTOR
   // Sample times: sim time, one frame (20 ms) apart.
-  const std::size_t t0 = json.find("\"sensor_times_usec\": [");
-  ASSERT_NE(t0, std::string::npos);
-  std::stringstream times(json.substr(t0 + 22, json.find(']', t0) - t0 - 22));
-  std::vector<long> t;
-  for (std::string cell; std::getline(times, cell, ',');) t.push_back(std::stol(cell));
+  const std::vector<long> t = test::peer_list(json, "sensor_times_usec");
   ASSERT_GE(t.size(), static_cast<std::size_t>(kSamples));
   for (std::size_t i = 1; i < t.size(); ++i) {
     if (t[i] != t[i - 1]) {
