@@ -47,6 +47,17 @@ target_compile_definitions(evtol_analyze PRIVATE EVTOL_SOURCE_DIR="${PROJECT_SOU
 add_executable(evtol_fit_correction apps/evtol_fit_correction.cpp)
 target_link_libraries(evtol_fit_correction PRIVATE sim_core evtol_warnings)
 
+# The vortex-particle wake tool (offline, paper 3.1 and 4.4): threads through OpenMP,
+# kept out of the real-time library.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_library(evtol_vpm vpm/particle_field.cpp vpm/vpm_rotor.cpp vpm/vpm_config.cpp)
+target_link_libraries(evtol_vpm PUBLIC sim_core OpenMP::OpenMP_CXX PRIVATE evtol_warnings)
+
+add_executable(evtol_vpm_tool apps/evtol_vpm.cpp apps/plot_python.cpp)
+set_target_properties(evtol_vpm_tool PROPERTIES OUTPUT_NAME evtol_vpm)
+target_link_libraries(evtol_vpm_tool PRIVATE evtol_vpm evtol_warnings)
+target_compile_definitions(evtol_vpm_tool PRIVATE EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The simulation node (DDS side). Only this layer links Fast DDS.
 add_library(evtol_node node/conversions.cpp node/sim_node.cpp)
 target_link_libraries(evtol_node PUBLIC sim_core evtol_dds PRIVATE evtol_warnings)

@@ -54,6 +54,10 @@ evtol_gtest(validation_tests
   validation/prowim_propeller_wing_test.cpp
 )
 
+# The vortex-particle tool (its own library: OpenMP).
+evtol_gtest(vpm_tests unit/vpm_particle_test.cpp validation/vpm_ring_test.cpp)
+target_link_libraries(vpm_tests PRIVATE evtol_vpm)
+
 # Benchmarks build with the project but are not tests (never run by ctest).
 evtol_gtest(controller_tests unit/flight_controller_test.cpp)
 target_link_libraries(controller_tests PRIVATE evtol_fcs)
