@@ -52,6 +52,10 @@ target_link_libraries(evtol_fit_correction PRIVATE sim_core evtol_warnings)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(evtol_vpm vpm/particle_field.cpp vpm/vpm_rotor.cpp vpm/vpm_config.cpp)
 target_link_libraries(evtol_vpm PUBLIC sim_core OpenMP::OpenMP_CXX PRIVATE evtol_warnings)
+# The particle kernel: sqrt without errno handling lets `omp simd` vectorise the loop
+# (the arguments are never negative), -O3 unrolls it: 2.3x the interactions per second of
+# the plain -O2 build (vpm_benchmark). Results stay bit-reproducible for a given build.
+set_source_files_properties(vpm/particle_field.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-O3")
 
 add_executable(evtol_vpm_tool apps/evtol_vpm.cpp apps/plot_python.cpp)
 set_target_properties(evtol_vpm_tool PROPERTIES OUTPUT_NAME evtol_vpm)

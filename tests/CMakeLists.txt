@@ -4,7 +4,8 @@ include(GoogleTest)
 set(EVTOL_TEST_DEFS
   EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EVTOL_ANALYZE_EXE="$<TARGET_FILE:evtol_analyze>"
-  EVTOL_FIT_CORRECTION_EXE="$<TARGET_FILE:evtol_fit_correction>")
+  EVTOL_FIT_CORRECTION_EXE="$<TARGET_FILE:evtol_fit_correction>"
+  EVTOL_VPM_EXE="$<TARGET_FILE:evtol_vpm_tool>")
 
 function(evtol_gtest name)
   add_executable(${name} ${ARGN})
@@ -55,10 +56,14 @@ evtol_gtest(validation_tests
 )
 
 # The vortex-particle tool (its own library: OpenMP).
-evtol_gtest(vpm_tests unit/vpm_particle_test.cpp validation/vpm_ring_test.cpp)
+evtol_gtest(vpm_tests unit/vpm_particle_test.cpp validation/vpm_ring_test.cpp validation/vpm_rotor_test.cpp
+  unit/evtol_vpm_cli_test.cpp)
 target_link_libraries(vpm_tests PRIVATE evtol_vpm)
 
 # Benchmarks build with the project but are not tests (never run by ctest).
+add_executable(vpm_benchmark benchmarks/vpm_benchmark.cpp)
+target_link_libraries(vpm_benchmark PRIVATE evtol_vpm evtol_warnings benchmark::benchmark)
+
 evtol_gtest(controller_tests unit/flight_controller_test.cpp)
 target_link_libraries(controller_tests PRIVATE evtol_fcs)
 

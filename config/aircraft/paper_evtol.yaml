@@ -30,7 +30,8 @@ aircraft:
                   tilt_deg: [0.0, 0.0, 5.0, 15.0, 30.0, 60.0, 90.0]}
   # Aerodynamic interference (paper 4; sim_core/interference/interference.h). The
   # slipstream constants are the documented defaults of slipstream.h (nothing fitted);
-  # no VPM correction table yet (the vortex-particle issue computes it).
+  # The VPM correction table of the paper's rotor (../interference/paper_rotor_vpm_correction.yaml,
+  # deploy/make_vpm_correction.sh) is not named yet: see README, "VPM correction".
   interference:
     propeller_wing: true
     propeller_tail: true

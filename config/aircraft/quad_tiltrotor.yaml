@@ -12,7 +12,7 @@ aircraft:
   tilt_schedule: {speed_mps: [0.0, 20.0, 30.0, 40.0, 50.0], tilt_deg: [0.0, 0.0, 30.0, 60.0, 90.0]}
   # Aerodynamic interference (paper 4; sim_core/interference/interference.h). The
   # slipstream constants are the documented defaults of slipstream.h (nothing fitted);
-  # no VPM correction table yet (the vortex-particle issue computes it).
+  # no VPM correction table (deploy/make_vpm_correction.sh shows how one is made for a rotor).
   # Both wings count as wings (the rear one sits in the front rotors' wakes).
   interference:
     propeller_wing: true

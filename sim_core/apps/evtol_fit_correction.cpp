@@ -6,6 +6,12 @@
 // the table an aircraft file names under interference.correction.
 //
 //   evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml
+//                        [--targets lift|lift+roll]
+//
+// --targets lift (default, the paper's procedure): one factor per state scales the
+// whole distribution so the strip lift matches; lift+roll: separate axial and
+// tangential factors match the lift and the rolling moment (correction_fit.h says when
+// that is meaningful). The rolling moments are printed either way.
 //
 // The aircraft file supplies the slipstream parameters (interference.slipstream).
 // Exit codes: 0 written, 1 bad input or a failed fit (the message says which), 2 bad
@@ -21,7 +27,7 @@
 #include "sim_core/math/units.h"
 
 int main(int argc, char** argv) {
-  std::string reference, aircraft, out;
+  std::string reference, aircraft, out, targets = "lift";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) {
@@ -31,13 +37,15 @@ int main(int argc, char** argv) {
     if (a == "--reference") reference = argv[++i];
     else if (a == "--aircraft") aircraft = argv[++i];
     else if (a == "--out") out = argv[++i];
+    else if (a == "--targets") targets = argv[++i];
     else {
       std::cerr << "evtol_fit_correction: unknown argument '" << a << "'\n";
       return 2;
     }
   }
-  if (reference.empty() || aircraft.empty() || out.empty()) {
-    std::cerr << "usage: evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml\n";
+  if (reference.empty() || aircraft.empty() || out.empty() || (targets != "lift" && targets != "lift+roll")) {
+    std::cerr << "usage: evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml"
+                 " [--targets lift|lift+roll]\n";
     return 2;
   }
   try {
@@ -45,17 +53,20 @@ int main(int argc, char** argv) {
     const evtol::SlipstreamModel model(p.interference.slipstream);
     const evtol::SlipstreamReference ref = evtol::load_slipstream_reference(reference);
     std::vector<evtol::CorrectionFit> fits;
-    const evtol::SlipstreamCorrection table = evtol::fit_correction_table(model, ref, &fits);
-    std::printf("%8s %6s %8s | %10s %10s %10s | %8s %8s\n", "tilt_deg", "mu", "alpha_s", "lift_ref_N", "plain_N",
-                "fitted_N", "k_axial", "k_tang");
+    const evtol::SlipstreamCorrection table = evtol::fit_correction_table(
+        model, ref, &fits, targets == "lift" ? evtol::FitTargets::kLift : evtol::FitTargets::kLiftAndRoll);
+    std::printf("%8s %6s %8s | %10s %10s %10s | %10s %10s %10s | %8s %8s\n", "tilt_deg", "mu", "alpha_s",
+                "lift_ref_N", "plain_N", "fitted_N", "roll_ref", "plain_Nm", "fitted_Nm", "k_axial", "k_tang");
     for (std::size_t n = 0; n < fits.size(); ++n) {
       const auto& c = ref.cases[n];
       const auto& f = fits[n];
-      std::printf("%8.1f %6.3f %8.1f | %10.2f %10.2f %10.2f | %8.4f %8.4f\n", evtol::rad_to_deg(c.tilt_rad), c.mu,
-                  evtol::rad_to_deg(c.alpha_s_rad), f.reference.lift_n, f.plain.lift_n, f.fitted.lift_n, f.k_axial,
+      std::printf("%8.1f %6.3f %8.1f | %10.2f %10.2f %10.2f | %10.1f %10.1f %10.1f | %8.4f %8.4f\n",
+                  evtol::rad_to_deg(c.tilt_rad), c.mu, evtol::rad_to_deg(c.alpha_s_rad), f.reference.lift_n,
+                  f.plain.lift_n, f.fitted.lift_n, f.reference.roll_nm, f.plain.roll_nm, f.fitted.roll_nm, f.k_axial,
                   f.k_tangential);
     }
-    evtol::write_slipstream_correction(table, ref.rotor, "evtol_fit_correction from " + reference + " (" + ref.source + ")",
+    evtol::write_slipstream_correction(table, ref.rotor, "evtol_fit_correction --targets " + targets + " from " +
+                                                             reference + " (" + ref.source + ")",
                                        out);
     std::printf("# wrote %s\n", out.c_str());
   } catch (const std::exception& e) {

@@ -125,12 +125,38 @@ StripLoads strip_loads(const SlipstreamReference& ref, const SlipstreamReference
 }
 
 CorrectionFit fit_correction_case(const SlipstreamModel& model, const SlipstreamReference& ref,
-                                  const SlipstreamReferenceCase& c) {
+                                  const SlipstreamReferenceCase& c, FitTargets targets) {
   CorrectionFit f;
   f.reference = strip_loads(ref, c, c.velocity_hub_mps);
   f.plain = model_loads(model, ref, c, 1.0, 1.0);
   // Scales so the two residuals are comparable: lift in N, rolling moment per radius.
   const double Ls = std::max(1.0, std::abs(f.reference.lift_n)), Ms = Ls * ref.radius_m;
+  if (targets == FitTargets::kLift) {
+    // One factor on the whole distribution: Newton with a finite-difference slope and
+    // a halving line search on |lift residual|.
+    auto res = [&](double k) { return (model_loads(model, ref, c, k, k).lift_n - f.reference.lift_n) / Ls; };
+    double k = 1.0, r = res(k);
+    for (int it = 1; it <= 50; ++it) {
+      f.iterations = it;
+      if (std::abs(r) < 1e-10) {
+        f.converged = true;
+        break;
+      }
+      const double h = 1e-6, slope = (res(k + h) - r) / h;
+      if (!(std::abs(slope) > 1e-12)) break;  // the wake does not reach the row: no information
+      double t = 1.0, next = res(k - r / slope);
+      while (std::abs(next) > std::abs(r) && t > 1e-4) {
+        t *= 0.5;
+        next = res(k - t * r / slope);
+      }
+      k -= t * r / slope;
+      r = next;
+    }
+    if (!f.converged && std::abs(r) < 1e-10) f.converged = true;
+    f.k_axial = f.k_tangential = k;
+    f.fitted = model_loads(model, ref, c, k, k);
+    return f;
+  }
   auto residual = [&](double ka, double kt) {
     const StripLoads s = model_loads(model, ref, c, ka, kt);
     return Eigen::Vector2d((s.lift_n - f.reference.lift_n) / Ls, (s.roll_nm - f.reference.roll_nm) / Ms);
@@ -169,7 +195,7 @@ CorrectionFit fit_correction_case(const SlipstreamModel& model, const Slipstream
 }
 
 SlipstreamCorrection fit_correction_table(const SlipstreamModel& model, const SlipstreamReference& ref,
-                                          std::vector<CorrectionFit>* fits) {
+                                          std::vector<CorrectionFit>* fits, FitTargets targets) {
   SlipstreamCorrection t;
   auto add_unique = [](std::vector<double>& g, double v) {
     if (std::none_of(g.begin(), g.end(), [&](double x) { return std::abs(x - v) < 1e-9; })) g.push_back(v);
@@ -195,7 +221,7 @@ SlipstreamCorrection fit_correction_table(const SlipstreamModel& model, const Sl
   };
   for (std::size_t n = 0; n < ref.cases.size(); ++n) {
     const auto& c = ref.cases[n];
-    const CorrectionFit f = fit_correction_case(model, ref, c);
+    const CorrectionFit f = fit_correction_case(model, ref, c, targets);
     const std::string which = "case " + std::to_string(n) + " (tilt " + std::to_string(rad_to_deg(c.tilt_rad)) +
                               " deg, mu " + std::to_string(c.mu) + ", alpha_s " +
                               std::to_string(rad_to_deg(c.alpha_s_rad)) + " deg)";

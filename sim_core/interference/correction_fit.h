@@ -2,10 +2,18 @@
 // The VPM correction procedure of paper 4.4 (Fig. 18): a higher-fidelity run (the
 // vortex-particle tool, or any other) gives the time-averaged velocities a rotor
 // induces at a row of control points that stand for a straight wing. We compute the
-// wing lift those velocities produce, then scale the slipstream model's axial and
-// tangential distributions (k_axial, k_tangential) until the model's velocities produce
-// the same wing lift and the same rolling moment about the rotor axis (two targets for
-// two factors: the axial part loads the span symmetrically, the swirl antisymmetrically).
+// wing lift those velocities produce, then scale the slipstream model's distributions
+// until the model's velocities produce the same wing lift. Two ways (FitTargets):
+//   lift (the paper's: "using the lift force of the wing as the target value, the
+//     velocity distribution obtained from slipstream theory is holistically adjusted"):
+//     one factor scales the axial and the tangential distribution together;
+//   lift_and_roll: two factors (k_axial, k_tangential) match the lift and the rolling
+//     moment about the rotor axis (the axial part loads the span symmetrically, the
+//     swirl antisymmetrically). Our vortex-particle runs of the paper's rotor in oblique
+//     flow have rolling moments 15-50 times what any swirl of the model gives (the skewed
+//     wake's lateral asymmetry, which the time-averaged model has no term for), so this
+//     mode finds no factor in (0, 10) for them; it is for references whose asymmetry is
+//     swirl (tested on a synthetic one).
 // Over a grid of tilt-transition states this gives the table of interference.h.
 //
 // Reference file (YAML), every key required:
@@ -65,6 +73,8 @@ struct StripLoads {
 StripLoads strip_loads(const SlipstreamReference& ref, const SlipstreamReferenceCase& c,
                        const std::vector<Vec3>& induced_hub_mps);
 
+enum class FitTargets { kLift, kLiftAndRoll };
+
 struct CorrectionFit {
   bool converged = false;
   int iterations = 0;
@@ -72,14 +82,16 @@ struct CorrectionFit {
   StripLoads reference, plain, fitted;  // the reference's, the plain model's, the fitted model's
 };
 
-// Fits the two factors of one case (Gauss-Newton on the two strip loads).
+// Fits one case: Newton on the lift (kLift: k_axial = k_tangential), or Gauss-Newton on
+// the two strip loads (kLiftAndRoll).
 CorrectionFit fit_correction_case(const SlipstreamModel& model, const SlipstreamReference& ref,
-                                  const SlipstreamReferenceCase& c);
+                                  const SlipstreamReferenceCase& c, FitTargets targets = FitTargets::kLift);
 
 // Fits every case and arranges them as the table of interference.h; throws
 // std::runtime_error naming the case when the cases are not a full grid or a fit fails.
 SlipstreamCorrection fit_correction_table(const SlipstreamModel& model, const SlipstreamReference& ref,
-                                          std::vector<CorrectionFit>* fits = nullptr);
+                                          std::vector<CorrectionFit>* fits = nullptr,
+                                          FitTargets targets = FitTargets::kLift);
 
 // Writes a table in the format load_slipstream_correction() reads.
 void write_slipstream_correction(const SlipstreamCorrection& table, const std::string& rotor,

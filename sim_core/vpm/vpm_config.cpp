@@ -31,9 +31,12 @@ double in_range(MapReader& m, const std::string& key, double lo, double hi, cons
   return v;
 }
 
-std::string resolve(const std::string& base_dir, const std::string& p) {
-  const std::filesystem::path path(p);
-  return path.is_absolute() ? p : (std::filesystem::path(base_dir) / path).string();
+// The file a key names, relative to the run file; a missing one fails at the key.
+std::string resolve(const std::string& base_dir, const ConfigNode& key) {
+  const std::filesystem::path path(key.as_string());
+  const std::string p = path.is_absolute() ? path.string() : (std::filesystem::path(base_dir) / path).string();
+  if (!std::filesystem::is_regular_file(p)) key.fail("no such file: " + p);
+  return p;
 }
 
 }  // namespace
@@ -73,11 +76,11 @@ VpmRun load_vpm_run(const std::string& path) {
     m.node().fail("give either rotor_file, or aircraft with rotor (the name of one of its rotors)");
   }
   if (rotor_file) {
-    run.rotor = load_rotor_file(resolve(base, rotor_file->as_string()));
+    run.rotor = load_rotor_file(resolve(base, *rotor_file));
     run.rotor_label = run.rotor.name;
   } else {
     const ConfigNode name = m.required("rotor");
-    const AircraftParams a = load_aircraft_file(resolve(base, aircraft->as_string()));
+    const AircraftParams a = load_aircraft_file(resolve(base, *aircraft));
     std::string names;
     bool found = false;
     for (const RotorMount& r : a.rotors) {

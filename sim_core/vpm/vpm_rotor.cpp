@@ -110,7 +110,7 @@ void VpmRotor::step() {
     induced_velocity(bound_, targets_, vel_, dir, str, num_.threads);
     for (Vec3& v : vel_) v += u_inf;
     stepper_.step(field_, dt_s_, vel_, str);
-    interactions_ += static_cast<double>(n) * static_cast<double>(n + bound_.size());
+    interactions_ += static_cast<double>(n) * static_cast<double>(bound_.size());
     // Drop what left the wake's reach.
     const double L2 = std::pow(num_.wake_length_over_r * R, 2);
     std::vector<char> keep(field_.size());

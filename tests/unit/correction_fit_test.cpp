@@ -65,6 +65,25 @@ std::string synthetic_reference(const SlipstreamModel& model, const std::vector<
   return path;
 }
 
+TEST(CorrectionFit, LiftOnlyRecoversOneFactorOnTheWholeDistribution) {
+  // The paper's procedure: the reference made with one factor on both distributions
+  // gives that factor back; made with two, the lift still matches.
+  const SlipstreamModel model{SlipstreamParams{}};
+  const std::vector<Known> known = {{30, 0.1, -15, 1.3, 1.3}, {30, 0.1, -5, 0.6, 0.6},
+                                    {60, 0.1, -15, 0.8, 1.4}, {60, 0.1, -5, 1.2, 0.5}};
+  const SlipstreamReference ref = load_slipstream_reference(synthetic_reference(model, known));
+  std::vector<CorrectionFit> fits;
+  fit_correction_table(model, ref, &fits, FitTargets::kLift);
+  for (std::size_t n = 0; n < known.size(); ++n) {
+    EXPECT_TRUE(fits[n].converged) << n;
+    EXPECT_EQ(fits[n].k_axial, fits[n].k_tangential) << n;
+    EXPECT_NEAR(fits[n].fitted.lift_n, fits[n].reference.lift_n, 1e-6 * std::abs(fits[n].reference.lift_n)) << n;
+    if (n < 2) {
+      EXPECT_NEAR(fits[n].k_axial, known[n].ka, 1e-5) << n;
+    }
+  }
+}
+
 TEST(CorrectionFit, RecoversKnownFactorsFromASyntheticReference) {
   const SlipstreamModel model{SlipstreamParams{}};
   const std::vector<Known> known = {{30, 0.1, -15, 1.3, 0.7}, {30, 0.1, -5, 0.8, 1.2},
@@ -73,7 +92,7 @@ TEST(CorrectionFit, RecoversKnownFactorsFromASyntheticReference) {
   const SlipstreamReference ref = load_slipstream_reference(ref_path);
   ASSERT_EQ(ref.cases.size(), 4u);
   std::vector<CorrectionFit> fits;
-  const SlipstreamCorrection table = fit_correction_table(model, ref, &fits);
+  const SlipstreamCorrection table = fit_correction_table(model, ref, &fits, FitTargets::kLiftAndRoll);
   for (std::size_t n = 0; n < known.size(); ++n) {
     EXPECT_TRUE(fits[n].converged) << n;
     EXPECT_NEAR(fits[n].k_axial, known[n].ka, 1e-5) << n;
@@ -113,7 +132,7 @@ TEST(CorrectionFit, RecoversKnownFactorsFromASyntheticReference) {
   const std::string tool_table = ref_path + ".tool.yaml";
   const std::string cmd = std::string(EVTOL_FIT_CORRECTION_EXE) + " --reference " + ref_path + " --aircraft " +
                           std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml --out " + tool_table +
-                          " > /dev/null";
+                          " --targets lift+roll > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   load_slipstream_correction(tool_table).lookup(deg_to_rad(60.0), 0.1, deg_to_rad(-5.0), ka, kt);
   EXPECT_NEAR(ka, 0.6, 1e-5);

@@ -21,6 +21,7 @@
 // A second ring with half the core checks the logarithmic dependence on the core.
 
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -83,6 +84,7 @@ TEST(VpmRing, AdvancesAtKelvinsSpeedForItsCore) {
   for (double sigma : {0.05, 0.1}) {
     const RingRun r = run_ring(sigma);
     const double theory = ring_speed(1.0, 1.0, sigma);
+    std::printf("ring sigma/R %.2f: %.5f vs %.5f (%+.2f %%)\n", sigma, r.speed, theory, 100.0 * (r.speed / theory - 1.0));
     // Thin-core theory holds to O((sigma/R)^2 ln(R/sigma)): below 0.5 % here.
     EXPECT_NEAR(r.speed / theory, 1.0, 0.005) << "sigma " << sigma << ": " << r.speed << " vs " << theory;
     // A ring neither grows nor shrinks, nor stretches its vorticity.

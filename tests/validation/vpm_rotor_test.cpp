@@ -1,0 +1,168 @@
+// The vortex-particle rotor (sim_core/vpm/vpm_rotor.h) in hover against momentum
+// theory (../shared/refdata/formulas.md: far-wake velocity 2 v_i, contraction to
+// R / sqrt(2), v_i at the disc) and against the real-time blade-element model, and a
+// run repeated bit for bit.
+//
+// Where: the wake stations are z = R/2 and z = R below the disc. With 15 deg steps and
+// cores of 0.17 R the wake stays orderly to about 1.5 R and then breaks up and smears
+// (at 2 R its edge is gone and it carries 0.57 x 2 v_i), so "far" here is z = R, where
+// most of the contraction is done.
+
+#include "sim_core/vpm/vpm_rotor.h"
+
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/config/rotor_config.h"
+#include "sim_core/math/units.h"
+
+namespace evtol::vpm {
+namespace {
+
+const RotorParams& paper_rotor() {
+  static const RotorParams p = load_rotor_file(std::string(EVTOL_SOURCE_DIR) + "/config/rotors/paper_rotor.yaml");
+  return p;
+}
+
+VpmNumerics numerics(int revolutions) {
+  VpmNumerics n;
+  n.azimuth_step_rad = deg_to_rad(15.0);
+  n.revolutions = revolutions;
+  n.average_revolutions = 2;
+  n.core_overlap = 1.0;
+  n.viscosity_m2ps = 1.5e-5;
+  n.wake_length_over_r = 4.0;
+  n.relaxation = 0.3;
+  n.start_revolutions = 1.0;
+  return n;
+}
+
+VpmCondition hover(double collective_rad) {
+  VpmCondition c;
+  c.omega_radps = 100.0;
+  c.collective_rad = collective_rad;
+  c.density_kgpm3 = 1.225;
+  c.speed_of_sound_mps = 340.3;
+  return c;
+}
+
+// Probes on 8 radial lines at a station below the disc (z_hub downstream).
+std::vector<Vec3> radial_lines(double z_m, double R) {
+  std::vector<Vec3> p;
+  for (int k = 0; k < 8; ++k) {
+    const double th = 2.0 * kPi * k / 8.0;
+    for (int i = 0; i <= 24; ++i) p.emplace_back(0.05 * i * R * std::cos(th), 0.05 * i * R * std::sin(th), z_m);
+  }
+  return p;
+}
+
+struct WakeStation {
+  double mean_mps = 0.0;   // area mean of the axial velocity inside the wake radius
+  double radius_over_r = 0.0;  // where the axial velocity falls to half the inner mean
+};
+
+WakeStation analyse(const std::vector<Vec3>& u, std::size_t from) {
+  std::vector<double> w(25, 0.0);
+  for (int k = 0; k < 8; ++k) {
+    for (int i = 0; i <= 24; ++i) w[static_cast<std::size_t>(i)] += u[from + static_cast<std::size_t>(k * 25 + i)].z() / 8.0;
+  }
+  double inner = 0.0;
+  int n_inner = 0;
+  for (int i = 0; i <= 10; ++i, ++n_inner) inner += w[static_cast<std::size_t>(i)];
+  inner /= n_inner;
+  WakeStation s;
+  for (int i = 8; i < 24; ++i) {
+    const double a = w[static_cast<std::size_t>(i)], b = w[static_cast<std::size_t>(i + 1)];
+    if (a >= 0.5 * inner && b < 0.5 * inner) {
+      s.radius_over_r = 0.05 * (i + (a - 0.5 * inner) / (a - b));
+      break;
+    }
+  }
+  double num = 0.0, den = 0.0;
+  for (int i = 0; i <= 24; ++i) {
+    const double r = 0.05 * i;
+    if (r > s.radius_over_r) break;
+    num += w[static_cast<std::size_t>(i)] * r;
+    den += r;
+  }
+  s.mean_mps = num / den;
+  return s;
+}
+
+TEST(VpmRotor, HoverWakeFollowsMomentumTheory) {
+  const RotorParams& p = paper_rotor();
+  const Rotor rotor(p);
+  SteadyCondition sc;
+  sc.omega_radps = 100.0;
+  sc.density_kgpm3 = 1.225;
+  sc.speed_of_sound_mps = 340.3;
+  double collective = 0.0;
+  const SteadyResult bemt = trim_thrust(rotor, sc, 3300.0, &collective);
+  ASSERT_TRUE(bemt.converged);
+
+  const double R = p.radius_m;
+  VpmRotor vpm(p, numerics(10), hover(collective));
+  std::vector<Vec3> probes = radial_lines(0.5 * R, R);
+  const std::vector<Vec3> far = radial_lines(1.0 * R, R);
+  probes.insert(probes.end(), far.begin(), far.end());
+  vpm.set_probes(probes);
+  const VpmResult r = vpm.run();
+
+  const double v_i = std::sqrt(r.thrust_n / (2.0 * 1.225 * p.disc_area_m2()));
+  const WakeStation near = analyse(r.probe_induced_mps, 0), down = analyse(r.probe_induced_mps, 200);
+  std::printf("hover: VPM thrust %.0f N vs blade-element %.0f N; v_i %.2f m/s, disc %.2f m/s; "
+              "z = R/2: %.3f x 2 v_i, r_w %.3f R; z = R: %.3f x 2 v_i, r_w %.3f R\n",
+              r.thrust_n, bemt.mean.thrust_n, v_i, r.disc_induced_mps, near.mean_mps / (2 * v_i),
+              near.radius_over_r, down.mean_mps / (2 * v_i), down.radius_over_r);
+  // Measured (README, 10 revolutions): thrust +1.6 % of the blade-element model at the
+  // same collective; at z = R the wake has contracted to 0.74 R and moves at 0.95 x 2 v_i
+  // (continuity through a 0.74 R tube gives 0.92); the disc sees 1.00 v_i.
+  EXPECT_NEAR(r.thrust_n / bemt.mean.thrust_n, 1.0, 0.05);
+  // The wake speeds up on its way down toward 2 v_i and contracts toward R / sqrt(2).
+  EXPECT_GT(down.mean_mps, near.mean_mps);
+  EXPECT_LT(down.radius_over_r, near.radius_over_r);
+  EXPECT_NEAR(down.mean_mps / (2.0 * v_i), 1.0, 0.10);
+  EXPECT_NEAR(down.radius_over_r, 1.0 / std::sqrt(2.0), 0.05);
+  // Momentum theory at the disc: half the far-wake velocity.
+  EXPECT_NEAR(r.disc_induced_mps / v_i, 1.0, 0.05);
+}
+
+TEST(VpmRotor, ARunRepeatsBitForBitWithAnyThreadCount) {
+  const RotorParams& p = paper_rotor();
+  VpmCondition c = hover(deg_to_rad(8.0));
+  c.vel_hub_mps = Vec3(-20.0, 0.0, 5.0);  // edgewise and climbing: oblique flow
+  auto once = [&](int threads) {
+    VpmNumerics n = numerics(2);
+    n.average_revolutions = 1;
+    n.threads = threads;
+    VpmRotor v(p, n, c);
+    v.set_probes({Vec3(1.5, 0.0, 0.75), Vec3(1.5, 1.0, 0.75)});
+    return std::make_pair(v.run(), v.particles());
+  };
+  const auto a = once(2), b = once(2), s = once(1);
+  EXPECT_EQ(a.first.thrust_n, b.first.thrust_n);
+  EXPECT_EQ(a.first.torque_nm, s.first.torque_nm);
+  EXPECT_EQ(a.first.probe_induced_mps, s.first.probe_induced_mps);
+  ASSERT_EQ(a.second.size(), s.second.size());
+  EXPECT_EQ(a.second.x, s.second.x);
+  EXPECT_EQ(a.second.az, s.second.az);
+  EXPECT_EQ(a.second.sigma, b.second.sigma);
+}
+
+TEST(VpmRotor, RefusesWhatItCannotModel) {
+  RotorParams hinged = paper_rotor();
+  hinged.hinges.flap.enabled = true;
+  EXPECT_THROW(VpmRotor(hinged, numerics(2), hover(0.1)), std::invalid_argument);
+  VpmNumerics n = numerics(2);
+  n.average_revolutions = 3;
+  EXPECT_THROW(VpmRotor(paper_rotor(), n, hover(0.1)), std::invalid_argument);
+  VpmCondition c = hover(0.1);
+  c.omega_radps = 0.0;
+  EXPECT_THROW(VpmRotor(paper_rotor(), numerics(2), c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace evtol::vpm
