@@ -29,9 +29,13 @@ aircraft:
   tilt_schedule: {speed_mps: [0.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0],
                   tilt_deg: [0.0, 0.0, 5.0, 15.0, 30.0, 60.0, 90.0]}
   # Aerodynamic interference (paper 4; sim_core/interference/interference.h). The
-  # slipstream constants are the documented defaults of slipstream.h (nothing fitted);
-  # The VPM correction table of the paper's rotor (../interference/paper_rotor_vpm_correction.yaml,
-  # deploy/make_vpm_correction.sh) is not named yet: see README, "VPM correction".
+  # slipstream constants are the documented defaults of slipstream.h (nothing fitted).
+  # The VPM correction (paper 4.4): the paper's rotor's table from our vortex-particle runs
+  # (../interference/paper_rotor_vpm_correction.yaml, deploy/make_vpm_correction.sh) is not
+  # switched on: its factors jump between neighbouring states (0.56-1.23) and with them
+  # the whole flight's transition pitch rate rises from 2.6 to 6.4 deg/s. To fly with it:
+  #   correction: {file: ../interference/paper_rotor_vpm_correction.yaml,
+  #                outside: {fade_mu: 0.05, fade_alpha_s_deg: 15}}
   interference:
     propeller_wing: true
     propeller_tail: true

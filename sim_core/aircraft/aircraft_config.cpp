@@ -159,9 +159,19 @@ AircraftParams load_aircraft_file(const std::string& path) {
       if (!fs::exists(file)) f.fail("no such file: " + file);
       ip.correction = load_slipstream_correction(file);
       ip.has_correction = true;
+      const ConfigNode out = cr.required("outside");
+      if (out.is_map()) {
+        MapReader o(out);
+        ip.correction.fade = true;
+        ip.correction.fade_mu = o.positive("fade_mu");
+        ip.correction.fade_alpha_s_rad = deg_to_rad(o.positive("fade_alpha_s_deg"));
+        o.finish();
+      } else if (out.as_string() != "hold") {
+        out.fail("expected 'hold' or {fade_mu: M, fade_alpha_s_deg: D}");
+      }
       cr.finish();
     } else if (corr.as_string() != "none") {
-      corr.fail("expected 'none' (plain slipstream model) or {file: correction table}");
+      corr.fail("expected 'none' (plain slipstream model) or {file: correction table, outside: hold | {fade_mu, fade_alpha_s_deg}}");
     }
     ir.finish();
   }

@@ -56,6 +56,16 @@ void SlipstreamCorrection::lookup(double t, double m, double a, double& ka, doub
   };
   ka = tri(axial);
   kt = tri(tangential);
+  if (fade) {
+    // Distance beyond the grid in mu and alpha_s, as a fraction of the fade margin.
+    auto beyond = [](const std::vector<double>& g, double v, double margin) {
+      const double d = std::max({0.0, g.front() - v, v - g.back()});
+      return std::clamp(d / margin, 0.0, 1.0);
+    };
+    const double w = (1.0 - beyond(mu, m, fade_mu)) * (1.0 - beyond(alpha_s_rad, a, fade_alpha_s_rad));
+    ka = 1.0 + w * (ka - 1.0);
+    kt = 1.0 + w * (kt - 1.0);
+  }
 }
 
 SlipstreamCorrection load_slipstream_correction(const std::string& path) {

@@ -16,7 +16,13 @@
 //     slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5,
 //                  initial_spread_over_r0: 0.5, tangential_spread_ratio: 1.0,
 //                  spread_rate: 0.2241, swirl_width_over_rs: 0.6, profile_drag_coefficient: 0.01}
-//     correction: none              # or a VPM correction table file (paper 4.4)
+//     correction: none              # or a VPM correction table (paper 4.4) and what holds
+//                                   # outside its grid:
+//       {file: TABLE.yaml, outside: hold}      # the factors at the grid's ends, or
+//       {file: TABLE.yaml, outside: {fade_mu: 0.05, fade_alpha_s_deg: 15}}
+//                                   # blended linearly back to 1 (the plain model) over
+//                                   # these distances beyond the grid in mu and alpha_s
+//                                   # (tilt is held: a table may have one tilt entry)
 
 #include <string>
 #include <vector>
@@ -41,6 +47,9 @@ namespace evtol {
 struct SlipstreamCorrection {
   std::vector<double> tilt_rad, mu, alpha_s_rad;
   std::vector<double> axial, tangential;
+  // Outside the grid: held (fade false) or blended to 1 over these margins (> 0).
+  bool fade = false;
+  double fade_mu = 0.0, fade_alpha_s_rad = 0.0;
   void lookup(double tilt_rad_v, double mu_v, double alpha_s_rad_v, double& k_axial, double& k_tangential) const;
 };
 

@@ -84,6 +84,29 @@ TEST(CorrectionFit, LiftOnlyRecoversOneFactorOnTheWholeDistribution) {
   }
 }
 
+TEST(CorrectionFit, OutsideTheGridTheFactorsHoldOrFadeToThePlainModel) {
+  SlipstreamCorrection c;
+  c.tilt_rad = {deg_to_rad(45.0)};
+  c.mu = {0.1, 0.2};
+  c.alpha_s_rad = {deg_to_rad(-45.0), deg_to_rad(-10.0)};
+  c.axial = {0.5, 0.7, 0.9, 1.1};
+  c.tangential = c.axial;
+  double ka, kt;
+  c.lookup(0.0, 0.0, deg_to_rad(-90.0), ka, kt);  // held: the corner (mu 0.1, -45 deg)
+  EXPECT_NEAR(ka, 0.5, 1e-12);
+  c.fade = true;
+  c.fade_mu = 0.05;
+  c.fade_alpha_s_rad = deg_to_rad(15.0);
+  c.lookup(0.0, 0.15, deg_to_rad(-27.5), ka, kt);  // inside (the middle): unchanged
+  EXPECT_NEAR(ka, 0.25 * (0.5 + 0.7 + 0.9 + 1.1), 1e-12);
+  c.lookup(0.0, 0.15, deg_to_rad(-52.5), ka, kt);  // half the margin below -45 deg
+  EXPECT_NEAR(ka, 1.0 + 0.5 * (0.5 * (0.5 + 0.9) - 1.0), 1e-12);
+  c.lookup(0.0, 0.15, deg_to_rad(-90.0), ka, kt);  // axial flow (cruise): the plain model
+  EXPECT_EQ(ka, 1.0);
+  c.lookup(0.0, 0.0, deg_to_rad(-25.0), ka, kt);  // hover side
+  EXPECT_EQ(kt, 1.0);
+}
+
 TEST(CorrectionFit, RecoversKnownFactorsFromASyntheticReference) {
   const SlipstreamModel model{SlipstreamParams{}};
   const std::vector<Known> known = {{30, 0.1, -15, 1.3, 0.7}, {30, 0.1, -5, 0.8, 1.2},
@@ -117,7 +140,8 @@ TEST(CorrectionFit, RecoversKnownFactorsFromASyntheticReference) {
   std::stringstream s;
   s << in.rdbuf();
   std::string text = s.str();
-  text.replace(text.find("correction: none"), 16, "correction: {file: " + table_path + "}");
+  const auto from = text.find("    correction:"), to = text.find("  components:");
+  text.replace(from, to - from, "    correction: {file: " + table_path + ", outside: hold}\n");
   for (const char* rel : {"../rotors/", "../wings/", "../fuselages/"}) {
     for (auto p = text.find(rel); p != std::string::npos; p = text.find(rel, p + 1)) {
       text.replace(p, 3, std::string(EVTOL_SOURCE_DIR) + "/config/");

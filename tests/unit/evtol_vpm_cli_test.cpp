@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/interference/interference.h"
 #include "sim_core/math/units.h"
 #include "sim_core/vpm/vpm_config.h"
@@ -68,7 +69,7 @@ TEST(EvtolVpmCli, GridOfCasesFeedsTheCorrectionFit) {
       "    - {tilt_deg: 45, mu: 0.25, alpha_s_deg: -30, omega_radps: 100, collective_deg: 20}\n"
       "    - {tilt_deg: 45, mu: 0.25, alpha_s_deg: -15, omega_radps: 100, collective_deg: 20}\n");
   const CliRun v = run(std::string(EVTOL_VPM_EXE) + " --config " + (d / "run.yaml").string() + " --out " +
-                       (d / "out").string());
+                       (d / "out").string() + " --threads 1");
   ASSERT_EQ(v.status, 0) << v.output;
   for (const char* f : {"summary.csv", "reference.yaml", "points_0.csv", "plane_3.csv", "particles_2.csv"}) {
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
@@ -144,6 +145,29 @@ TEST(EvtolVpmCli, TheShippedTableIsTheToolsFitOverTheShippedRunFile) {
   std::stringstream text;
   text << f.rdbuf();
   EXPECT_NE(text.str().find("evtol_vpm --config config/vpm/paper_rotor_transition.yaml"), std::string::npos);
+
+  // The paper aircraft takes it as its file's comment says (the table is not switched on
+  // there: README, "VPM correction").
+  std::ifstream a(dir + "aircraft/paper_evtol.yaml");
+  std::stringstream at;
+  at << a.rdbuf();
+  std::string aircraft = at.str();
+  const auto from = aircraft.find("    correction: none");
+  ASSERT_NE(from, std::string::npos);
+  aircraft.replace(from, 20, "    correction: {file: ../interference/paper_rotor_vpm_correction.yaml,\n"
+                             "                 outside: {fade_mu: 0.05, fade_alpha_s_deg: 15}}");
+  for (auto q = aircraft.find("../"); q != std::string::npos; q = aircraft.find("../", q + 1)) {
+    aircraft.replace(q, 3, dir);  // relative to config/aircraft/
+  }
+  const fs::path variant = scratch("aircraft") / "paper_evtol_vpm.yaml";
+  std::ofstream(variant) << aircraft;
+  const evtol::AircraftParams p = evtol::load_aircraft_file(variant.string());
+  fs::remove_all(variant.parent_path());
+  EXPECT_TRUE(p.interference.has_correction);
+  EXPECT_TRUE(p.interference.correction.fade);
+  double ka, kt;
+  p.interference.correction.lookup(0.0, 0.2, evtol::deg_to_rad(-90.0), ka, kt);  // cruise: the plain model
+  EXPECT_EQ(ka, 1.0);
 }
 
 }  // namespace

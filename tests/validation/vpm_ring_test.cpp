@@ -65,7 +65,7 @@ RingRun run_ring(double sigma) {
   ParticleField f = ring(R, gamma, sigma, 400);  // spacing 0.016 R: 0.16 and 0.08 of the cores
   double a0 = 0.0;
   for (std::size_t i = 0; i < f.size(); ++i) a0 += f.alpha(i).norm();
-  ParticleStepper s(0.0);  // inviscid: the core stays what the formula is for
+  ParticleStepper s(0.0, 1);  // inviscid: the core stays what the formula is for; one thread beside ctest -j2
   // A core turns at about Gamma / (2 pi sigma^2); a tenth of a radian per step keeps the
   // Adams-Bashforth step (weakly unstable for pure rotation) well behaved.
   const double dt = 0.1 * 2.0 * kPi * sigma * sigma / gamma;

@@ -37,6 +37,9 @@ VpmNumerics numerics(int revolutions) {
   n.wake_length_over_r = 4.0;
   n.relaxation = 0.3;
   n.start_revolutions = 1.0;
+  // One thread: ctest -j2 runs other tests beside this one, some of them timing-sensitive
+  // process tests; results do not depend on the thread count (tested below).
+  n.threads = 1;
   return n;
 }
 
