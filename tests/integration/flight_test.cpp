@@ -13,6 +13,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -316,6 +317,102 @@ TEST(WholeFlight, AMissionTheAircraftCannotFlyIsRefusedBeforeTakeOff) {
     EXPECT_NE(log.find(expect), std::string::npos) << log;
     EXPECT_NE(log.find("legs[1]"), std::string::npos) << log;
   }
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 8's multi-machine test: the sim in one network namespace, the stub in another,
+// joined by a veth pair the test creates and removes itself; DDS over UDP on the veth
+// addresses with the profiles deploy/dds_bench_profile.sh writes (unicast discovery
+// through initial peers, no multicast, no shared memory). Nothing leaves the machine:
+// the namespaces have no other interface. Needs root (ip netns); skipped otherwise.
+namespace netns {
+
+int sh(const std::string& cmd) { return std::system(("(" + cmd + ") > /dev/null 2>&1").c_str()); }
+
+std::string out(const std::string& cmd) {
+  std::string s;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[256];
+  while (p && std::fgets(buf, sizeof buf, p)) s += buf;
+  if (p) pclose(p);
+  return s;
+}
+
+struct Pair {
+  std::string sim, fc, veth_sim, veth_fc;
+  bool up = false;
+  Pair() {
+    const std::string id = std::to_string(getpid());
+    sim = "evtol_sim_" + id;
+    fc = "evtol_fc_" + id;
+    veth_sim = "ev" + id + "s";
+    veth_fc = "ev" + id + "f";
+    up = sh("ip netns add " + sim) == 0 && sh("ip netns add " + fc) == 0 &&
+         sh("ip link add " + veth_sim + " type veth peer name " + veth_fc) == 0 &&
+         sh("ip link set " + veth_sim + " netns " + sim) == 0 && sh("ip link set " + veth_fc + " netns " + fc) == 0 &&
+         sh("ip -n " + sim + " addr add 10.213.0.1/24 dev " + veth_sim) == 0 &&
+         sh("ip -n " + fc + " addr add 10.213.0.2/24 dev " + veth_fc) == 0 &&
+         sh("ip -n " + sim + " link set lo up") == 0 && sh("ip -n " + fc + " link set lo up") == 0 &&
+         sh("ip -n " + sim + " link set " + veth_sim + " up") == 0 &&
+         sh("ip -n " + fc + " link set " + veth_fc + " up") == 0;
+  }
+  ~Pair() { remove(); }
+  void remove() {
+    // Deleting a namespace deletes the veth end in it, and with it the pair. Retried: a
+    // namespace whose last process is still being reaped can refuse for a moment.
+    for (int i = 0; i < 50; ++i) {
+      sh("ip netns del " + sim);
+      sh("ip netns del " + fc);
+      const std::string list = out("ip netns list");
+      if (list.find(sim) == std::string::npos && list.find(fc) == std::string::npos) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    sh("ip link del " + veth_sim);
+  }
+  long rx_bytes(const std::string& ns, const std::string& dev) const {
+    return std::atol(out("ip netns exec " + ns + " cat /sys/class/net/" + dev + "/statistics/rx_bytes").c_str());
+  }
+};
+
+}  // namespace netns
+
+TEST(WholeFlight, AcrossNetworkNamespaces) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root for ip netns";
+  netns::Pair net;
+  if (!net.up) GTEST_SKIP() << "network namespaces are not available here";
+  const std::string dir = std::filesystem::temp_directory_path() / ("evtol_flight_netns_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string script = test::source_path("deploy/dds_bench_profile.sh");
+  ASSERT_EQ(netns::sh(script + " 10.213.0.1 10.213.0.1 10.213.0.2 > " + dir + "/sim.xml"), 0);
+  ASSERT_EQ(netns::sh(script + " 10.213.0.2 10.213.0.1 10.213.0.2 > " + dir + "/fc.xml"), 0);
+  const std::string domain = std::to_string(test_domain());
+  Flight f;
+  {
+    test::Process stub({"/usr/sbin/ip", "netns", "exec", net.fc, EVTOL_STUB_EXE, "--controller",
+                        test::source_path("config/controllers/paper_evtol_stub.yaml"), "--mission",
+                        test::source_path("config/missions/paper_profile.yaml"), "--domain", domain, "--dds-profiles",
+                        dir + "/fc.xml", "--log", dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
+                       dir + "/stub.log");
+    test::Process sim({"/usr/sbin/ip", "netns", "exec", net.sim, EVTOL_SIM_EXE, "--scenario",
+                       test::source_path("config/scenarios/paper_ground.yaml"), "--mode", "lockstep", "--domain", domain,
+                       "--dds-profiles", dir + "/sim.xml", "--state-log", dir + "/state.csv", "--frames", "40000"},
+                      dir + "/sim.log");
+    f.stub_rc = stub.wait(420.0);
+    sim.signal(SIGTERM);
+    EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
+    f.stub_log = stub.log();
+    EXPECT_NE(sim.log().find("late 0, missed 0, timeouts 0"), std::string::npos) << sim.log();
+  }
+  // What crossed the wire: every sample one way, every command the other (23800 frames;
+  // a sensor sample is about 400 bytes on the wire, a command about 200).
+  EXPECT_GT(net.rx_bytes(net.fc, net.veth_fc), 5'000'000);
+  EXPECT_GT(net.rx_bytes(net.sim, net.veth_sim), 2'000'000);
+  f.rec = join(read_csv(dir + "/state.csv"), read_csv(dir + "/controller.csv"));
+  check_paper_profile(f);
+  net.remove();
+  EXPECT_EQ(netns::out("ip netns list").find(net.sim), std::string::npos);
+  EXPECT_EQ(netns::out("ip netns list").find(net.fc), std::string::npos);
+  EXPECT_NE(netns::sh("ip link show " + net.veth_sim), 0) << "the veth pair is gone";
   std::filesystem::remove_all(dir);
 }
 
