@@ -12,6 +12,7 @@ packages=(
   valgrind xfoil python3 python3-matplotlib
   python3-can python3-canmatrix python3-serial
   clang libclang-rt-14-dev
+  iproute2 systemd
 )
 # Node.js and npm for the independent protocol peers the tests talk to (tests/peers);
 # Debian's, unless a node with npm is already there.

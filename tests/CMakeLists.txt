@@ -100,7 +100,7 @@ evtol_node_gtest(integration_tests integration/sim_node_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 
 # The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
-evtol_node_gtest(flight_tests integration/flight_test.cpp)
+evtol_node_gtest(flight_tests integration/flight_test.cpp integration/services_test.cpp)
 target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
     EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
     EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>")
