@@ -351,8 +351,10 @@ class SimNode {
     }
     if (state_ != RunState::kStopped) set_state(RunState::kStopped, "stopped");
     publish_status();
-    // Let the reliable final status reach the readers before the participant goes.
-    status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 500000000));
+    // Let the reliable final status reach the readers before the participant goes (it
+    // returns as soon as they have it; 0.5 s was too short on a loaded 2-core CI machine:
+    // a test's probe missed the final STOPPED status twice in four runs).
+    status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(3, 0));
     report();
     if (log_) std::fflush(log_);
     return exit_code_;
