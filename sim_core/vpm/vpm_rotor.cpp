@@ -102,14 +102,15 @@ void VpmRotor::step() {
     const std::size_t n = field_.size();
     targets_.resize(n);
     vel_.resize(n);
-    std::vector<Vec3> dir(n), str(n);
+    dir_.resize(n);
+    stretch_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       targets_[i] = field_.position(i);
-      dir[i] = field_.alpha(i);
+      dir_[i] = field_.alpha(i);
     }
-    induced_velocity(bound_, targets_, vel_, dir, str, num_.threads);
+    induced_velocity(bound_, targets_, vel_, dir_, stretch_, num_.threads);
     for (Vec3& v : vel_) v += u_inf;
-    stepper_.step(field_, dt_s_, vel_, str);
+    stepper_.step(field_, dt_s_, vel_, stretch_);
     interactions_ += static_cast<double>(n) * static_cast<double>(bound_.size());
     // Drop what left the wake's reach.
     const double L2 = std::pow(num_.wake_length_over_r * R, 2);

@@ -123,7 +123,7 @@ class VpmRotor {
   std::vector<Vec3> sum_probe_;
   double interactions_ = 0.0;
   // Scratch.
-  std::vector<Vec3> targets_, vel_;
+  std::vector<Vec3> targets_, vel_, dir_, stretch_;  // the bound vortices' action on the wake
   ParticleField bound_;
 };
 
