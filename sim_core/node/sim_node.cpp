@@ -61,11 +61,14 @@ class CommandInbox : public DataReaderListener {
     while (reader->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || c.vehicle_id() != vehicle_) continue;
       std::lock_guard<std::mutex> lock(mutex_);
-      if (c.answers_frame() < frame_now_) ++late_;
+      // Late: the first answer to a frame that is already over. Repeated answers to a frame
+      // (a controller answers each republished frame while the sim holds) are not late.
+      const std::uint64_t slot = c.answers_frame() % kAnsweredRing;
+      if (c.answers_frame() < frame_now_ && answered_[slot] != c.answers_frame() + 1) ++late_;
       latest_.command = c;
       latest_.received_ns = monotonic_ns();
       latest_.sequence = ++sequence_;
-      answered_[c.answers_frame() % kAnsweredRing] = c.answers_frame() + 1;
+      answered_[slot] = c.answers_frame() + 1;
       cv_.notify_all();
     }
   }
