@@ -15,6 +15,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,12 @@ TEST(MavlinkAdapter, AnIndependentPeerDecodesEverythingWeSendAndItsCommandsReach
                         dir + "/adapter.log");
   test::Process peer({EVTOL_NODE_EXE, peers + "/mavlink_fc_peer.js", port, std::to_string(kSamples), dir + "/peer.json"},
                      dir + "/peer.log");
+  // The sim starts once the peer is connected: a sim that started earlier would find the
+  // adapter (its controller on DDS) with nobody on the wire, and its first samples would be lost.
+  for (int i = 0; i < 300 && adapter.log().find("link up") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_NE(adapter.log().find("link up"), std::string::npos) << adapter.log() << peer.log();
   test::Process sim({EVTOL_SIM_EXE, "--scenario", test::source_path("config/scenarios/paper_ground.yaml"), "--mode",
                      "lockstep", "--domain", domain, "--state-log", dir + "/state.csv", "--frames",
                      std::to_string(kSamples)},
