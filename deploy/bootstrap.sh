@@ -21,10 +21,15 @@ if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
 fi
 
 # The npm test tooling, pinned by tests/peers/package-lock.json (not our code; not in git).
+# Reinstalled whenever the lock file changed since the last install (a stamp in node_modules).
 install_peers() {
-  if [ ! -d tests/peers/node_modules/node-mavlink ]; then
+  local stamp=tests/peers/node_modules/.evtol-lock-sha256
+  local want
+  want=$(sha256sum tests/peers/package-lock.json | cut -d' ' -f1)
+  if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
     echo "bootstrap: npm ci in tests/peers"
     (cd tests/peers && npm ci --no-audit --no-fund --loglevel=error)
+    echo "$want" > "$stamp"
   fi
 }
 cd "$(dirname "$0")/.."

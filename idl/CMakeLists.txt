@@ -32,6 +32,17 @@ target_include_directories(evtol_msgs SYSTEM PUBLIC ${gen_dir})
 target_link_libraries(evtol_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(evtol_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The IDL text itself, for recordings that carry their schema (MCAP "omgidl" schemas):
+# evtol_msgs/idl_text.h, one string per file, regenerated when an IDL file changes.
+set(idl_text "// Generated from idl/*.idl at configure time; not committed.\n#pragma once\nnamespace evtol_msgs::idl_text {\n")
+foreach(name IN LISTS EVTOL_IDL)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl text)
+  string(APPEND idl_text "inline constexpr const char* ${name} = R\"evtolidl(${text})evtolidl\";\n")
+endforeach()
+string(APPEND idl_text "}  // namespace evtol_msgs::idl_text\n")
+file(CONFIGURE OUTPUT ${gen_dir}/evtol_msgs/idl_text.h CONTENT "${idl_text}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_files})
+
 # Participant, topic and QoS helper (our code, warnings on).
 add_library(evtol_dds dds_context.cpp)
 target_include_directories(evtol_dds PUBLIC ${PROJECT_SOURCE_DIR})

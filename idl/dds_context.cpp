@@ -83,4 +83,17 @@ DataReader* Participant::reader(Topic* topic, const std::string& profile, DataRe
   return r;
 }
 
+DataReader* Participant::reader(Topic* topic, const std::string& profile, DataReaderListener* listener,
+                                const std::function<void(DataReaderQos&)>& adjust) {
+  DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(file_ + ": no reader profile '" + profile + "'");
+  }
+  adjust(qos);
+  DataReader* r = subscriber_->create_datareader(topic, qos, listener);
+  if (!r) throw DdsError(file_ + ": could not create a reader with profile '" + profile + "' (adjusted) on " +
+                         topic->get_name());
+  return r;
+}
+
 }  // namespace evtol::dds

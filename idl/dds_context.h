@@ -5,6 +5,7 @@
 // Topic scheme (ROS 2's, so ROS 2 tools can see the topics): "rt/evtol/<name>", type
 // names "evtol_msgs::msg::dds_::<Type>_" (fastddsgen -typeros2).
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -68,6 +69,10 @@ class Participant {
                                              eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+  // The profile's QoS changed by `adjust` first (e.g. a recorder's deeper history).
+  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+                                             eprosima::fastdds::dds::DataReaderListener* listener,
+                                             const std::function<void(eprosima::fastdds::dds::DataReaderQos&)>& adjust);
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   const std::string& profiles_file() const { return file_; }

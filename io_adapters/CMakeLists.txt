@@ -32,3 +32,12 @@ add_executable(can_adapter node/can_adapter.cpp)
 target_link_libraries(can_adapter PRIVATE evtol_can evtol_serial evtol_node evtol_warnings)
 add_executable(flightgear_bridge node/flightgear_bridge.cpp)
 target_link_libraries(flightgear_bridge PRIVATE evtol_flightgear evtol_serial evtol_node evtol_warnings)
+
+# Recording: MCAP files (our writer and reader, no DDS) and the DDS sample codec.
+add_library(evtol_recording recording/mcap_writer.cpp recording/mcap_reader.cpp)
+target_include_directories(evtol_recording PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(evtol_recording PRIVATE evtol_warnings)
+add_executable(evtol_record node/evtol_record.cpp)
+target_link_libraries(evtol_record PRIVATE evtol_recording evtol_node evtol_warnings)
+add_executable(evtol_replay node/evtol_replay.cpp)
+target_link_libraries(evtol_replay PRIVATE evtol_recording evtol_node evtol_warnings)

@@ -74,9 +74,9 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 # Protocol codecs (io_adapters, no DDS).
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
   unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
-  unit/socketcan_test.cpp unit/net_fdm_test.cpp)
+  unit/socketcan_test.cpp unit/net_fdm_test.cpp unit/mcap_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_flightgear evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_flightgear evtol_recording evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
 gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
@@ -121,3 +121,12 @@ target_compile_definitions(adapter_tests PRIVATE EVTOL_ADAPTER_EXE="$<TARGET_FIL
     EVTOL_FG_BRIDGE_EXE="$<TARGET_FILE:flightgear_bridge>")
 add_dependencies(adapter_tests evtol_sim evtol_echo_controller mavlink_serial_adapter can_adapter flightgear_bridge)
 add_dependencies(unit_tests evtol_analyze evtol_fit_correction)
+
+# Recording and replay (MCAP) as processes; @mcap/core and Foxglove's IDL/CDR decoders read
+# the files (tests/peers).
+evtol_node_gtest(recording_tests integration/record_replay_test.cpp)
+target_link_libraries(recording_tests PRIVATE evtol_recording)
+target_compile_definitions(recording_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
+    EVTOL_RECORD_EXE="$<TARGET_FILE:evtol_record>" EVTOL_REPLAY_EXE="$<TARGET_FILE:evtol_replay>"
+    EVTOL_NODE_EXE="${EVTOL_NODE}")
+add_dependencies(recording_tests evtol_sim evtol_stub evtol_record evtol_replay)
