@@ -18,6 +18,10 @@
 
 #include <gtest/gtest.h>
 
+#include "evtol_msgs/vehicle_statePubSubTypes.h"
+#include "idl/dds_context.h"
+#include "io_adapters/recording/cdr_codec.h"
+#include "io_adapters/recording/mcap_reader.h"
 #include "support/data_file.h"
 #include "support/process.h"
 #include "support/test_domain.h"
@@ -320,11 +324,12 @@ TEST(WholeFlight, AMissionTheAircraftCannotFlyIsRefusedBeforeTakeOff) {
   std::filesystem::remove_all(dir);
 }
 
-// Issue 8's multi-machine test: the sim in one network namespace, the stub in another,
-// joined by a veth pair the test creates and removes itself; DDS over UDP on the veth
-// addresses with the profiles deploy/dds_bench_profile.sh writes (unicast discovery
-// through initial peers, no multicast, no shared memory). Nothing leaves the machine:
-// the namespaces have no other interface. Needs root (ip netns); skipped otherwise.
+// Issue 8's multi-machine test: the sim in one network namespace, the stub in another, the
+// recorder in a third, joined by veth pairs and a bridge the test creates and removes
+// itself; DDS over UDP on those addresses with the profiles deploy/dds_bench_profile.sh
+// writes (unicast discovery through initial peers, no multicast, no shared memory).
+// Nothing leaves the machine: the namespaces have no other interface. Needs root (ip
+// netns); skipped otherwise.
 namespace netns {
 
 int sh(const std::string& cmd) { return std::system(("(" + cmd + ") > /dev/null 2>&1").c_str()); }
@@ -338,36 +343,52 @@ std::string out(const std::string& cmd) {
   return s;
 }
 
-struct Pair {
-  std::string sim, fc, veth_sim, veth_fc;
+// Three namespaces on one link: a bridge in the sim's namespace (10.213.0.1 on the
+// bridge) with a veth pair to each of the others (stub 10.213.0.2, recorder 10.213.0.3).
+struct Net {
+  std::string sim, fc, rec, veth_fc, veth_rec;
   bool up = false;
-  Pair() {
+  Net() {
     const std::string id = std::to_string(getpid());
     sim = "evtol_sim_" + id;
     fc = "evtol_fc_" + id;
-    veth_sim = "ev" + id + "s";
+    rec = "evtol_rec_" + id;
     veth_fc = "ev" + id + "f";
-    up = sh("ip netns add " + sim) == 0 && sh("ip netns add " + fc) == 0 &&
-         sh("ip link add " + veth_sim + " type veth peer name " + veth_fc) == 0 &&
-         sh("ip link set " + veth_sim + " netns " + sim) == 0 && sh("ip link set " + veth_fc + " netns " + fc) == 0 &&
-         sh("ip -n " + sim + " addr add 10.213.0.1/24 dev " + veth_sim) == 0 &&
-         sh("ip -n " + fc + " addr add 10.213.0.2/24 dev " + veth_fc) == 0 &&
-         sh("ip -n " + sim + " link set lo up") == 0 && sh("ip -n " + fc + " link set lo up") == 0 &&
-         sh("ip -n " + sim + " link set " + veth_sim + " up") == 0 &&
-         sh("ip -n " + fc + " link set " + veth_fc + " up") == 0;
+    veth_rec = "ev" + id + "r";
+    const std::string in_sim = "ip -n " + sim + " ";
+    up = sh("ip netns add " + sim) == 0 && sh("ip netns add " + fc) == 0 && sh("ip netns add " + rec) == 0 &&
+         sh(in_sim + "link add br0 type bridge") == 0 && sh(in_sim + "addr add 10.213.0.1/24 dev br0") == 0 &&
+         sh(in_sim + "link set lo up") == 0 && sh(in_sim + "link set br0 up") == 0 &&
+         attach(fc, veth_fc, "10.213.0.2") && attach(rec, veth_rec, "10.213.0.3");
   }
-  ~Pair() { remove(); }
+  ~Net() { remove(); }
+  // A veth pair: one end a port of the sim namespace's bridge, the other in `ns`.
+  bool attach(const std::string& ns, const std::string& veth, const std::string& address) {
+    const std::string port = veth + "b";
+    return sh("ip link add " + veth + " type veth peer name " + port) == 0 &&
+           sh("ip link set " + veth + " netns " + ns) == 0 && sh("ip link set " + port + " netns " + sim) == 0 &&
+           sh("ip -n " + sim + " link set " + port + " master br0") == 0 &&
+           sh("ip -n " + sim + " link set " + port + " up") == 0 &&
+           sh("ip -n " + ns + " addr add " + address + "/24 dev " + veth) == 0 &&
+           sh("ip -n " + ns + " link set lo up") == 0 && sh("ip -n " + ns + " link set " + veth + " up") == 0;
+  }
   void remove() {
-    // Deleting a namespace deletes the veth end in it, and with it the pair. Retried: a
-    // namespace whose last process is still being reaped can refuse for a moment.
+    // Deleting a namespace deletes the veth ends in it, and with them the pairs. Retried:
+    // a namespace whose last process is still being reaped can refuse for a moment.
     for (int i = 0; i < 50; ++i) {
-      sh("ip netns del " + sim);
-      sh("ip netns del " + fc);
-      const std::string list = out("ip netns list");
-      if (list.find(sim) == std::string::npos && list.find(fc) == std::string::npos) break;
+      for (const auto& ns : {sim, fc, rec}) sh("ip netns del " + ns);
+      if (!left_behind()) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    sh("ip link del " + veth_sim);
+    sh("ip link del " + veth_fc);
+    sh("ip link del " + veth_rec);
+  }
+  bool left_behind() const {
+    const std::string list = out("ip netns list");
+    const std::string links = out("ip link show");
+    return list.find(sim) != std::string::npos || list.find(fc) != std::string::npos ||
+           list.find(rec) != std::string::npos || links.find(veth_fc) != std::string::npos ||
+           links.find(veth_rec) != std::string::npos;
   }
   long rx_bytes(const std::string& ns, const std::string& dev) const {
     return std::atol(out("ip netns exec " + ns + " cat /sys/class/net/" + dev + "/statistics/rx_bytes").c_str());
@@ -376,12 +397,52 @@ struct Pair {
 
 }  // namespace netns
 
+// The recorder's file from the third namespace: complete, every command, (nearly) every
+// state, and the states are the sim's to the bit (positions against its state log).
+void check_recording(const std::string& mcap, const std::string& state_csv, const std::string& rec_log) {
+  recording::McapContents c;
+  try {
+    c = recording::read_mcap(mcap);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what() << "\n" << rec_log;
+    return;
+  }
+  EXPECT_TRUE(c.complete) << rec_log;
+  const auto* state = c.channel(dds::kStateTopic);
+  const auto* cmd = c.channel(dds::kActuatorsTopic);
+  ASSERT_TRUE(state && cmd) << rec_log;
+  std::map<long, std::vector<double>> log;  // frame -> n, e, d
+  {
+    const Csv rows = read_csv(state_csv);
+    const int f = rows.col("frame"), n = rows.col("n_m"), e = rows.col("e_m"), d = rows.col("d_m");
+    for (std::size_t i = 0; i < rows.rows.size(); ++i) {
+      log[std::stol(rows.rows[i][static_cast<std::size_t>(f)])] = {rows.num(i, n), rows.num(i, e), rows.num(i, d)};
+    }
+  }
+  std::size_t states = 0, commands = 0, matched = 0;
+  for (const auto& m : c.messages) {
+    if (m.channel_id == cmd->id) ++commands;
+    if (m.channel_id != state->id) continue;
+    ++states;
+    evtol_msgs::msg::VehicleState v;
+    ASSERT_TRUE(recording::from_cdr<evtol_msgs::msg::VehicleStatePubSubType>(m.data, v));
+    const auto it = log.find(static_cast<long>(v.frame()));
+    if (it == log.end()) continue;
+    EXPECT_EQ(v.position_ned_m().x(), it->second[0]) << v.frame();
+    EXPECT_EQ(v.position_ned_m().y(), it->second[1]) << v.frame();
+    EXPECT_EQ(v.position_ned_m().z(), it->second[2]) << v.frame();
+    ++matched;
+  }
+  EXPECT_GE(commands, log.size()) << rec_log;
+  EXPECT_GE(static_cast<double>(matched), 0.98 * static_cast<double>(log.size())) << states << " states\n" << rec_log;
+}
+
 // discovery: "peers" (SIMPLE discovery, the other namespace's address as an initial
 // peer) or "server" (a Fast DDS Discovery Server in the sim's namespace, both CLIENTs).
 Flight fly_across_namespaces(const std::string& discovery, const std::string& mission, long min_rx_fc,
                              long min_rx_sim) {
   Flight f;
-  netns::Pair net;
+  netns::Net net;
   if (!net.up) {
     ADD_FAILURE() << "could not set up the network namespaces";
     return f;
@@ -390,11 +451,16 @@ Flight fly_across_namespaces(const std::string& discovery, const std::string& mi
                           ("evtol_flight_netns_" + discovery + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string script = test::source_path("deploy/dds_bench_profile.sh");
-  const std::string args_sim = discovery == "server" ? "--server 10.213.0.1 10.213.0.1" : "10.213.0.1 10.213.0.1 10.213.0.2";
-  const std::string args_fc = discovery == "server" ? "--server 10.213.0.2 10.213.0.1" : "10.213.0.2 10.213.0.1 10.213.0.2";
-  EXPECT_EQ(netns::sh(script + " " + args_sim + " > " + dir + "/sim.xml"), 0);
-  EXPECT_EQ(netns::sh(script + " " + args_fc + " > " + dir + "/fc.xml"), 0);
+  const std::string all = " 10.213.0.1 10.213.0.2 10.213.0.3";
+  auto profile = [&](const std::string& host, const std::string& file) {
+    const std::string args = discovery == "server" ? "--server " + host + " 10.213.0.1" : host + all;
+    EXPECT_EQ(netns::sh(script + " " + args + " > " + dir + "/" + file), 0);
+  };
+  profile("10.213.0.1", "sim.xml");
+  profile("10.213.0.2", "fc.xml");
+  profile("10.213.0.3", "rec.xml");
   const std::string domain = std::to_string(test_domain());
+  std::string rec_log;
   {
     std::unique_ptr<test::Process> server;
     if (discovery == "server") {
@@ -403,6 +469,9 @@ Flight fly_across_namespaces(const std::string& discovery, const std::string& mi
                                    "10.213.0.1"},
           dir + "/server.log");
     }
+    test::Process rec({"/usr/sbin/ip", "netns", "exec", net.rec, EVTOL_RECORD_EXE, "--out", dir + "/flight.mcap",
+                       "--domain", domain, "--dds-profiles", dir + "/rec.xml", "--until-stopped", "--wall-s", "450"},
+                      dir + "/rec.log");
     test::Process stub({"/usr/sbin/ip", "netns", "exec", net.fc, EVTOL_STUB_EXE, "--controller",
                         test::source_path("config/controllers/paper_evtol_stub.yaml"), "--mission",
                         test::source_path(mission), "--domain", domain, "--dds-profiles", dir + "/fc.xml", "--log",
@@ -417,19 +486,22 @@ Flight fly_across_namespaces(const std::string& discovery, const std::string& mi
     EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
     f.stub_log = stub.log();
     EXPECT_NE(sim.log().find("missed 0, timeouts 0"), std::string::npos) << sim.log();
+    EXPECT_EQ(rec.wait(60.0), 0) << rec.log();
+    rec_log = rec.log();
     if (server) {
       server->signal(SIGTERM);
       server->wait(10.0);
     }
   }
-  // What crossed the wire: the samples one way, the commands the other.
+  // What crossed the wire: the samples one way, the commands the other; the recorder's
+  // namespace got both.
   EXPECT_GT(net.rx_bytes(net.fc, net.veth_fc), min_rx_fc);
-  EXPECT_GT(net.rx_bytes(net.sim, net.veth_sim), min_rx_sim);
+  EXPECT_GT(net.rx_bytes(net.sim, "br0"), min_rx_sim);
+  EXPECT_GT(net.rx_bytes(net.rec, net.veth_rec), min_rx_fc + min_rx_sim);
   f.rec = join(read_csv(dir + "/state.csv"), read_csv(dir + "/controller.csv"));
+  check_recording(dir + "/flight.mcap", dir + "/state.csv", rec_log);
   net.remove();
-  EXPECT_EQ(netns::out("ip netns list").find(net.sim), std::string::npos);
-  EXPECT_EQ(netns::out("ip netns list").find(net.fc), std::string::npos);
-  EXPECT_NE(netns::sh("ip link show " + net.veth_sim), 0) << "the veth pair is gone";
+  EXPECT_FALSE(net.left_behind()) << "namespaces or veth links left behind";
   std::filesystem::remove_all(dir);
   return f;
 }
