@@ -33,6 +33,19 @@ void load_profiles_once(const std::string& file) {
 
 }  // namespace
 
+bool profile_is_secure(const std::string& profiles_file) {
+  load_profiles_once(profiles_file);
+  DomainParticipantQos qos;
+  if (DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(kParticipantProfile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError(profiles_file + ": no participant profile '" + kParticipantProfile + "'");
+  }
+  for (const auto& p : qos.properties().properties()) {
+    if (p.name() == "dds.sec.auth.plugin") return true;
+  }
+  return false;
+}
+
 Participant::Participant(const std::string& profiles_file, int domain_id, const std::string& name,
                          DomainParticipantListener* listener)
     : file_(profiles_file) {

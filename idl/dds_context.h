@@ -43,6 +43,10 @@ inline constexpr const char* kStatusReader = "status_reader";
 // (config/dds/evtol_loopback.xml).
 std::string default_profiles_file();
 
+// Whether the profiles file's participant profile turns on DDS Security (an
+// authentication plugin; deploy/dds_security.sh writes such files).
+bool profile_is_secure(const std::string& profiles_file);
+
 class DdsError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

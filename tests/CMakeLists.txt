@@ -131,3 +131,8 @@ target_compile_definitions(recording_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE
     EVTOL_RECORD_EXE="$<TARGET_FILE:evtol_record>" EVTOL_REPLAY_EXE="$<TARGET_FILE:evtol_replay>"
     EVTOL_NODE_EXE="${EVTOL_NODE}")
 add_dependencies(recording_tests evtol_sim evtol_stub evtol_record evtol_replay)
+
+# DDS Security: the bench's secure profiles judged by what each participant received.
+evtol_node_gtest(security_tests integration/security_test.cpp)
+target_compile_definitions(security_tests PRIVATE EVTOL_RECORD_EXE="$<TARGET_FILE:evtol_record>")
+add_dependencies(security_tests evtol_sim evtol_echo_controller evtol_record)

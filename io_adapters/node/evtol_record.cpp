@@ -93,6 +93,11 @@ class Sink {
 class TopicRecorderBase : public DataReaderListener {
  public:
   virtual ~TopicRecorderBase() = default;
+  // Logged so a run can wait until a writer is matched (e.g. a controller's, before the sim
+  // starts stepping, for a recording with every command).
+  void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus& s) override {
+    spdlog::info("{}: {} writer(s)", topic, s.current_count);
+  }
   std::uint64_t received() const { return seq_.load(); }
   std::string topic;
 

@@ -12,7 +12,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
@@ -190,25 +192,44 @@ class ControlInbox : public DataReaderListener {
   std::deque<msg::SimControl> queue_;
 };
 
+// The other participants in the domain, by name, for SimStatus.peers and the log. With DDS
+// Security on, a participant counts once it is both discovered and authenticated: Fast DDS
+// reports the discovery of a participant that then fails authentication (one with an
+// identity from another CA, or none) too, and such a peer is refused, not joined.
 class PeerList : public DomainParticipantListener {
  public:
+  void set_secure(bool secure) { secure_ = secure; }
   void on_participant_discovery(DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
-    std::ostringstream key;
-    key << info.info.m_guid;
+    const std::string key = guid_key(info.info.m_guid);
     std::lock_guard<std::mutex> lock(mutex_);
     if (info.status == Info::DISCOVERED_PARTICIPANT || info.status == Info::CHANGED_QOS_PARTICIPANT) {
-      const bool is_new = peers_.find(key.str()) == peers_.end();
-      peers_[key.str()] = info.info.m_participantName.to_string();
-      if (is_new) spdlog::info("peer joined: {}", info.info.m_participantName.to_string());
+      seen_[key] = info.info.m_participantName.to_string();
+      if (!secure_ || authorized_.count(key)) join(key);
     } else {
-      auto it = peers_.find(key.str());
+      auto it = peers_.find(key);
       if (it != peers_.end()) {
         spdlog::info("peer left: {}", it->second);
         peers_.erase(it);
       }
+      seen_.erase(key);
+      authorized_.erase(key);
     }
   }
+#if HAVE_SECURITY
+  void onParticipantAuthentication(DomainParticipant*, eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    const std::string key = guid_key(info.guid);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (info.status == Info::AUTHORIZED_PARTICIPANT) {
+      authorized_.insert(key);
+      if (seen_.count(key)) join(key);
+    } else {
+      const auto it = seen_.find(key);
+      spdlog::warn("peer refused: {}: it failed DDS Security authentication", it != seen_.end() ? it->second : key);
+    }
+  }
+#endif
   std::vector<std::string> names() {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::string> v;
@@ -218,8 +239,20 @@ class PeerList : public DomainParticipantListener {
   }
 
  private:
+  static std::string guid_key(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    std::ostringstream key;
+    key << guid;
+    return key.str();
+  }
+  void join(const std::string& key) {  // under mutex_
+    const bool is_new = peers_.find(key) == peers_.end();
+    peers_[key] = seen_[key];
+    if (is_new) spdlog::info("peer joined: {}", peers_[key]);
+  }
   std::mutex mutex_;
-  std::map<std::string, std::string> peers_;
+  bool secure_ = false;
+  std::map<std::string, std::string> peers_, seen_;  // GUID -> name: counted, discovered
+  std::set<std::string> authorized_;
 };
 
 // --- Table 5 timing: the library calls enter(part); the clock lives here ------------
@@ -284,6 +317,7 @@ class SimNode {
         round_trip_ms_(4096),
         period_jitter_ms_(1 << 16) {
     const std::string profiles = o.dds_profiles.empty() ? dds::default_profiles_file() : o.dds_profiles;
+    peers_.set_secure(dds::profile_is_secure(profiles));
     dds_ = std::make_unique<dds::Participant>(profiles, o.domain_id, o.participant_name, &peers_);
     sensors_w_ = dds_->writer(dds_->topic<msg::SensorSamplePubSubType>(dds::kSensorsTopic), dds::kSensorsWriter);
     state_w_ = dds_->writer(dds_->topic<msg::VehicleStatePubSubType>(dds::kStateTopic), dds::kStateWriter);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -43,9 +44,15 @@ std::vector<std::string> sim_argv(const std::string& scenario, const std::string
 std::string record_hop(const Dir& d) {
   const std::string domain = std::to_string(test::test_domain());
   test::Process rec({EVTOL_RECORD_EXE, "--out", d / "hop.mcap", "--domain", domain, "--until-stopped"}, d / "rec.log");
+  // The sim starts once the recorder has the stub's command writer, so the recording has
+  // every command (the sim steps as soon as its controller is there).
   test::Process stub({EVTOL_STUB_EXE, "--controller", test::source_path("config/controllers/paper_evtol_stub.yaml"),
                       "--mission", test::source_path("config/missions/hover_hop.yaml"), "--domain", domain},
                      d / "stub.log");
+  for (int i = 0; i < 300 && rec.log().find("rt/evtol/actuators: 1 writer(s)") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_NE(rec.log().find("rt/evtol/actuators: 1 writer(s)"), std::string::npos) << rec.log();
   test::Process sim(sim_argv(test::source_path("config/scenarios/paper_ground.yaml"), d / "recorded.csv"),
                     d / "sim.log");
   EXPECT_EQ(sim.wait(120.0), 0) << sim.log();
@@ -86,7 +93,8 @@ TEST(RecordReplay, AHopRecordedToMcapReadsInFoxgloveToolsAndReplaysBitForBit) {
   EXPECT_NE(json.find("\"dds_type\": \"evtol_msgs::msg::dds_::VehicleState_\""), std::string::npos);
   EXPECT_NE(json.find("\"controller\": \"evtol_stub\""), std::string::npos);
   // Every frame's command (a reliable topic); sensors and state are best effort, so a
-  // loaded machine may drop a few, never most.
+  // loaded machine may drop a few, never most (and the first frames can go by before the
+  // recorder matches the sim's writers).
   EXPECT_GE(commands, kFrames);
   EXPECT_GE(states, kFrames * 0.98);
   EXPECT_GE(sensors, kFrames * 0.98);
@@ -105,8 +113,10 @@ TEST(RecordReplay, AHopRecordedToMcapReadsInFoxgloveToolsAndReplaysBitForBit) {
   for (const auto& r : log.rows) by_frame[static_cast<long>(r[f])] = &r;
   double top = 0.0;
   std::size_t matched = 0;
+  std::set<long> frames;
   for (const auto& r : decoded.rows) {
     const long k = static_cast<long>(r[0]);
+    frames.insert(k);
     EXPECT_EQ(r[1], 20e6 * static_cast<double>(k));  // sim_time_ns: 20 ms frames
     EXPECT_EQ(r[6], 6);                               // the paper's six rotors
     top = std::max(top, -r[4]);
@@ -136,7 +146,9 @@ TEST(RecordReplay, AHopRecordedToMcapReadsInFoxgloveToolsAndReplaysBitForBit) {
                       d / "sim2.log");
     EXPECT_EQ(replay.wait(150.0), 0) << replay.log() << sim.log();
     EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
-    EXPECT_NE(replay.log().find("identical " + std::to_string(static_cast<long>(states))), std::string::npos)
+    // Each frame's first state (frame 0 was published more than once while the sim held).
+    const std::string nf = std::to_string(frames.size());
+    EXPECT_NE(replay.log().find("states compared " + nf + " of " + nf + " recorded, identical " + nf), std::string::npos)
         << replay.log();
   }
   EXPECT_EQ(test::read_text_file(d / "replayed.csv"), test::read_text_file(d / "recorded.csv"))
