@@ -41,3 +41,16 @@ add_executable(evtol_record node/evtol_record.cpp)
 target_link_libraries(evtol_record PRIVATE evtol_recording evtol_node evtol_warnings)
 add_executable(evtol_replay node/evtol_replay.cpp)
 target_link_libraries(evtol_replay PRIVATE evtol_recording evtol_node evtol_warnings)
+
+# The live monitor: HTTP/WebSocket (RFC 6455), JSON, the Foxglove WebSocket protocol server
+# (no DDS), and its page, embedded at configure time (monitor_page.h, not committed).
+set(monitor_gen ${CMAKE_CURRENT_BINARY_DIR}/generated/io_adapters/monitor)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/monitor/page/monitor.html monitor_html)
+file(CONFIGURE OUTPUT ${monitor_gen}/monitor_page.h
+     CONTENT "#pragma once\n// Generated from io_adapters/monitor/page/monitor.html at configure time.\nnamespace evtol::monitor {\ninline constexpr const char* kMonitorPage = R\"evtolpage(${monitor_html})evtolpage\";\n}\n" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/monitor/page/monitor.html)
+add_library(evtol_monitor_ws monitor/websocket.cpp monitor/json.cpp monitor/foxglove_server.cpp)
+target_include_directories(evtol_monitor_ws PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(evtol_monitor_ws PRIVATE evtol_warnings)
+add_executable(evtol_monitor node/evtol_monitor.cpp)
+target_link_libraries(evtol_monitor PRIVATE evtol_monitor_ws evtol_node evtol_warnings)

@@ -74,9 +74,10 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 # Protocol codecs (io_adapters, no DDS).
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
   unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
-  unit/socketcan_test.cpp unit/net_fdm_test.cpp unit/mcap_test.cpp)
+  unit/socketcan_test.cpp unit/net_fdm_test.cpp unit/mcap_test.cpp
+  unit/websocket_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_flightgear evtol_recording evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
+target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_flightgear evtol_recording evtol_monitor_ws evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})
 gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 

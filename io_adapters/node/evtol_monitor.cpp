@@ -1,0 +1,294 @@
+// evtol_monitor: the live monitor. Serves the Foxglove WebSocket protocol (connect Foxglove
+// Studio to ws://HOST:PORT) and, on the same port, a page of its own (open http://HOST:PORT/
+// in a browser): attitude, height, speed, tilt and the controls as plots, and the sim's
+// status (run state, frame, overruns, late/missed commands, peers). Channels, JSON-encoded
+// with JSON schemas: /evtol/state (VehicleState, at most --rate-hz), /evtol/actuators
+// (ActuatorCommand, at most --rate-hz), /evtol/sim_status (every SimStatus). A pluggable
+// client: start and stop it at any time; it never writes to the sim.
+//
+//   evtol_monitor [--address IPV4] [--port N] [--rate-hz HZ] [--domain N] [--dds-profiles FILE]
+//                 [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]
+// Default address 127.0.0.1 (this machine only), port 8765 (Foxglove's usual one).
+// Exit 0: stopped by a signal or --wall-s; 1: DDS or socket failure; 2: bad input.
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <spdlog/spdlog.h>
+
+#include "evtol_msgs/actuator_commandPubSubTypes.h"
+#include "evtol_msgs/sim_statusPubSubTypes.h"
+#include "evtol_msgs/vehicle_statePubSubTypes.h"
+#include "idl/dds_context.h"
+#include "io_adapters/monitor/foxglove_server.h"
+#include "io_adapters/monitor/json.h"
+#include "io_adapters/monitor/monitor_page.h"
+
+namespace {
+
+using namespace eprosima::fastdds::dds;
+using evtol::monitor::json_number;
+using evtol::monitor::json_string;
+std::atomic<bool> g_stop{false};
+
+constexpr double kDeg = 180.0 / M_PI;
+enum Channel : std::uint32_t { kState = 1, kCommands = 2, kStatus = 3 };
+
+struct Options {
+  std::string address = "127.0.0.1", profiles, name = "evtol_monitor", level = "info";
+  int port = 8765, domain = 0;
+  double rate_hz = 25.0, wall_s = 0.0;
+  std::uint32_t vehicle = 1;
+};
+
+std::uint64_t unix_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
+}
+
+std::string vec(const evtol_msgs::msg::Vector3& v, double scale = 1.0) {
+  return "{\"x\":" + json_number(v.x() * scale) + ",\"y\":" + json_number(v.y() * scale) + ",\"z\":" +
+         json_number(v.z() * scale) + "}";
+}
+std::string list(const std::vector<double>& v, double scale = 1.0) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + json_number(v[i] * scale);
+  return s + "]";
+}
+
+const char* flight_mode(evtol_msgs::msg::FlightMode m) {
+  static const char* kNames[] = {"unknown", "on_ground", "takeoff", "climb", "hover", "transition",
+                                 "fixed_wing", "deceleration", "back_transition", "descent", "landing", "manual"};
+  const auto i = static_cast<std::size_t>(m);
+  return i < sizeof kNames / sizeof *kNames ? kNames[i] : "unknown";
+}
+const char* run_state(evtol_msgs::msg::RunState s) {
+  static const char* kNames[] = {"HOLDING", "RUNNING", "PAUSED", "STOPPED"};
+  const auto i = static_cast<std::size_t>(s);
+  return i < 4 ? kNames[i] : "UNKNOWN";
+}
+
+std::string state_json(const evtol_msgs::msg::VehicleState& v) {
+  const auto& vel = v.vel_ned_mps();
+  return "{\"frame\":" + std::to_string(v.frame()) + ",\"sim_time_s\":" + json_number(static_cast<double>(v.sim_time_ns()) * 1e-9) +
+         ",\"position_ned_m\":" + vec(v.position_ned_m()) + ",\"height_m\":" + json_number(-v.position_ned_m().z()) +
+         ",\"altitude_msl_m\":" + json_number(v.altitude_msl_m()) + ",\"latitude_deg\":" + json_number(v.latitude_deg()) +
+         ",\"longitude_deg\":" + json_number(v.longitude_deg()) + ",\"roll_deg\":" + json_number(v.roll_rad() * kDeg) +
+         ",\"pitch_deg\":" + json_number(v.pitch_rad() * kDeg) + ",\"yaw_deg\":" + json_number(v.yaw_rad() * kDeg) +
+         ",\"airspeed_mps\":" + json_number(v.true_airspeed_mps()) +
+         ",\"ground_speed_mps\":" + json_number(std::hypot(vel.x(), vel.y())) + ",\"climb_rate_mps\":" +
+         json_number(-vel.z()) + ",\"angle_of_attack_deg\":" + json_number(v.angle_of_attack_rad() * kDeg) +
+         ",\"sideslip_deg\":" + json_number(v.sideslip_rad() * kDeg) + ",\"vel_ned_mps\":" + vec(vel) +
+         ",\"omega_body_degps\":" + vec(v.omega_body_radps(), kDeg) + ",\"rotor_speed_radps\":" +
+         list(v.rotor_speed_radps()) + ",\"rotor_thrust_n\":" + list(v.rotor_thrust_n()) + ",\"tilt_deg\":" +
+         list(v.tilt_rad(), kDeg) + ",\"surface_deflection_deg\":" + list(v.surface_deflection_rad(), kDeg) +
+         ",\"weight_on_wheels\":" + (v.weight_on_wheels() ? "true" : "false") + "}";
+}
+
+std::string command_json(const evtol_msgs::msg::ActuatorCommand& c) {
+  return "{\"answers_frame\":" + std::to_string(c.answers_frame()) + ",\"controller\":" + json_string(c.controller()) +
+         ",\"armed\":" + (c.armed() ? "true" : "false") + ",\"flight_mode\":" + json_string(flight_mode(c.flight_mode())) +
+         ",\"rotor_speed_radps\":" + list(c.rotor_speed_radps()) + ",\"rotor_collective_deg\":" +
+         list(c.rotor_collective_rad(), kDeg) + ",\"tilt_deg\":" + list(c.tilt_rad(), kDeg) +
+         ",\"surface_deflection_deg\":" + list(c.surface_deflection_rad(), kDeg) + "}";
+}
+
+std::string status_json(const evtol_msgs::msg::SimStatus& s) {
+  std::string peers = "[";
+  for (std::size_t i = 0; i < s.peers().size(); ++i) peers += (i ? "," : "") + json_string(s.peers()[i]);
+  peers += "]";
+  return "{\"frame\":" + std::to_string(s.frame()) + ",\"sim_time_s\":" + json_number(static_cast<double>(s.sim_time_ns()) * 1e-9) +
+         ",\"run_state\":" + json_string(run_state(s.run_state())) + ",\"mode\":" +
+         json_string(s.mode() == evtol_msgs::msg::SIM_MODE_LOCKSTEP ? "lockstep" : "realtime") + ",\"aircraft\":" +
+         json_string(s.aircraft()) + ",\"scenario\":" + json_string(s.scenario()) + ",\"overruns\":" +
+         std::to_string(s.overruns()) + ",\"late_commands\":" + std::to_string(s.late_commands()) +
+         ",\"missed_commands\":" + std::to_string(s.missed_commands()) + ",\"timeouts\":" + std::to_string(s.timeouts()) +
+         ",\"on_fallback\":" + (s.on_fallback() ? "true" : "false") + ",\"controllers\":" +
+         std::to_string(s.controllers()) + ",\"peers\":" + peers + ",\"compute_mean_ms\":" +
+         json_number(s.compute_mean().frame_ms()) + ",\"compute_max_ms\":" + json_number(s.compute_max_ms()) +
+         ",\"round_trip_p50_ms\":" + json_number(s.round_trip_p50_ms()) + ",\"round_trip_p99_ms\":" +
+         json_number(s.round_trip_p99_ms()) + ",\"message\":" + json_string(s.message()) + "}";
+}
+
+// JSON schemas of the three channels (what Foxglove Studio shows in its topic list).
+std::string object_schema(const std::string& properties) {
+  return "{\"type\":\"object\",\"properties\":{" + properties + "}}";
+}
+const std::string kNum = "{\"type\":\"number\"}", kInt = "{\"type\":\"integer\"}", kStr = "{\"type\":\"string\"}",
+                  kBool = "{\"type\":\"boolean\"}", kNums = "{\"type\":\"array\",\"items\":{\"type\":\"number\"}}",
+                  kStrs = "{\"type\":\"array\",\"items\":{\"type\":\"string\"}}",
+                  kVec = object_schema("\"x\":" + kNum + ",\"y\":" + kNum + ",\"z\":" + kNum);
+
+std::vector<evtol::monitor::FoxgloveChannel> channels() {
+  auto props = [](std::initializer_list<std::pair<const char*, const std::string*>> p) {
+    std::string s;
+    for (const auto& [k, t] : p) s += (s.empty() ? "" : ",") + json_string(k) + ":" + *t;
+    return object_schema(s);
+  };
+  return {
+      {kState, "/evtol/state", "json", "evtol.VehicleState",
+       props({{"frame", &kInt}, {"sim_time_s", &kNum}, {"position_ned_m", &kVec}, {"height_m", &kNum},
+              {"altitude_msl_m", &kNum}, {"latitude_deg", &kNum}, {"longitude_deg", &kNum}, {"roll_deg", &kNum},
+              {"pitch_deg", &kNum}, {"yaw_deg", &kNum}, {"airspeed_mps", &kNum}, {"ground_speed_mps", &kNum},
+              {"climb_rate_mps", &kNum}, {"angle_of_attack_deg", &kNum}, {"sideslip_deg", &kNum},
+              {"vel_ned_mps", &kVec}, {"omega_body_degps", &kVec}, {"rotor_speed_radps", &kNums},
+              {"rotor_thrust_n", &kNums}, {"tilt_deg", &kNums}, {"surface_deflection_deg", &kNums},
+              {"weight_on_wheels", &kBool}}),
+       "jsonschema"},
+      {kCommands, "/evtol/actuators", "json", "evtol.ActuatorCommand",
+       props({{"answers_frame", &kInt}, {"controller", &kStr}, {"armed", &kBool}, {"flight_mode", &kStr},
+              {"rotor_speed_radps", &kNums}, {"rotor_collective_deg", &kNums}, {"tilt_deg", &kNums},
+              {"surface_deflection_deg", &kNums}}),
+       "jsonschema"},
+      {kStatus, "/evtol/sim_status", "json", "evtol.SimStatus",
+       props({{"frame", &kInt}, {"sim_time_s", &kNum}, {"run_state", &kStr}, {"mode", &kStr}, {"aircraft", &kStr},
+              {"scenario", &kStr}, {"overruns", &kInt}, {"late_commands", &kInt}, {"missed_commands", &kInt},
+              {"timeouts", &kInt}, {"on_fallback", &kBool}, {"controllers", &kInt},
+              {"peers", &kStrs},
+              {"compute_mean_ms", &kNum}, {"compute_max_ms", &kNum}, {"round_trip_p50_ms", &kNum},
+              {"round_trip_p99_ms", &kNum}, {"message", &kStr}}),
+       "jsonschema"},
+  };
+}
+
+// DDS samples -> JSON on the server, state and commands thinned to at most rate_hz each.
+class Feed : public DataReaderListener {
+ public:
+  Feed(evtol::monitor::FoxgloveServer& server, const Options& o) : server_(server), o_(o) {}
+  void on_data_available(DataReader* reader) override {
+    const std::string topic = reader->get_topicdescription()->get_name();
+    SampleInfo info;
+    if (topic == evtol::dds::kStateTopic) {
+      evtol_msgs::msg::VehicleState v;
+      while (reader->take_next_sample(&v, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && v.vehicle_id() == o_.vehicle && due(last_state_ns_)) {
+          server_.publish(kState, unix_ns(), state_json(v));
+        }
+      }
+    } else if (topic == evtol::dds::kActuatorsTopic) {
+      evtol_msgs::msg::ActuatorCommand c;
+      while (reader->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && c.vehicle_id() == o_.vehicle && due(last_command_ns_)) {
+          server_.publish(kCommands, unix_ns(), command_json(c));
+        }
+      }
+    } else {
+      evtol_msgs::msg::SimStatus s;
+      while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && s.vehicle_id() == o_.vehicle) server_.publish(kStatus, unix_ns(), status_json(s));
+      }
+    }
+  }
+
+ private:
+  bool due(std::uint64_t& last) {
+    const std::uint64_t now = unix_ns();
+    if (o_.rate_hz > 0 && last != 0 && static_cast<double>(now - last) < 1e9 / o_.rate_hz) return false;
+    last = now;
+    return true;
+  }
+  evtol::monitor::FoxgloveServer& server_;
+  Options o_;
+  std::uint64_t last_state_ns_ = 0, last_command_ns_ = 0;
+};
+
+[[noreturn]] void usage(const std::string& e) {
+  std::cerr << "evtol_monitor: " << e << "\n"
+            << "usage: evtol_monitor [--address IPV4] [--port N] [--rate-hz HZ] [--domain N] [--dds-profiles FILE]\n"
+            << "                     [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--address") o.address = value();
+      else if (a == "--port") o.port = std::stoi(value());
+      else if (a == "--rate-hz") o.rate_hz = std::stod(value());
+      else if (a == "--domain") o.domain = std::stoi(value());
+      else if (a == "--dds-profiles") o.profiles = value();
+      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
+      else if (a == "--name") o.name = value();
+      else if (a == "--wall-s") o.wall_s = std::stod(value());
+      else if (a == "--log-level") o.level = value();
+      else usage("unknown argument '" + a + "'");
+    } catch (const std::logic_error&) {
+      usage(a + ": expected a number");
+    }
+  }
+  if (o.port < 0 || o.port > 65535) usage("--port must be 0-65535");
+  if (o.rate_hz < 0) usage("--rate-hz must be >= 0 (0: every sample)");
+  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [evtol_monitor] [%l] %v");
+  std::unique_ptr<evtol::monitor::FoxgloveServer> server;
+  try {
+    server = std::make_unique<evtol::monitor::FoxgloveServer>(o.address, o.port, o.name, channels(),
+                                                              evtol::monitor::kMonitorPage);
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_monitor: " << e.what() << "\n";
+    return 2;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = [](int) { g_stop.store(true); };
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::atomic<bool> stop_server{false};
+  std::thread net([&] {
+    try {
+      server->run(stop_server);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      g_stop.store(true);
+    }
+  });
+  int rc = 0;
+  try {
+    namespace dds = evtol::dds;
+    auto feed = std::make_unique<Feed>(*server, o);
+    {
+      dds::Participant p(o.profiles.empty() ? dds::default_profiles_file() : o.profiles, o.domain, o.name);
+      p.reader(p.topic<evtol_msgs::msg::VehicleStatePubSubType>(dds::kStateTopic), dds::kStateReader, feed.get());
+      p.reader(p.topic<evtol_msgs::msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsReader,
+               feed.get());
+      p.reader(p.topic<evtol_msgs::msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, feed.get());
+      spdlog::info("domain {} -> Foxglove WebSocket ws://{}:{} and the page http://{}:{}/", o.domain, o.address,
+                   server->port(), o.address, server->port());
+      const auto t0 = std::chrono::steady_clock::now();
+      while (!g_stop.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (o.wall_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wall_s) {
+          break;
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    rc = 1;
+  }
+  stop_server.store(true);
+  net.join();
+  const auto st = server->stats();
+  spdlog::info("done: {} WebSocket clients, {} pages served, {} messages sent, {} dropped, {} protocol errors",
+               st.clients, st.pages_served, st.messages_sent, st.messages_dropped, st.protocol_errors);
+  return rc;
+}
