@@ -11,6 +11,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   valgrind xfoil python3 python3-matplotlib
   python3-can python3-canmatrix python3-serial
+  chromium chromium-driver python3-selenium openssl
   clang libclang-rt-14-dev
   iproute2 systemd
 )

@@ -137,3 +137,10 @@ add_dependencies(recording_tests evtol_sim evtol_stub evtol_record evtol_replay)
 evtol_node_gtest(security_tests integration/security_test.cpp)
 target_compile_definitions(security_tests PRIVATE EVTOL_RECORD_EXE="$<TARGET_FILE:evtol_record>")
 add_dependencies(security_tests evtol_sim evtol_echo_controller evtol_record)
+
+# The live monitor: @foxglove/ws-protocol as the independent client, headless Chromium for
+# the page (chromium, chromium-driver, python3-selenium from Debian).
+evtol_node_gtest(monitor_tests integration/monitor_test.cpp)
+target_compile_definitions(monitor_tests PRIVATE EVTOL_MONITOR_EXE="$<TARGET_FILE:evtol_monitor>"
+    EVTOL_NODE_EXE="${EVTOL_NODE}")
+add_dependencies(monitor_tests evtol_sim evtol_echo_controller evtol_monitor)
