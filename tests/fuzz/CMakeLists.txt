@@ -18,3 +18,6 @@ evtol_fuzzer(mavlink_parser_fuzz mavlink_parser_fuzz.cpp ${root}/io_adapters/mav
              ${root}/io_adapters/mavlink/message.cpp)
 evtol_fuzzer(slcan_parser_fuzz slcan_parser_fuzz.cpp ${root}/io_adapters/can/slcan.cpp)
 evtol_fuzzer(dbc_parser_fuzz dbc_parser_fuzz.cpp ${root}/io_adapters/can/dbc.cpp)
+evtol_fuzzer(mcap_parser_fuzz mcap_parser_fuzz.cpp ${root}/io_adapters/recording/mcap_reader.cpp)
+evtol_fuzzer(websocket_parser_fuzz websocket_parser_fuzz.cpp ${root}/io_adapters/monitor/websocket.cpp
+             ${root}/io_adapters/monitor/json.cpp)
