@@ -97,7 +97,7 @@ endfunction()
 
 # Processes on loopback DDS (each test in its own domain).
 evtol_node_gtest(node_tests unit/conversions_test.cpp)
-evtol_node_gtest(integration_tests integration/sim_node_test.cpp)
+evtol_node_gtest(integration_tests integration/sim_node_test.cpp integration/ros_discovery_server_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 
 # The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
@@ -106,7 +106,8 @@ target_link_libraries(flight_tests PRIVATE evtol_recording)
 target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
     EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
     EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>" EVTOL_RECORD_EXE="$<TARGET_FILE:evtol_record>")
-add_dependencies(flight_tests evtol_sim evtol_stub evtol_stub_fc mavlink_serial_adapter can_adapter evtol_record)
+add_dependencies(flight_tests evtol_sim evtol_stub evtol_stub_fc mavlink_serial_adapter can_adapter evtol_record
+    evtol_monitor flightgear_bridge)
 
 # The adapters between evtol_sim and a peer on the wire: node-mavlink (an independent
 # implementation, installed in tests/peers by deploy/bootstrap.sh), a board on a

@@ -30,6 +30,7 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
+#include "io_adapters/node/client_args.h"
 #include "io_adapters/monitor/foxglove_server.h"
 #include "io_adapters/monitor/json.h"
 #include "io_adapters/monitor/monitor_page.h"
@@ -45,9 +46,10 @@ constexpr double kDeg = 180.0 / M_PI;
 enum Channel : std::uint32_t { kState = 1, kCommands = 2, kStatus = 3 };
 
 struct Options {
-  std::string address = "127.0.0.1", profiles, name = "evtol_monitor", level = "info";
-  int port = 8765, domain = 0;
-  double rate_hz = 25.0, wall_s = 0.0;
+  evtol::node::ClientOptions c = evtol::node::client_defaults("evtol_monitor");
+  std::string address = "127.0.0.1";
+  int port = 8765;
+  double rate_hz = 25.0;
   std::uint32_t vehicle = 1;
 };
 
@@ -214,44 +216,28 @@ class Feed : public DataReaderListener {
 
 int main(int argc, char** argv) {
   Options o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--address") o.address = value();
-      else if (a == "--port") o.port = std::stoi(value());
-      else if (a == "--rate-hz") o.rate_hz = std::stod(value());
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-      else if (a == "--name") o.name = value();
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--log-level") o.level = value();
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
+  evtol::node::ArgReader args(argc, argv, usage);
+  while (args.next()) {
+    if (args.common(o.c)) continue;
+    if (args.arg() == "--address") o.address = args.value();
+    else if (args.arg() == "--port") o.port = args.int_value();
+    else if (args.arg() == "--rate-hz") o.rate_hz = args.double_value();
+    else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
+    else args.unknown();
   }
   if (o.port < 0 || o.port > 65535) usage("--port must be 0-65535");
   if (o.rate_hz < 0) usage("--rate-hz must be >= 0 (0: every sample)");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_monitor] [%l] %v");
   std::unique_ptr<evtol::monitor::FoxgloveServer> server;
   try {
-    server = std::make_unique<evtol::monitor::FoxgloveServer>(o.address, o.port, o.name, channels(),
+    server = std::make_unique<evtol::monitor::FoxgloveServer>(o.address, o.port, o.c.name, channels(),
                                                               evtol::monitor::kMonitorPage);
   } catch (const std::exception& e) {
     std::cerr << "evtol_monitor: " << e.what() << "\n";
     return 2;
   }
-  struct sigaction sa {};
-  sa.sa_handler = [](int) { g_stop.store(true); };
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  evtol::node::stop_on_signals(g_stop);
   std::atomic<bool> stop_server{false};
   std::thread net([&] {
     try {
@@ -266,20 +252,14 @@ int main(int argc, char** argv) {
     namespace dds = evtol::dds;
     auto feed = std::make_unique<Feed>(*server, o);
     {
-      dds::Participant p(o.profiles.empty() ? dds::default_profiles_file() : o.profiles, o.domain, o.name);
+      dds::Participant p(o.c.profiles_file(), o.c.domain, o.c.name);
       p.reader(p.topic<evtol_msgs::msg::VehicleStatePubSubType>(dds::kStateTopic), dds::kStateReader, feed.get());
       p.reader(p.topic<evtol_msgs::msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsReader,
                feed.get());
       p.reader(p.topic<evtol_msgs::msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, feed.get());
-      spdlog::info("domain {} -> Foxglove WebSocket ws://{}:{} and the page http://{}:{}/", o.domain, o.address,
+      spdlog::info("domain {} -> Foxglove WebSocket ws://{}:{} and the page http://{}:{}/", o.c.domain, o.address,
                    server->port(), o.address, server->port());
-      const auto t0 = std::chrono::steady_clock::now();
-      while (!g_stop.load()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        if (o.wall_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wall_s) {
-          break;
-        }
-      }
+      evtol::node::wait_for_stop(g_stop, o.c.wall_s);
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -30,6 +30,7 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
+#include "io_adapters/node/client_args.h"
 #include "io_adapters/recording/cdr_codec.h"
 #include "io_adapters/recording/evtol_topics.h"
 #include "io_adapters/recording/mcap_writer.h"
@@ -41,9 +42,8 @@ using evtol::recording::McapWriter;
 std::atomic<bool> g_stop{false};
 
 struct Options {
-  std::string out, profiles, name = "evtol_record", level = "info";
-  int domain = 0;
-  double wall_s = 0.0;
+  evtol::node::ClientOptions c = evtol::node::client_defaults("evtol_record");
+  std::string out;
   bool until_stopped = false;
 };
 
@@ -141,33 +141,17 @@ class TopicRecorder : public TopicRecorderBase {
 
 int main(int argc, char** argv) {
   Options o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--out") o.out = value();
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--name") o.name = value();
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--until-stopped") o.until_stopped = true;
-      else if (a == "--log-level") o.level = value();
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
+  evtol::node::ArgReader args(argc, argv, usage);
+  while (args.next()) {
+    if (args.common(o.c)) continue;
+    if (args.arg() == "--out") o.out = args.value();
+    else if (args.arg() == "--until-stopped") o.until_stopped = true;
+    else args.unknown();
   }
   if (o.out.empty()) usage("--out FILE.mcap is required");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_record] [%l] %v");
-  struct sigaction sa {};
-  sa.sa_handler = [](int) { g_stop.store(true); };
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  evtol::node::stop_on_signals(g_stop);
 
   std::unique_ptr<Sink> sink;
   try {
@@ -182,7 +166,7 @@ int main(int argc, char** argv) {
   std::atomic<bool> sim_stopped{false};
   std::vector<std::unique_ptr<TopicRecorderBase>> recorders;
   try {
-    dds::Participant p(o.profiles.empty() ? dds::default_profiles_file() : o.profiles, o.domain, o.name);
+    dds::Participant p(o.c.profiles_file(), o.c.domain, o.c.name);
     // Deeper reader history than the profile's: a slow disk write must not drop samples
     // a best-effort topic delivered.
     auto deep = [](DataReaderQos& q) {
@@ -213,14 +197,8 @@ int main(int argc, char** argv) {
         dds::kControlReader, "evtol_msgs::msg::SimControl", idl::sim_control, false);
     add(std::type_identity<SimStatus>{}, std::type_identity<SimStatusPubSubType>{}, dds::kSimStatusTopic,
         dds::kStatusReader, "evtol_msgs::msg::SimStatus", idl::sim_status, o.until_stopped);
-    spdlog::info("recording domain {} to {}", o.domain, o.out);
-    const auto t0 = std::chrono::steady_clock::now();
-    while (!g_stop.load() && !sim_stopped.load()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (o.wall_s > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wall_s) {
-        break;
-      }
-    }
+    spdlog::info("recording domain {} to {}", o.c.domain, o.out);
+    evtol::node::wait_for_stop(g_stop, o.c.wall_s, [&] { return sim_stopped.load(); });
     if (sim_stopped.load()) spdlog::info("the sim reported stopped");
     // Leaving this scope deletes the readers first, so no listener runs after it.
   } catch (const std::exception& e) {

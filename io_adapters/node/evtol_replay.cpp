@@ -32,6 +32,7 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
+#include "io_adapters/node/client_args.h"
 #include "io_adapters/recording/cdr_codec.h"
 #include "io_adapters/recording/evtol_topics.h"
 #include "io_adapters/recording/mcap_reader.h"
@@ -47,10 +48,9 @@ using evtol_msgs::msg::VehicleStatePubSubType;
 std::atomic<bool> g_stop{false};
 
 struct Options {
-  std::string in, profiles, name = "evtol_replay", level = "info";
-  int domain = 0;
+  evtol::node::ClientOptions c = evtol::node::client_defaults("evtol_replay");
+  std::string in;
   std::uint32_t vehicle = 1;
-  double wall_s = 0.0;
 };
 
 // What the replay needs from a recording, for one vehicle.
@@ -198,28 +198,15 @@ class Replayer : public DataReaderListener {
 
 int main(int argc, char** argv) {
   Options o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--in") o.in = value();
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-      else if (a == "--name") o.name = value();
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--log-level") o.level = value();
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
+  evtol::node::ArgReader args(argc, argv, usage);
+  while (args.next()) {
+    if (args.common(o.c)) continue;
+    if (args.arg() == "--in") o.in = args.value();
+    else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
+    else args.unknown();
   }
   if (o.in.empty()) usage("--in FILE.mcap is required");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_replay] [%l] %v");
   Recording rec;
   try {
@@ -229,31 +216,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!rec.complete) spdlog::warn("{}: the recording ends early (its recorder did not finish it); replaying what is there", o.in);
-  struct sigaction sa {};
-  sa.sa_handler = [](int) { g_stop.store(true); };
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  evtol::node::stop_on_signals(g_stop);
   auto replayer = std::make_unique<Replayer>(rec, o.vehicle);
   bool timed_out = false;
   try {
     namespace dds = evtol::dds;
-    dds::Participant p(o.profiles.empty() ? dds::default_profiles_file() : o.profiles, o.domain, o.name);
+    dds::Participant p(o.c.profiles_file(), o.c.domain, o.c.name);
     replayer->set_writer(p.writer(p.topic<ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsWriter));
     p.reader(p.topic<VehicleStatePubSubType>(dds::kStateTopic), dds::kStateReader, replayer.get());
     p.reader(p.topic<evtol_msgs::msg::SensorSamplePubSubType>(dds::kSensorsTopic), dds::kSensorsReader, replayer.get());
     p.reader(p.topic<evtol_msgs::msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, replayer.get());
     spdlog::info("replaying {} commands (frames {}..{}) from {} on domain {}; {} recorded states to compare",
-                 rec.commands.size(), rec.commands.begin()->first, replayer->last_frame(), o.in, o.domain,
+                 rec.commands.size(), rec.commands.begin()->first, replayer->last_frame(), o.in, o.c.domain,
                  rec.states.size());
-    const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-    while (!g_stop.load() && !replayer->done()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      if (o.wall_s > 0 && elapsed() > o.wall_s) {
-        timed_out = true;
-        break;
-      }
-    }
+    timed_out = evtol::node::wait_for_stop(g_stop, o.c.wall_s, [&] { return replayer->done(); });
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last frame's state
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
@@ -264,7 +240,7 @@ int main(int argc, char** argv) {
                rec.states.size(), identical);
   if (!replayer->first_difference().empty()) spdlog::error("{}", replayer->first_difference());
   if (timed_out) {
-    spdlog::error("--wall-s {} passed before the sim reached frame {}", o.wall_s, replayer->last_frame() + 1);
+    spdlog::error("--wall-s {} passed before the sim reached frame {}", o.c.wall_s, replayer->last_frame() + 1);
     return 1;
   }
   if (compared == 0 || identical != compared) return 3;

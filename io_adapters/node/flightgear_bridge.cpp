@@ -24,6 +24,7 @@
 
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
+#include "io_adapters/node/client_args.h"
 #include "io_adapters/flightgear/net_fdm.h"
 #include "io_adapters/link/udp_link.h"
 #include "sim_core/node/conversions.h"
@@ -34,10 +35,10 @@ using namespace eprosima::fastdds::dds;
 std::atomic<bool> g_stop{false};
 
 struct Options {
-  std::string host = "127.0.0.1", profiles, name = "flightgear_bridge", level = "info";
-  int port = 5502, every = 1, domain = 0;
+  evtol::node::ClientOptions c = evtol::node::client_defaults("flightgear_bridge");
+  std::string host = "127.0.0.1";
+  int port = 5502, every = 1;
   std::uint32_t vehicle = 1;
-  double wall_s = 0.0;
 };
 
 class Bridge : public DataReaderListener {
@@ -86,30 +87,17 @@ class Bridge : public DataReaderListener {
 
 int main(int argc, char** argv) {
   Options o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--host") o.host = value();
-      else if (a == "--port") o.port = std::stoi(value());
-      else if (a == "--every") o.every = std::stoi(value());
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-      else if (a == "--name") o.name = value();
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--log-level") o.level = value();
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
+  evtol::node::ArgReader args(argc, argv, usage);
+  while (args.next()) {
+    if (args.common(o.c)) continue;
+    if (args.arg() == "--host") o.host = args.value();
+    else if (args.arg() == "--port") o.port = args.int_value();
+    else if (args.arg() == "--every") o.every = args.int_value();
+    else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
+    else args.unknown();
   }
   if (o.every < 1) usage("--every must be >= 1");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [flightgear] [%l] %v");
   std::unique_ptr<evtol::io::UdpLink> link;
   try {
@@ -118,27 +106,17 @@ int main(int argc, char** argv) {
     std::cerr << "flightgear_bridge: " << e.what() << "\n";
     return 2;
   }
-  struct sigaction sa {};
-  sa.sa_handler = [](int) { g_stop.store(true); };
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  evtol::node::stop_on_signals(g_stop);
   try {
     std::unique_ptr<Bridge> bridge;
     {
-      evtol::dds::Participant p(o.profiles.empty() ? evtol::dds::default_profiles_file() : o.profiles, o.domain, o.name);
+      evtol::dds::Participant p(o.c.profiles_file(), o.c.domain, o.c.name);
       bridge = std::make_unique<Bridge>(o, std::move(link));
       p.reader(p.topic<evtol_msgs::msg::VehicleStatePubSubType>(evtol::dds::kStateTopic), evtol::dds::kStateReader,
                bridge.get());
       spdlog::info("VehicleState of vehicle {} on domain {} -> FGNetFDM v24 to {}:{} every {} frames", o.vehicle,
-                   o.domain, o.host, o.port, o.every);
-      const auto t0 = std::chrono::steady_clock::now();
-      while (!g_stop.load()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        if (o.wall_s > 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.wall_s) {
-          break;
-        }
-      }
+                   o.c.domain, o.host, o.port, o.every);
+      evtol::node::wait_for_stop(g_stop, o.c.wall_s);
     }
     spdlog::info("done: {} packets sent, {} failed", bridge->sent(), bridge->failed());
   } catch (const std::exception& e) {

@@ -5,6 +5,8 @@
 //             [--domain N] [--dds-profiles FILE] [--state-log FILE.csv]
 //             [--frames N] [--wall-s S] [--name NAME] [--log-level trace|debug|info|warn|error]
 //             [--rt-priority P]   (SCHED_FIFO priority 1-99 and locked memory, for benches)
+//             [--wait-state-readers N]  (hold until N readers of the state topic are matched,
+//                                        e.g. a recorder that must have the run from frame 0)
 //
 // Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments,
 // 3 stopped by the lockstep timeout policy "stop".
@@ -33,7 +35,7 @@ void on_signal(int) { g_stop.store(true); }
   std::cerr << "evtol_sim: " << error << "\n"
             << "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
             << "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n"
-            << "                 [--rt-priority 1-99] [--interference on|off]\n";
+            << "                 [--rt-priority 1-99] [--interference on|off] [--wait-state-readers N]\n";
   std::exit(2);
 }
 
@@ -75,6 +77,8 @@ int main(int argc, char** argv) {
       o.dds_profiles = value();
     } else if (a == "--state-log") {
       o.state_log = value();
+    } else if (a == "--wait-state-readers") {
+      o.wait_state_readers = static_cast<int>(number(value(), 0, 1000));
     } else if (a == "--frames") {
       o.max_frames = static_cast<std::uint64_t>(number(value(), 1, 1e12));
     } else if (a == "--wall-s") {

@@ -356,7 +356,7 @@ class SimNode {
         idle_frame();
         continue;
       }
-      const bool controller = commands_.present();
+      const bool controller = commands_.present() && state_readers_ready();
       if (controller && !ever_controlled_) ever_controlled_ = true;
       if (!controller && (!ever_controlled_ || mode_ == SimModeKind::kLockstep)) {
         if (sim_.scenario().no_controller == NoControllerPolicy::kFreeRun && !ever_controlled_) {
@@ -399,6 +399,19 @@ class SimNode {
 
  private:
   // --- frames ---
+
+  // --wait-state-readers: the run starts only once that many readers of the state topic
+  // are matched, so a recorder or renderer started with the sim sees it from frame 0.
+  bool state_readers_ready() {
+    if (opt_.wait_state_readers <= 0 || readers_reached_) return true;
+    eprosima::fastdds::dds::PublicationMatchedStatus st;
+    state_w_->get_publication_matched_status(st);
+    if (st.current_count >= opt_.wait_state_readers) {
+      spdlog::info("{} state reader(s) matched", st.current_count);
+      readers_reached_ = true;
+    }
+    return readers_reached_;
+  }
 
   // Returns the time the sensor sample went out (the start of a round trip).
   std::int64_t publish_frame_start() {
@@ -810,6 +823,7 @@ class SimNode {
   std::string last_controller_, message_;
   RunState state_ = RunState::kHolding;
   bool ever_controlled_ = false, on_fallback_ = false, rt_round_trip_done_ = false;
+  bool readers_reached_ = false;
   std::uint64_t seen_ = 0, frames_run_ = 0, idle_count_ = 0, step_budget_ = 0, rt_frame_ = 0;
   std::uint64_t overruns_ = 0, missed_ = 0, timeouts_ = 0, bad_commands_ = 0, timed_frames_ = 0;
   std::uint32_t last_request_ = 0;

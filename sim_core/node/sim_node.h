@@ -34,6 +34,7 @@ struct SimNodeOptions {
   std::uint64_t max_frames = 0;     // stop after this many frames (0: run until stopped)
   double max_wall_s = 0.0;          // stop after this much wall time (0: no limit)
   bool interference_off = false;    // every interference class off (Scenario::interference_off)
+  int wait_state_readers = 0;       // hold until the state topic has this many readers (a recorder from frame 0)
 };
 
 // Exit codes of run().

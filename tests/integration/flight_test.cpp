@@ -474,9 +474,11 @@ Flight fly_across_namespaces(const std::string& discovery, const std::string& mi
                       dir + "/rec.log");
     test::Process sim({"/usr/sbin/ip", "netns", "exec", net.sim, EVTOL_SIM_EXE, "--scenario",
                        test::source_path("config/scenarios/paper_ground.yaml"), "--mode", "lockstep", "--domain", domain,
-                       "--dds-profiles", dir + "/sim.xml", "--state-log", dir + "/state.csv", "--frames", "40000"},
+                       "--dds-profiles", dir + "/sim.xml", "--state-log", dir + "/state.csv", "--frames", "40000",
+                       "--wait-state-readers", "1"},
                       dir + "/sim.log");
-    // The stub (the controller the sim holds for) starts once the sim has seen the recorder.
+    // The sim holds until the recorder reads its state; the stub starts once the sim has
+    // seen the recorder, so the recorder has the stub's first commands too.
     for (int i = 0; i < 300 && sim.log().find("peer joined: evtol_record") == std::string::npos; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }

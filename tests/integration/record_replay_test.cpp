@@ -35,9 +35,12 @@ struct Dir {
   std::string operator/(const std::string& f) const { return (p / f).string(); }
 };
 
-std::vector<std::string> sim_argv(const std::string& scenario, const std::string& state_log) {
-  return {EVTOL_SIM_EXE, "--scenario", scenario, "--mode", "lockstep", "--domain",
-          std::to_string(test::test_domain()), "--state-log", state_log, "--frames", std::to_string(kFrames)};
+std::vector<std::string> sim_argv(const std::string& scenario, const std::string& state_log, bool wait_recorder = false) {
+  std::vector<std::string> a = {EVTOL_SIM_EXE, "--scenario", scenario, "--mode", "lockstep", "--domain",
+                                std::to_string(test::test_domain()), "--state-log", state_log, "--frames",
+                                std::to_string(kFrames)};
+  if (wait_recorder) a.insert(a.end(), {"--wait-state-readers", "1"});
+  return a;
 }
 
 // Records a hop flown by the stub; returns the recording's path.
@@ -45,7 +48,8 @@ std::string record_hop(const Dir& d) {
   const std::string domain = std::to_string(test::test_domain());
   test::Process rec({EVTOL_RECORD_EXE, "--out", d / "hop.mcap", "--domain", domain, "--until-stopped"}, d / "rec.log");
   // The sim starts once the recorder has the stub's command writer, so the recording has
-  // every command (the sim steps as soon as its controller is there).
+  // every command (the sim steps as soon as its controller is there), and it holds until the
+  // recorder reads its state (--wait-state-readers 1), so the recording has every frame.
   test::Process stub({EVTOL_STUB_EXE, "--controller", test::source_path("config/controllers/paper_evtol_stub.yaml"),
                       "--mission", test::source_path("config/missions/hover_hop.yaml"), "--domain", domain},
                      d / "stub.log");
@@ -53,7 +57,7 @@ std::string record_hop(const Dir& d) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   EXPECT_NE(rec.log().find("rt/evtol/actuators: 1 writer(s)"), std::string::npos) << rec.log();
-  test::Process sim(sim_argv(test::source_path("config/scenarios/paper_ground.yaml"), d / "recorded.csv"),
+  test::Process sim(sim_argv(test::source_path("config/scenarios/paper_ground.yaml"), d / "recorded.csv", true),
                     d / "sim.log");
   EXPECT_EQ(sim.wait(120.0), 0) << sim.log();
   EXPECT_EQ(rec.wait(30.0), 0) << rec.log();
@@ -61,6 +65,7 @@ std::string record_hop(const Dir& d) {
   EXPECT_EQ(stub.wait(30.0), 0) << stub.log();
   EXPECT_NE(stub.log().find("mission hover_hop finished"), std::string::npos) << stub.log();
   EXPECT_NE(rec.log().find("the sim reported stopped"), std::string::npos) << rec.log();
+  EXPECT_NE(sim.log().find("1 state reader(s) matched"), std::string::npos) << sim.log();
   return d / "hop.mcap";
 }
 
@@ -93,8 +98,7 @@ TEST(RecordReplay, AHopRecordedToMcapReadsInFoxgloveToolsAndReplaysBitForBit) {
   EXPECT_NE(json.find("\"dds_type\": \"evtol_msgs::msg::dds_::VehicleState_\""), std::string::npos);
   EXPECT_NE(json.find("\"controller\": \"evtol_stub\""), std::string::npos);
   // Every frame's command (a reliable topic); sensors and state are best effort, so a
-  // loaded machine may drop a few, never most (and the first frames can go by before the
-  // recorder matches the sim's writers).
+  // loaded machine may drop a few, never most.
   EXPECT_GE(commands, kFrames);
   EXPECT_GE(states, kFrames * 0.98);
   EXPECT_GE(sensors, kFrames * 0.98);

@@ -88,7 +88,7 @@ TEST(BenchServices, InstalledUnitsPassSystemdsCheckAndTheirCommandsFly) {
     EXPECT_EQ(rc, 0) << e.path() << ": " << out;
     ++units;
   }
-  EXPECT_EQ(units, 6);
+  EXPECT_EQ(units, 9);  // sim, stub, both adapters, FlightGear bridge, discovery server, monitor, recorder; the target
   // A unit pointing at a build that is not there fails the check, naming the program.
   out = run(install + " --build /nonexistent/build --dest " + (d / "bad").string() + " --env-dir " +
                 (d / "etc_bad").string(),
@@ -124,6 +124,24 @@ TEST(BenchServices, InstalledUnitsPassSystemdsCheckAndTheirCommandsFly) {
     sim.signal(SIGTERM);
     EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
     EXPECT_NE(sim.log().find("late 0, missed 0, timeouts 0"), std::string::npos) << sim.log();
+  }
+  // The monitor's and the discovery server's lines start and serve (on test ports).
+  env["EVTOL_MONITOR_PORT"] = std::to_string(test::test_port(3));
+  env["EVTOL_DISCOVERY_PORT"] = std::to_string(test::test_port(4));
+  {
+    test::Process monitor(exec_start((d / "units" / "evtol-monitor.service").string(), env), (d / "monitor.log").string());
+    test::Process server(exec_start((d / "units" / "evtol-discovery-server.service").string(), env),
+                         (d / "server.log").string());
+    for (int i = 0; i < 100 && monitor.log().find("ws://127.0.0.1:" + env["EVTOL_MONITOR_PORT"]) == std::string::npos; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    EXPECT_NE(monitor.log().find("ws://127.0.0.1:" + env["EVTOL_MONITOR_PORT"]), std::string::npos) << monitor.log();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(server.wait(0.0), -1) << "the discovery server is still up\n" << server.log();
+    monitor.signal(SIGTERM);
+    EXPECT_EQ(monitor.wait(10.0), 0) << monitor.log();
+    server.signal(SIGTERM);
+    server.wait(10.0);
   }
   fs::remove_all(d);
 }
