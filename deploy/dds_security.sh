@@ -116,6 +116,9 @@ cat > "$dir/governance.xml" <<'XML'
 XML
 openssl smime -sign -in "$dir/governance.xml" -text -out "$dir/governance.p7s" -signer "$ca/cacert.pem" -inkey "$ca/cakey.pem"
 
+# Permissions valid as long as the certificates (3650 days from today), from yesterday on.
+not_before=$(date -u -d "-1 day" +%Y-%m-%dT%H:%M:%S)
+not_after=$(date -u -d "+3650 days" +%Y-%m-%dT%H:%M:%S)
 topics() { for t in "$@"; do printf '            <topic>rt/evtol/%s</topic>\n' "$t"; done; }
 for spec in "$@"; do
   node=${spec%%:*}
@@ -140,7 +143,7 @@ for spec in "$@"; do
     <grant name="$node">
       <!-- CN first (RFC 2253 order): Fast DDS 2.9 refuses the participant otherwise. -->
       <subject_name>CN=$node, O=$org, C=DE</subject_name>
-      <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2036-01-01T00:00:00</not_after></validity>
+      <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
 XML

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 #include "io_adapters/monitor/json.h"
@@ -18,8 +19,26 @@ namespace evtol::monitor {
 namespace {
 constexpr std::size_t kMaxHead = 16 * 1024;
 constexpr std::size_t kMaxBehind = 8u << 20;
+constexpr std::size_t kMaxClients = 64;
+
+// A client-chosen JSON number as a uint32 id, or false (negative, fractional, too big, not a number).
+bool as_id(const JsonValue* v, std::uint32_t& out) {
+  if (!v || v->kind != JsonValue::Kind::kNumber) return false;
+  const double d = v->number;
+  if (!(d >= 0.0 && d <= 4294967295.0) || d != static_cast<double>(static_cast<std::uint64_t>(d))) return false;
+  out = static_cast<std::uint32_t>(d);
+  return true;
+}
 
 void nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK); }
+
+// Text for a status or close reason: printable ASCII only (the protocol's text frames must
+// be valid UTF-8, and a client's bytes are not).
+std::string ascii(const std::string& s) {
+  std::string out;
+  for (const char ch : s) out.push_back(ch >= 0x20 && ch < 0x7F ? ch : '?');
+  return out;
+}
 }  // namespace
 
 struct FoxgloveServer::Client {
@@ -27,7 +46,8 @@ struct FoxgloveServer::Client {
   bool websocket = false, closing = false;
   std::string head;
   WsParser parser;
-  std::string out;  // bytes not yet sent
+  std::string out;     // bytes to send, from out[sent]
+  std::size_t sent = 0;
   std::map<std::uint32_t, std::uint32_t> subscriptions;  // subscription id -> channel id
 };
 
@@ -41,6 +61,7 @@ FoxgloveServer::FoxgloveServer(const std::string& address, int port, std::string
     throw std::runtime_error("monitor: '" + address + "' is not an IPv4 address");
   }
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (listen_fd_ < 0) throw std::runtime_error("monitor: socket: " + std::string(std::strerror(errno)));
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 16) != 0) {
@@ -53,7 +74,11 @@ FoxgloveServer::FoxgloveServer(const std::string& address, int port, std::string
   port_ = ntohs(a.sin_port);
   nonblocking(listen_fd_);
   int p[2];
-  if (::pipe2(p, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("monitor: pipe: " + std::string(std::strerror(errno)));
+  if (::pipe2(p, O_CLOEXEC | O_NONBLOCK) != 0) {
+    const std::string e = std::strerror(errno);
+    ::close(listen_fd_);
+    throw std::runtime_error("monitor: pipe: " + e);
+  }
   wake_r_ = p[0];
   wake_w_ = p[1];
 }
@@ -73,7 +98,11 @@ FoxgloveStats FoxgloveServer::stats() const {
 void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t timestamp_ns, std::string payload) {
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
-    if (queue_.size() > 4096) queue_.pop_front();  // the socket thread is stalled: newest wins
+    if (queue_.size() > 4096) {  // the socket thread is stalled: newest wins
+      queue_.pop_front();
+      std::lock_guard<std::mutex> stats(stats_mutex_);
+      ++stats_.messages_dropped;
+    }
     queue_.push_back({channel_id, timestamp_ns, std::move(payload)});
   }
   const char b = 1;
@@ -82,7 +111,10 @@ void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t timestamp_n
 
 void FoxgloveServer::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
-    std::vector<pollfd> fds{{listen_fd_, POLLIN, 0}, {wake_r_, POLLIN, 0}};
+    // The listening socket is left out while the client table is full or accept() ran out of
+    // descriptors (it would report readable on every loop and spin).
+    const bool accepting = clients_.size() < kMaxClients && std::chrono::steady_clock::now() >= accept_paused_until_;
+    std::vector<pollfd> fds{{listen_fd_, static_cast<short>(accepting ? POLLIN : 0), 0}, {wake_r_, POLLIN, 0}};
     for (const auto& c : clients_) {
       fds.push_back({c->fd, static_cast<short>(POLLIN | (c->out.empty() ? 0 : POLLOUT)), 0});
     }
@@ -122,8 +154,14 @@ void FoxgloveServer::run(const std::atomic<bool>& stop) {
 
 void FoxgloveServer::accept_clients() {
   for (;;) {
+    if (clients_.size() >= kMaxClients) return;
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
-    if (fd < 0) return;
+    if (fd < 0) {
+      if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM) {
+        accept_paused_until_ = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+      }
+      return;
+    }
     const int one = 1;
     ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
     auto c = std::make_unique<Client>();
@@ -151,20 +189,26 @@ bool FoxgloveServer::on_readable(Client& c) {
       if (!on_http(c)) return true;  // answered; closing after the flush
       continue;
     }
-    try {
-      for (const WsMessage& m : c.parser.push(reinterpret_cast<const std::uint8_t*>(buf), static_cast<std::size_t>(n))) {
-        if (!on_ws_message(c, m)) break;
-      }
-    } catch (const ProtocolError& e) {
-      {
-        std::lock_guard<std::mutex> lock(stats_mutex_);
-        ++stats_.protocol_errors;
-      }
-      const std::string reason = std::string("\x03\xEA", 2) + std::string(e.what()).substr(0, 120);  // 1002
-      const auto f = websocket_frame(WsOpcode::kClose, reason);
-      c.out.append(f.begin(), f.end());
-      c.closing = true;
+    feed(c, reinterpret_cast<const std::uint8_t*>(buf), static_cast<std::size_t>(n));
+    // A client that sends (pings, bad messages) but does not read what it is answered.
+    if (c.out.size() - c.sent > kMaxBehind) return false;
+  }
+}
+
+void FoxgloveServer::feed(Client& c, const std::uint8_t* data, std::size_t n) {
+  try {
+    for (const WsMessage& m : c.parser.push(data, n)) {
+      if (!on_ws_message(c, m)) break;
     }
+  } catch (const ProtocolError& e) {
+    {
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      ++stats_.protocol_errors;
+    }
+    const std::string reason = std::string("\x03\xEA", 2) + ascii(e.what()).substr(0, 120);  // 1002
+    const auto f = websocket_frame(WsOpcode::kClose, reason);
+    c.out.append(f.begin(), f.end());
+    c.closing = true;
   }
 }
 
@@ -223,18 +267,22 @@ bool FoxgloveServer::on_http(Client& c) {
            ",\"schema\":" + json_string(ch.schema) + ",\"schemaEncoding\":" + json_string(ch.schema_encoding) + "}";
   }
   send_text(c, adv + "]}");
-  if (!rest.empty()) {
-    for (const WsMessage& m : c.parser.push(reinterpret_cast<const std::uint8_t*>(rest.data()), rest.size())) {
-      if (!on_ws_message(c, m)) break;
-    }
-  }
+  if (!rest.empty()) feed(c, reinterpret_cast<const std::uint8_t*>(rest.data()), rest.size());
   return true;
 }
 
 bool FoxgloveServer::on_ws_message(Client& c, const WsMessage& m) {
   switch (m.op) {
     case WsOpcode::kClose: {
-      const auto f = websocket_frame(WsOpcode::kClose, m.payload.substr(0, 2));
+      // Echo a valid status code (RFC 6455 7.4); anything else is answered 1002.
+      std::string code = "\x03\xEA";
+      if (m.payload.size() >= 2) {
+        const int v = (static_cast<std::uint8_t>(m.payload[0]) << 8) | static_cast<std::uint8_t>(m.payload[1]);
+        if ((v >= 1000 && v <= 1003) || (v >= 1007 && v <= 1014) || (v >= 3000 && v <= 4999)) code = m.payload.substr(0, 2);
+      } else if (m.payload.empty()) {
+        code.clear();
+      }
+      const auto f = websocket_frame(WsOpcode::kClose, code);
       c.out.append(f.begin(), f.end());
       c.closing = true;
       return false;
@@ -251,7 +299,7 @@ bool FoxgloveServer::on_ws_message(Client& c, const WsMessage& m) {
   try {
     j = parse_json(m.payload);
   } catch (const ProtocolError& e) {
-    send_status(c, 2, std::string("bad client message: ") + e.what());
+    send_status(c, 2, std::string("bad client message: ") + ascii(e.what()));
     return true;
   }
   const JsonValue* op = j.get("op");
@@ -266,28 +314,29 @@ bool FoxgloveServer::on_ws_message(Client& c, const WsMessage& m) {
       return true;
     }
     for (const JsonValue& s : subs->array) {
-      const JsonValue* id = s.get("id");
-      const JsonValue* ch = s.get("channelId");
-      if (!id || !ch || id->kind != JsonValue::Kind::kNumber || ch->kind != JsonValue::Kind::kNumber) {
-        send_status(c, 2, "subscribe: each subscription needs numeric \"id\" and \"channelId\"");
+      std::uint32_t id = 0, channel = 0;
+      if (!as_id(s.get("id"), id) || !as_id(s.get("channelId"), channel)) {
+        send_status(c, 2, "subscribe: each subscription needs \"id\" and \"channelId\" as integers 0-4294967295");
         continue;
       }
-      const auto channel = static_cast<std::uint32_t>(ch->number);
       bool known = false;
       for (const auto& k : channels_) known = known || k.id == channel;
       if (!known) {
         send_status(c, 2, "subscribe: no channel " + std::to_string(channel));
         continue;
       }
-      c.subscriptions[static_cast<std::uint32_t>(id->number)] = channel;
+      c.subscriptions[id] = channel;
     }
   } else if (op->string == "unsubscribe") {
     const JsonValue* ids = j.get("subscriptionIds");
     if (ids && ids->kind == JsonValue::Kind::kArray) {
-      for (const JsonValue& id : ids->array) c.subscriptions.erase(static_cast<std::uint32_t>(id.number));
+      for (const JsonValue& v : ids->array) {
+        std::uint32_t id = 0;
+        if (as_id(&v, id)) c.subscriptions.erase(id);
+      }
     }
   } else {
-    send_status(c, 1, "operation '" + op->string + "' is not supported by this server");
+    send_status(c, 1, "operation '" + ascii(op->string.substr(0, 60)) + "' is not supported by this server");
   }
   return true;
 }
@@ -307,7 +356,7 @@ void FoxgloveServer::deliver(const Outgoing& m) {
     if (!c.websocket || c.closing) continue;
     for (const auto& [sub, channel] : c.subscriptions) {
       if (channel != m.channel) continue;
-      if (c.out.size() > kMaxBehind) {
+      if (c.out.size() - c.sent > kMaxBehind) {
         std::lock_guard<std::mutex> lock(stats_mutex_);
         ++stats_.messages_dropped;
         continue;
@@ -325,13 +374,26 @@ void FoxgloveServer::deliver(const Outgoing& m) {
   }
 }
 
+// Sends what it can; the buffer is compacted only once its sent part is large (no
+// quadratic moves for a slow client).
 bool FoxgloveServer::flush(Client& c) {
-  while (!c.out.empty()) {
-    const ssize_t n = ::send(c.fd, c.out.data(), c.out.size(), MSG_NOSIGNAL);
-    if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK;
-    c.out.erase(0, static_cast<std::size_t>(n));
+  bool ok = true;
+  while (c.sent < c.out.size()) {
+    const ssize_t n = ::send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
+    if (n < 0) {
+      ok = errno == EAGAIN || errno == EWOULDBLOCK;
+      break;
+    }
+    c.sent += static_cast<std::size_t>(n);
   }
-  return true;
+  if (c.sent == c.out.size()) {
+    c.out.clear();
+    c.sent = 0;
+  } else if (c.sent > (1u << 20)) {
+    c.out.erase(0, c.sent);
+    c.sent = 0;
+  }
+  return ok;
 }
 
 }  // namespace evtol::monitor

@@ -6,9 +6,11 @@
 // ns, payload). The same port serves a page of our own over plain HTTP (GET /), which talks
 // the same protocol from the browser. One thread runs the sockets (run()); publish() may be
 // called from any thread. A client that falls more than 8 MB behind loses messages (counted),
-// never blocks the others. No DDS here.
+// never blocks the others; one that sends without reading is closed; at most 64 clients.
+// No DDS here.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -58,6 +60,7 @@ class FoxgloveServer {
   };
   void accept_clients();
   bool on_readable(Client& c);  // false: close it
+  void feed(Client& c, const std::uint8_t* data, std::size_t n);  // WebSocket bytes from the client
   bool on_http(Client& c);
   bool on_ws_message(Client& c, const WsMessage& m);
   void send_text(Client& c, const std::string& text);
@@ -66,6 +69,7 @@ class FoxgloveServer {
   void deliver(const Outgoing& m);
 
   int listen_fd_ = -1, wake_r_ = -1, wake_w_ = -1, port_ = 0;
+  std::chrono::steady_clock::time_point accept_paused_until_{};
   std::string name_, page_;
   std::vector<FoxgloveChannel> channels_;
   std::vector<std::unique_ptr<Client>> clients_;

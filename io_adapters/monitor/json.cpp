@@ -115,7 +115,20 @@ class Parser {
       v.kind = JsonValue::Kind::kNumber;
       return v;
     }
-    fail(std::string("unexpected character '") + c + "'");
+    fail("unexpected character (byte " + std::to_string(static_cast<unsigned>(static_cast<unsigned char>(c))) + ")");
+  }
+  unsigned long hex4() {
+    if (i_ + 4 > s_.size()) fail("short \\u escape");
+    unsigned long v = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char h = s_[i_++];
+      v <<= 4;
+      if (h >= '0' && h <= '9') v |= static_cast<unsigned long>(h - '0');
+      else if (h >= 'a' && h <= 'f') v |= static_cast<unsigned long>(h - 'a' + 10);
+      else if (h >= 'A' && h <= 'F') v |= static_cast<unsigned long>(h - 'A' + 10);
+      else fail("\\u escape with a non-hex digit");
+    }
+    return v;
   }
   std::string str() {
     ++i_;  // the opening quote
@@ -139,16 +152,28 @@ class Parser {
         case 'r': out.push_back('\r'); break;
         case 't': out.push_back('\t'); break;
         case 'u': {
-          if (i_ + 4 > s_.size()) fail("short \\u escape");
-          const unsigned long cp = std::strtoul(s_.substr(i_, 4).c_str(), nullptr, 16);
-          i_ += 4;
+          unsigned long cp = hex4();
+          if (cp >= 0xD800 && cp <= 0xDBFF) {  // a surrogate pair: the low half must follow
+            if (s_.compare(i_, 2, "\\u") != 0) fail("high surrogate without its low half");
+            i_ += 2;
+            const unsigned long lo = hex4();
+            if (lo < 0xDC00 || lo > 0xDFFF) fail("high surrogate without its low half");
+            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
+          } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
+            fail("low surrogate without its high half");
+          }
           if (cp < 0x80) {
             out.push_back(static_cast<char>(cp));
           } else if (cp < 0x800) {
             out.push_back(static_cast<char>(0xC0 | (cp >> 6)));
             out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
-          } else {
+          } else if (cp < 0x10000) {
             out.push_back(static_cast<char>(0xE0 | (cp >> 12)));
+            out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
+            out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
+          } else {
+            out.push_back(static_cast<char>(0xF0 | (cp >> 18)));
+            out.push_back(static_cast<char>(0x80 | ((cp >> 12) & 0x3F)));
             out.push_back(static_cast<char>(0x80 | ((cp >> 6) & 0x3F)));
             out.push_back(static_cast<char>(0x80 | (cp & 0x3F)));
           }

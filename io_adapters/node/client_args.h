@@ -39,10 +39,14 @@ class ArgReader {
     if (i_ + 1 >= argc_) fail(arg_ + " needs a value");
     return argv_[++i_];
   }
-  int int_value() { return number([](const std::string& s) { return std::stoi(s); }); }
-  double double_value() { return number([](const std::string& s) { return std::stod(s); }); }
+  int int_value() { return number([](const std::string& s, std::size_t* n) { return std::stoi(s, n); }); }
+  double double_value() { return number([](const std::string& s, std::size_t* n) { return std::stod(s, n); }); }
   std::uint32_t u32_value() {
-    return number([](const std::string& s) { return static_cast<std::uint32_t>(std::stoul(s)); });
+    return number([](const std::string& s, std::size_t* n) {
+      const unsigned long long v = std::stoull(s, n);
+      if (s.find('-') != std::string::npos || v > 0xFFFFFFFFull) throw std::out_of_range(s);
+      return static_cast<std::uint32_t>(v);
+    });
   }
   // Takes one of the shared options; false if the argument is not one of them.
   bool common(ClientOptions& o) {
@@ -62,13 +66,15 @@ class ArgReader {
 
  private:
   template <class F>
-  auto number(F parse) -> decltype(parse(std::string())) {
+  auto number(F parse) -> decltype(parse(std::string(), nullptr)) {
     const std::string v = value();
     try {
-      return parse(v);
+      std::size_t used = 0;
+      const auto x = parse(v, &used);
+      if (used == v.size()) return x;
     } catch (const std::logic_error&) {
-      fail(arg_ + ": expected a number, got '" + v + "'");
     }
+    fail(arg_ + ": expected a number, got '" + v + "'");
   }
   int argc_, i_ = 0;
   char** argv_;

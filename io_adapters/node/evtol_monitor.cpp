@@ -238,12 +238,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   evtol::node::stop_on_signals(g_stop);
-  std::atomic<bool> stop_server{false};
+  std::atomic<bool> stop_server{false}, server_failed{false};
   std::thread net([&] {
     try {
       server->run(stop_server);
     } catch (const std::exception& e) {
       spdlog::error("{}", e.what());
+      server_failed.store(true);
       g_stop.store(true);
     }
   });
@@ -267,6 +268,7 @@ int main(int argc, char** argv) {
   }
   stop_server.store(true);
   net.join();
+  if (server_failed.load()) rc = 1;
   const auto st = server->stats();
   spdlog::info("done: {} WebSocket clients, {} pages served, {} messages sent, {} dropped, {} protocol errors",
                st.clients, st.pages_served, st.messages_sent, st.messages_dropped, st.protocol_errors);

@@ -117,7 +117,12 @@ class TopicRecorder : public TopicRecorderBase {
       if (!info.valid_data) continue;
       const auto& ts = info.source_timestamp;
       const std::uint64_t publish_ns = static_cast<std::uint64_t>(ts.seconds()) * 1000000000ull + ts.nanosec();
-      sink_.write(channel_, seq_++, publish_ns, evtol::recording::to_cdr<PubSub>(sample));
+      const auto bytes = evtol::recording::to_cdr<PubSub>(sample);
+      if (bytes.empty()) {  // the type's serializer refused it: said, not written as an empty message
+        if (unserializable_++ == 0) spdlog::error("{}: a sample could not be serialized; skipped (counted)", topic);
+        continue;
+      }
+      sink_.write(channel_, seq_++, publish_ns, bytes);
       if constexpr (std::is_same_v<T, evtol_msgs::msg::SimStatus>) {
         if (stopped_ && sample.run_state() == evtol_msgs::msg::RUN_STATE_STOPPED) stopped_->store(true);
       }
@@ -128,6 +133,7 @@ class TopicRecorder : public TopicRecorderBase {
   Sink& sink_;
   std::uint16_t channel_;
   std::atomic<bool>* stopped_;
+  std::uint64_t unserializable_ = 0;
 };
 
 [[noreturn]] void usage(const std::string& e) {

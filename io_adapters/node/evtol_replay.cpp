@@ -9,7 +9,8 @@
 //                [--name NAME] [--wall-s S] [--log-level LEVEL]
 // It ends when the sim reaches the frame after the last recorded command or reports that
 // it stopped. Exit 0: every compared state identical; 3: a state differed (the first one is logged)
-// or none could be compared; 1: DDS failure or --wall-s passed first; 2: bad input (file).
+// or none could be compared; 1: DDS failure, or --wall-s or a signal came first (incomplete);
+// 2: bad input (file).
 
 #include <atomic>
 #include <chrono>
@@ -139,9 +140,9 @@ class Replayer : public DataReaderListener {
       while (reader->take_next_sample(&v, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data || v.vehicle_id() != vehicle_) continue;
         std::lock_guard<std::mutex> lock(mutex_);
-        if (!seen_.emplace(v.frame()).second) continue;  // a republished frame
         const auto it = rec_.states.find(v.frame());
         if (it == rec_.states.end()) continue;
+        if (!seen_.emplace(v.frame()).second) continue;  // a republished frame (seen_ holds recorded frames only)
         ++compared_;
         const auto bytes = evtol::recording::to_cdr<VehicleStatePubSubType>(v);
         if (bytes == it->second) {
@@ -244,5 +245,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (compared == 0 || identical != compared) return 3;
+  if (g_stop.load()) {
+    spdlog::error("stopped by a signal before the sim reached frame {}: the replay is incomplete", replayer->last_frame() + 1);
+    return 1;
+  }
   return 0;
 }

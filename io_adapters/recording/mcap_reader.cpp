@@ -1,5 +1,6 @@
 #include "io_adapters/recording/mcap_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -209,9 +210,14 @@ McapContents parse_mcap(const std::vector<std::uint8_t>& bytes, const std::strin
 }
 
 McapContents read_mcap(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw McapError(path + ": cannot open: " + std::strerror(errno));
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::streamoff size = in.tellg();
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()))) {
+    throw McapError(path + ": read failed");
+  }
   return parse_mcap(bytes, path);
 }
 

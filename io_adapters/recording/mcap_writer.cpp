@@ -33,7 +33,9 @@ McapWriter::~McapWriter() {
 void McapWriter::put(const std::vector<std::uint8_t>& bytes, Crc32* crc) {
   if (!file_) throw McapError(path_ + ": written after close");
   if (bytes.empty()) return;
+  if (failed_) throw McapError(path_ + ": an earlier write failed; nothing more is written");
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    failed_ = true;  // the file's offsets are no longer known: close() only closes it
     throw McapError(path_ + ": write failed at byte " + std::to_string(offset_) + ": " + std::strerror(errno));
   }
   if (crc) crc->update(bytes.data(), bytes.size());
@@ -156,6 +158,11 @@ void McapWriter::flush_chunk() {
 
 void McapWriter::close() {
   if (!file_) return;
+  if (failed_) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw McapError(path_ + ": not finished (a write failed); its complete chunks are readable");
+  }
   flush_chunk();
   {
     std::vector<std::uint8_t> b;

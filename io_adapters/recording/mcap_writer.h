@@ -82,6 +82,7 @@ class McapWriter {
   std::vector<ChunkIndex> chunks_;
   std::map<std::uint16_t, std::uint64_t> channel_counts_;
   std::uint64_t message_count_ = 0, start_ns_ = 0, end_ns_ = 0;
+  bool failed_ = false;
 };
 
 }  // namespace evtol::recording

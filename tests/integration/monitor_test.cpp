@@ -188,6 +188,10 @@ TEST(LiveMonitor, BadRequestsGetClearAnswersAndABusyPortIsRefused) {
   EXPECT_EQ(second.wait(30.0), 2);
   EXPECT_NE(second.log().find("cannot listen on 127.0.0.1:" + std::to_string(port)), std::string::npos)
       << second.log();
+  // A number with junk after it is refused, not read as its leading digits.
+  test::Process junk({EVTOL_MONITOR_EXE, "--port", "12abc"}, d / "junk.log");
+  EXPECT_EQ(junk.wait(30.0), 2);
+  EXPECT_NE(junk.log().find("--port: expected a number, got '12abc'"), std::string::npos) << junk.log();
   monitor.signal(SIGTERM);
   EXPECT_EQ(monitor.wait(10.0), 0) << monitor.log();
 }

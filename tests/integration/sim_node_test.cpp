@@ -283,8 +283,11 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
   ScenarioOptions o;
   o.timeout_s = 0.3;
   o.policy = "stop";
-  auto echo = start_echo("silent", {"--silent-after", "50"});
   auto sim = start_sim(write_scenario(o), {"--frames", "1000"});
+  // The probe first sees the sim (holding): the run then lasts about a second, and on a
+  // loaded machine discovery alone can take longer, so the probe missed the final status.
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus&) { return true; }, 15.0)) << sim->log();
+  auto echo = start_echo("silent", {"--silent-after", "50"});
   EXPECT_EQ(sim->wait(30.0), 3) << sim->log();
   // 50 answers; one or two may have gone to frame 0 while the sim was holding it.
   EXPECT_NE(sim->log().find("within 0.3 s: stopping (timeout policy 'stop')"), std::string::npos) << sim->log();

@@ -134,6 +134,11 @@ TEST(Json, ParsesTheClientMessagesAndSaysWhereItFails) {
     EXPECT_NE(std::string(e.what()).find("JSON at byte 19: expected a member name"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_json("[1, 2"), ProtocolError);
+  // \u escapes: a surrogate pair is one code point (U+1F600, 4 bytes of UTF-8); broken ones are errors.
+  EXPECT_EQ(parse_json(R"("\ud83d\ude00")").string, "\xF0\x9F\x98\x80");
+  EXPECT_THROW(parse_json(R"("\ud83d")"), ProtocolError);
+  EXPECT_THROW(parse_json(R"("\ude00")"), ProtocolError);
+  EXPECT_THROW(parse_json(R"("\u12G4")"), ProtocolError);
   EXPECT_THROW(parse_json(std::string(40, '[') + std::string(40, ']')), ProtocolError);  // deeper than 32
   EXPECT_EQ(json_string("a\"\n\x01"), "\"a\\\"\\n\\u0001\"");
   EXPECT_EQ(json_number(0.1), "0.1");
