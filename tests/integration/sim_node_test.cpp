@@ -12,7 +12,9 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iostream>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -97,13 +99,21 @@ struct Probe {
     if (fill) fill(c);
     control->write(&c);
   }
-  // Waits until the latest status satisfies pred.
+  // Waits until the latest status satisfies pred. On a time-out it says what it last saw
+  // (on a loaded machine a probe once saw no new status for 8 s; the reason is not known).
   bool wait_status(std::function<bool(const msg::SimStatus&)> pred, double timeout_s) {
     const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (Clock::now() < end) {
       if (auto s = status.last(); s && pred(*s)) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    const auto s = status.last();
+    std::cerr << "wait_status: timed out after " << timeout_s << " s; " << status.items().size()
+              << " statuses received, the last: "
+              << (s ? "run state " + std::to_string(static_cast<int>(s->run_state())) + " frame " +
+                          std::to_string(s->frame()) + " '" + s->message() + "'"
+                    : std::string("none"))
+              << "\n";
     return false;
   }
 };
@@ -165,7 +175,7 @@ TEST_F(SimNodeTest, RealtimeSensorsStateAndStatusCrossTheWireAtTheFrameRate) {
   o.mode = "realtime";
   auto sim = start_sim(write_scenario(o), {"--wall-s", "6"});
   auto echo = start_echo("echo_controller", {"--wall-s", "8"});
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_RUNNING; }, 8.0))
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_RUNNING; }, 20.0))
       << sim->log();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   probe.sensors.clear();
@@ -252,7 +262,7 @@ TEST_F(SimNodeTest, ControllerJoinsLateCrashesAndIsReplaced) {
   ScenarioOptions o;
   auto sim = start_sim(write_scenario(o), {"--frames", "300"});
   // No controller: the sim holds frame 0 and keeps publishing it.
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_HOLDING; }, 8.0))
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_HOLDING; }, 20.0))
       << sim->log();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ASSERT_TRUE(probe.sensors.last());
@@ -263,7 +273,7 @@ TEST_F(SimNodeTest, ControllerJoinsLateCrashesAndIsReplaced) {
   EXPECT_EQ(first->wait(20.0), 9) << first->log();  // it crashed on purpose
   // The sim stops advancing without its controller, and holds (after the timeout
   // policy has carried it at most a few frames, until liveliness is lost).
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_HOLDING; }, 8.0))
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_HOLDING; }, 20.0))
       << sim->log();
   const std::uint64_t held = probe.status.last()->frame();
   EXPECT_GE(held, 100u);
@@ -291,7 +301,7 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
   EXPECT_EQ(sim->wait(30.0), 3) << sim->log();
   // 50 answers; one or two may have gone to frame 0 while the sim was holding it.
   EXPECT_NE(sim->log().find("within 0.3 s: stopping (timeout policy 'stop')"), std::string::npos) << sim->log();
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 5.0));
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 20.0));
   EXPECT_NEAR(static_cast<double>(probe.status.last()->frame()), 50.0, 2.0);
   EXPECT_NE(probe.status.last()->message().find("command timeout"), std::string::npos);
 }
@@ -304,7 +314,7 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyHoldLastKeepsGoing) {
   auto echo = start_echo("silent", {"--silent-after", "20"});
   auto sim = start_sim(write_scenario(o), {"--frames", "40"});
   EXPECT_EQ(sim->wait(30.0), 0) << sim->log();
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 5.0));
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 20.0));
   const auto s = probe.status.last();
   EXPECT_EQ(s->frame(), 40u);
   // Every frame after the last answered one timed out once (20 answers, of which one or
@@ -320,9 +330,9 @@ TEST_F(SimNodeTest, SimControlPausesStepsInjectsFaultsAndResets) {
   ScenarioOptions o;
   auto echo = start_echo("echo_controller", {});
   auto sim = start_sim(write_scenario(o), {"--wall-s", "40"});
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() > 50; }, 10.0)) << sim->log();
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() > 50; }, 20.0)) << sim->log();
   probe.send(msg::SIM_COMMAND_PAUSE);
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_PAUSED; }, 5.0));
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_PAUSED; }, 20.0));
   const std::uint64_t paused = probe.status.last()->frame();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   probe.sensors.clear();
@@ -333,14 +343,14 @@ TEST_F(SimNodeTest, SimControlPausesStepsInjectsFaultsAndResets) {
   EXPECT_GE(probe.sensors.items().size(), 10u);
   probe.send(msg::SIM_COMMAND_STEP, [](msg::SimControl& c) { c.step_frames(5); });
   ASSERT_TRUE(probe.wait_status(
-      [&](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_PAUSED && s.frame() == paused + 5; }, 5.0))
+      [&](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_PAUSED && s.frame() == paused + 5; }, 20.0))
       << "frame " << probe.status.last()->frame() << " after stepping 5 from " << paused;
   probe.send(msg::SIM_COMMAND_INJECT_FAULT, [](msg::SimControl& c) {
     c.fault(msg::FAULT_ROTOR_FAILURE);
     c.fault_index(2);
   });
   probe.send(msg::SIM_COMMAND_RESUME);
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return !s.active_faults().empty(); }, 5.0));
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return !s.active_faults().empty(); }, 20.0));
   EXPECT_NE(probe.status.last()->active_faults()[0].find("rotor_failure"), std::string::npos);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto v = probe.state.last();
@@ -349,7 +359,7 @@ TEST_F(SimNodeTest, SimControlPausesStepsInjectsFaultsAndResets) {
   EXPECT_NEAR(v->rotor_thrust_n()[2], 0.0, 1.0);  // a stopped rotor: only what the slow air does to it
   EXPECT_EQ(v->rotor_speed_radps()[1], 100.0);
   probe.send(msg::SIM_COMMAND_RESET);
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() < 20; }, 5.0));
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() < 20; }, 20.0));
   probe.send(msg::SIM_COMMAND_STOP);
   EXPECT_EQ(sim->wait(10.0), 0) << sim->log();
 }
@@ -360,12 +370,12 @@ TEST_F(SimNodeTest, SigtermShutsDownCleanlyAndFlushesTheLog) {
   o.mode = "realtime";
   auto echo = start_echo("echo_controller", {});
   auto sim = start_sim(write_scenario(o), {"--state-log", path("state.csv")});
-  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() > 25; }, 10.0)) << sim->log();
+  ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() > 25; }, 20.0)) << sim->log();
   sim->signal(SIGTERM);
   EXPECT_EQ(sim->wait(5.0), 0) << sim->log();
   const std::string log = test::read_file(path("state.csv"));
   EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 25);
-  EXPECT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 3.0));
+  EXPECT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 20.0));
 }
 
 TEST_F(SimNodeTest, FreeRunsOnItsInitialControlsUntilAControllerComes) {
