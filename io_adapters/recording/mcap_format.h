@@ -43,7 +43,6 @@ class ByteWriter {
     out_.insert(out_.end(), s.begin(), s.end());
   }
   void raw(const std::uint8_t* p, std::size_t n) { out_.insert(out_.end(), p, p + n); }
-  std::size_t size() const { return out_.size(); }
   // A record: opcode, then a length patched by end_record().
   std::size_t begin_record(McapOp op) {
     u8(static_cast<std::uint8_t>(op));

@@ -103,10 +103,8 @@ class Parser {
       crc.update(b_.data() + i, 9 + len);
       record(op, f, /*in_chunk=*/false);
       i += 9 + len;
-      c_.valid_bytes = i;
     }
     if (data_end) {
-      c_.valid_bytes = i;
       // The summary and footer are not needed to read the data; a file is complete when
       // it ends in the magic.
       c_.complete = b_.size() >= i + 8 && std::memcmp(b_.data() + b_.size() - 8, kMcapMagic, 8) == 0;

@@ -39,7 +39,6 @@ struct McapContents {
   std::map<std::uint16_t, McapChannel> channels;
   std::vector<McapMessage> messages;  // file order (within a chunk, record order)
   bool complete = false;              // the data section ended with DataEnd and the file with the magic
-  std::uint64_t valid_bytes = 0;      // where reading stopped
 
   // The channel of a topic, or nullptr.
   const McapChannel* channel(const std::string& topic) const;

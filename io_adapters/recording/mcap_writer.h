@@ -46,7 +46,6 @@ class McapWriter {
   void close();
 
   std::uint64_t message_count() const { return message_count_; }
-  const std::string& path() const { return path_; }
 
  private:
   struct ChunkIndex {

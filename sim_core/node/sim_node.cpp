@@ -356,7 +356,12 @@ class SimNode {
         idle_frame();
         continue;
       }
-      const bool controller = commands_.present() && state_readers_ready();
+      if (!state_readers_ready()) {  // before any controller or free-run policy: nothing runs yet
+        if (state_ != RunState::kHolding) set_state(RunState::kHolding, "waiting for state readers");
+        idle_frame();
+        continue;
+      }
+      const bool controller = commands_.present();
       if (controller && !ever_controlled_) ever_controlled_ = true;
       if (!controller && (!ever_controlled_ || mode_ == SimModeKind::kLockstep)) {
         if (sim_.scenario().no_controller == NoControllerPolicy::kFreeRun && !ever_controlled_) {
