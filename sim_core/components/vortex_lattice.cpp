@@ -189,12 +189,15 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
 
   const int n = panel_count();
   Eigen::MatrixXd a0(n, n), b(n, n);
-  wx_.resize(n, n);
-  wy_.resize(n, n);
-  wz_.resize(n, n);
+  w_n_.resize(n, n);
+  w_m_.resize(n, n);
+  Eigen::Matrix<double, Eigen::Dynamic, 6> n6(n, 6);
   for (int i = 0; i < n; ++i) {
     const VortexPanel& pi = panels_[static_cast<std::size_t>(i)];
     const Vec3 mid = 0.5 * (pi.a + pi.b);
+    // r_i = -(V - omega x p_i) . n0_i = -n0_i . V + (p_i x n0_i) . omega
+    n6.block<1, 3>(i, 0) = -pi.normal.transpose();
+    n6.block<1, 3>(i, 3) = pi.control_point.cross(pi.normal).transpose();
     for (int j = 0; j < n; ++j) {
       const Vec3 w = horseshoe_velocity(j, pi.control_point);
       a0(i, j) = w.dot(pi.normal);
@@ -202,13 +205,15 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
       // At the bound midpoints only the trailing legs and the other panels' bound
       // vortices induce (a vortex does not move itself).
       const Vec3 wm = horseshoe_velocity(j, mid);
-      wx_(i, j) = wm.x();
-      wy_(i, j) = wm.y();
-      wz_(i, j) = wm.z();
+      w_n_(i, j) = wm.dot(pi.normal);
+      w_m_(i, j) = wm.dot(pi.normal_rate);
     }
   }
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(a0);
   a0_inv_ = lu.inverse();
+  p6_ = a0_inv_ * n6;
+  w_n_p6_ = w_n_ * p6_;
+  w_m_p6_ = w_m_ * p6_;
   for (int i = 0; i < n; ++i) {
     if (panels_[static_cast<std::size_t>(i)].control >= 0) control_rows_.push_back(i);
   }
@@ -220,6 +225,9 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
     h_.col(r) = a0_inv_.col(control_rows_[static_cast<std::size_t>(r)]);
   }
   g_ = b_s_ * h_;
+  bs_p6_ = b_s_ * p6_;
+  w_n_h_ = w_n_ * h_;
+  w_m_h_ = w_m_ * h_;
 }
 
 Vec3 VortexLattice::horseshoe_velocity(int j, const Vec3& p) const {
@@ -238,11 +246,13 @@ VortexLatticeOutput VortexLattice::make_output() const {
 VortexLattice::Workspace VortexLattice::make_workspace() const {
   const int n = panel_count(), k = static_cast<int>(control_rows_.size());
   Workspace w;
-  w.rhs = Eigen::VectorXd::Zero(n);
-  w.y = Eigen::VectorXd::Zero(n);
-  w.ux = w.uy = w.uz = Eigen::VectorXd::Zero(n);
+  w.y = w.v_n = w.v_m = Eigen::VectorXd::Zero(n);
+  w.q.setZero();
+  w.r_ext = w.y_ext = w.v_n_ext = w.v_m_ext = Eigen::VectorXd::Zero(n);
+  w.bs_ext = Eigen::VectorXd::Zero(k);
   w.vy = Eigen::VectorXd::Zero(k);
   w.z = Eigen::VectorXd::Zero(k);
+  w.deflections = Eigen::VectorXd::Zero(control_count());
   w.capacitance = Eigen::MatrixXd::Identity(k, k);
   w.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
   return w;
@@ -259,24 +269,51 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   if (ext && static_cast<int>(in.vel_external_body_mps.size()) != n) {
     throw std::invalid_argument("vortex lattice: vel_external_body_mps needs one entry per panel");
   }
-  // Flow tangency at the undeflected normals: A0 gamma = r = -(u . n0).
   auto onset = [&](const Vec3& p, int i) {
     Vec3 u = in.vel_air_body_mps - in.omega_body_radps.cross(p);
     if (ext) u += in.vel_external_body_mps[static_cast<std::size_t>(i)];
     return u;
   };
+  // Flow tangency at the undeflected normals: A0 gamma = r = N6 q + r_ext (header).
+  // The external part, kept while r_ext stays the same.
+  bool same_external = ws.valid_external;
   for (int i = 0; i < n; ++i) {
-    const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
-    ws.rhs[i] = -onset(p.control_point, i).dot(p.normal);
+    const double r = ext ? -in.vel_external_body_mps[static_cast<std::size_t>(i)].dot(
+                               panels_[static_cast<std::size_t>(i)].normal)
+                         : 0.0;
+    if (!(r == ws.r_ext[i])) same_external = false;
+    ws.r_ext[i] = r;
   }
-  ws.y.noalias() = a0_inv_ * ws.rhs;
+  if (!same_external) {
+    ws.y_ext.setZero();
+    for (int j = 0; j < n; ++j) {
+      if (ws.r_ext[j] != 0.0) ws.y_ext += a0_inv_.col(j) * ws.r_ext[j];
+    }
+    ws.v_n_ext.noalias() = w_n_ * ws.y_ext;
+    ws.v_m_ext.noalias() = w_m_ * ws.y_ext;
+    ws.bs_ext.noalias() = b_s_ * ws.y_ext;
+    ws.valid_external = true;
+  }
+  ws.q << in.vel_air_body_mps, in.omega_body_radps;
+  ws.y.noalias() = p6_ * ws.q;
+  ws.y += ws.y_ext;
+  ws.v_n.noalias() = w_n_p6_ * ws.q;
+  ws.v_n += ws.v_n_ext;
+  ws.v_m.noalias() = w_m_p6_ * ws.q;
+  ws.v_m += ws.v_m_ext;
   bool deflected = false;
   for (double d : in.deflection_rad) deflected = deflected || d != 0.0;
   if (deflected && k > 0) {
     // Deflected rows: the right-hand side also turns with the normal,
     // r_i(d) = cos d r_i - sin d (u . l x n0), so A(d) gamma = r(d) with
     // A(d) = A0 + E_S V; handled by Woodbury (see the header).
-    ws.vy.noalias() = b_s_ * ws.y;
+    bool same_deflections = ws.valid_capacitance;
+    for (int c = 0; c < control_count(); ++c) {
+      if (!(ws.deflections[c] == in.deflection_rad[static_cast<std::size_t>(c)])) same_deflections = false;
+      ws.deflections[c] = in.deflection_rad[static_cast<std::size_t>(c)];
+    }
+    ws.vy.noalias() = bs_p6_ * ws.q;
+    ws.vy += ws.bs_ext;
     for (int r = 0; r < k; ++r) {
       const int i = control_rows_[static_cast<std::size_t>(r)];
       const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
@@ -287,11 +324,18 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
       // V y = (c - 1) r_S + s B_S y, Woodbury gives gamma = y - H C^-1 (V y - dr)
       // and V y - dr = s (B_S y - q_S).
       ws.vy[r] = s * (ws.vy[r] - rhs_rate);
-      for (int q = 0; q < k; ++q) ws.capacitance(r, q) = s * g_(r, q) + (r == q ? c : 0.0);
+      if (!same_deflections) {
+        for (int q = 0; q < k; ++q) ws.capacitance(r, q) = s * g_(r, q) + (r == q ? c : 0.0);
+      }
     }
-    ws.lu.compute(ws.capacitance);
+    if (!same_deflections) {
+      ws.lu.compute(ws.capacitance);
+      ws.valid_capacitance = true;
+    }
     ws.z = ws.lu.solve(ws.vy);
     ws.y.noalias() -= h_ * ws.z;
+    ws.v_n.noalias() -= w_n_h_ * ws.z;
+    ws.v_m.noalias() -= w_m_h_ * ws.z;
   }
   out.gamma = ws.y;
 
@@ -321,20 +365,25 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     }
     const double cl_pot = 2.0 * kPi * alpha_e;
     const double scale = std::abs(cl_pot) > std::abs(cap) || cap * cl_pot < 0.0 ? cap / cl_pot : 1.0;
-    for (int q = 0; q < st.panel_count; ++q) out.gamma[st.first_panel + q] *= scale;
+    if (scale == 1.0) continue;
+    for (int q = 0; q < st.panel_count; ++q) {
+      const int j = st.first_panel + q;
+      const double dgamma = (scale - 1.0) * out.gamma[j];
+      ws.v_n += w_n_.col(j) * dgamma;
+      ws.v_m += w_m_.col(j) * dgamma;
+      out.gamma[j] *= scale;
+    }
   }
 
-  // Kutta-Joukowski at each bound midpoint with the local velocity.
-  ws.ux.noalias() = wx_ * out.gamma;
-  ws.uy.noalias() = wy_ * out.gamma;
-  ws.uz.noalias() = wz_ * out.gamma;
+  // Kutta-Joukowski at each bound midpoint with the local velocity (of the induced
+  // part only the components normal to the vortex count, see the header).
   out.force_body_n.setZero();
   out.moment_body_nm.setZero();
   out.profile_force_body_n.setZero();
   for (int i = 0; i < n; ++i) {
     const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
     const Vec3 mid = 0.5 * (p.a + p.b);
-    const Vec3 v = onset(mid, i) + Vec3(ws.ux[i], ws.uy[i], ws.uz[i]);
+    const Vec3 v = onset(mid, i) + ws.v_n[i] * p.normal + ws.v_m[i] * p.normal_rate;
     const Vec3 f = (in.density_kgpm3 * out.gamma[i]) * v.cross(p.b - p.a);
     out.panel_force_body_n[static_cast<std::size_t>(i)] = f;
     out.force_body_n += f;

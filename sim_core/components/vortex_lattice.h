@@ -22,6 +22,22 @@
 // exact for every combination of deflections (no interpolation error) and
 // O(n^2 + k^3) per evaluation instead of O(n^3).
 //
+// Cost per evaluation (what the step loop pays), all exact rearrangements:
+// - The right-hand side is linear in the body motion q = (V, omega):
+//   r_i = -(V - omega x p_i) . n_i - u_ext,i . n_i = N6_i q + r_ext,i, so
+//   y = P6 q + A0^-1 r_ext with P6 = A0^-1 N6 (n x 6) precomputed. The interference
+//   model holds the external field over a 5 ms step, so A0^-1 r_ext (and what the
+//   other matrices make of it) is computed once per step and kept in the
+//   workspace, keyed by r_ext itself (recomputed whenever any entry differs).
+// - Kutta-Joukowski takes v x l_i, so of the induced velocity at a bound midpoint
+//   only the two components normal to the vortex count: along n0_i and
+//   m_i = l_i x n0_i (W_n, W_m; not three Cartesian ones). Their products with P6
+//   and H are precomputed too; the strip correction adds W[:, j] (s - 1) Gamma_j for
+//   the few strips it scales.
+// - The capacitance matrix depends on the deflections only; its factorisation is
+//   kept while they stay the same (the controls are held over a frame).
+// So a step's four evaluations cost O((6 + k) n) each plus one O(n^2) per step.
+//
 // Reads: air velocity relative to the body origin (body axes), body rates,
 // density, a deflection per control surface, and an external velocity per control
 // point (the interference hook, body axes). Writes: circulations, force and moment
@@ -147,7 +163,14 @@ class VortexLattice {
   // Sized output and scratch for this lattice (allocate once, reuse every step).
   VortexLatticeOutput make_output() const;
   struct Workspace {
-    Eigen::VectorXd rhs, y, vy, z, ux, uy, uz;
+    Eigen::VectorXd y, vy, z, v_n, v_m;
+    Eigen::Matrix<double, 6, 1> q;
+    // Kept from the last evaluation: the external field's part (valid_external
+    // false until the first), and the capacitance factorisation for `deflections`.
+    bool valid_external = false;
+    Eigen::VectorXd r_ext, y_ext, v_n_ext, v_m_ext, bs_ext;
+    bool valid_capacitance = false;
+    Eigen::VectorXd deflections;
     Eigen::MatrixXd capacitance;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
@@ -170,10 +193,16 @@ class VortexLattice {
   std::vector<double> areas_;
   std::vector<int> control_rows_;  // S: panel indices of control panels
   Eigen::MatrixXd a0_inv_;         // n x n
+  Eigen::Matrix<double, Eigen::Dynamic, 6> p6_;  // A0^-1 N6
   Eigen::MatrixXd b_s_;            // k x n
+  Eigen::Matrix<double, Eigen::Dynamic, 6> bs_p6_;  // B_S P6, k x 6
   Eigen::MatrixXd h_;              // n x k = A0^-1 E_S
   Eigen::MatrixXd g_;              // k x k = B_S A0^-1 E_S
-  Eigen::MatrixXd wx_, wy_, wz_;   // induced velocity at bound midpoints per unit gamma
+  // Induced velocity at the bound midpoints per unit gamma, along n0_i and m_i,
+  // and their products with P6 and H.
+  Eigen::MatrixXd w_n_, w_m_;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> w_n_p6_, w_m_p6_;
+  Eigen::MatrixXd w_n_h_, w_m_h_;
 };
 
 }  // namespace evtol

@@ -291,3 +291,116 @@ TEST(VortexLatticeSections, LiftEnvelopeIsContinuousInMach) {
 
 }  // namespace
 }  // namespace evtol
+
+namespace evtol {
+namespace {
+
+// Direct reference for one evaluation: the deflected dense system, and the
+// Kutta-Joukowski force of each panel with the full (three-component) induced
+// velocity of the output circulations at its bound midpoint.
+struct DirectLattice {
+  Eigen::VectorXd gamma;
+  std::vector<Vec3> panel_force;
+};
+DirectLattice direct_solution(const VortexLattice& vl, const VortexLatticeInput& in,
+                              const Eigen::VectorXd& gamma_out) {
+  const int n = vl.panel_count();
+  Eigen::MatrixXd A(n, n);
+  Eigen::VectorXd r(n);
+  auto onset = [&](const Vec3& p, int i) {
+    Vec3 u = in.vel_air_body_mps - in.omega_body_radps.cross(p);
+    if (!in.vel_external_body_mps.empty()) u += in.vel_external_body_mps[static_cast<std::size_t>(i)];
+    return u;
+  };
+  for (int i = 0; i < n; ++i) {
+    const VortexPanel& p = vl.panels()[static_cast<std::size_t>(i)];
+    Vec3 normal = p.normal;
+    if (p.control >= 0) {
+      const double d = in.deflection_rad[static_cast<std::size_t>(p.control)];
+      normal = std::cos(d) * p.normal + std::sin(d) * p.normal_rate;
+    }
+    for (int j = 0; j < n; ++j) A(i, j) = vl.horseshoe_velocity(j, p.control_point).dot(normal);
+    r[i] = -onset(p.control_point, i).dot(normal);
+  }
+  DirectLattice d;
+  d.gamma = A.partialPivLu().solve(r);
+  for (int i = 0; i < n; ++i) {
+    const VortexPanel& p = vl.panels()[static_cast<std::size_t>(i)];
+    const Vec3 mid = 0.5 * (p.a + p.b);
+    Vec3 v = onset(mid, i);
+    for (int j = 0; j < n; ++j) v += gamma_out[j] * vl.horseshoe_velocity(j, mid);
+    d.panel_force.push_back((in.density_kgpm3 * gamma_out[i]) * v.cross(p.b - p.a));
+  }
+  return d;
+}
+
+TEST(VortexLattice, KeptPartsFollowTheirInputsAndEqualADirectSolve) {
+  // The workspace keeps the external field's part and the capacitance
+  // factorisation between evaluations (header, "Cost per evaluation"). Whatever
+  // came before, an evaluation must equal a fresh workspace's to the bit, and the
+  // direct dense solve and Biot-Savart sum to rounding.
+  LiftingSurfaceParams s = rectangular(7.5, 12, 2);
+  s.control_chord_fraction = 0.3;
+  s.dihedral_rad = deg_to_rad(5.0);
+  s.controls = {{"aileron_right", 0.6, 0.9, ControlSurfaceParams::Side::kRight},
+                {"aileron_left", 0.6, 0.9, ControlSurfaceParams::Side::kLeft}};
+  const VortexLattice vl({s});
+  const std::size_t n = static_cast<std::size_t>(vl.panel_count());
+  std::vector<Vec3> ext_a(n), ext_b(n, Vec3::Zero());
+  for (std::size_t i = 0; i < n; ++i) { const double t = static_cast<double>(i); ext_a[i] = Vec3(0.3 * std::sin(0.7 * t), 0.1, -2.0 * std::cos(0.3 * t)); }
+  ext_b[3] = Vec3(0.0, 0.0, -4.0);  // one panel only: the sparse path
+  const double d1[2] = {deg_to_rad(8.0), deg_to_rad(-3.0)}, d2[2] = {deg_to_rad(-5.0), 0.0};
+  struct Case {
+    const std::vector<Vec3>* ext;
+    const double* defl;
+    Vec3 omega;
+  };
+  const std::vector<Case> cases = {{&ext_a, d1, Vec3(0.1, -0.05, 0.02)}, {&ext_a, d1, Vec3(0.0, 0.2, 0.0)},
+                                   {&ext_b, d1, Vec3(0.1, -0.05, 0.02)}, {nullptr, d2, Vec3::Zero()},
+                                   {&ext_a, d2, Vec3(-0.1, 0.0, 0.1)},   {&ext_a, d1, Vec3(0.1, -0.05, 0.02)}};
+  auto ws = vl.make_workspace();
+  auto kept = vl.make_output();
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    VortexLatticeInput in = at_alpha(deg_to_rad(4.0 + static_cast<double>(c)));
+    in.omega_body_radps = cases[c].omega;
+    in.deflection_rad = std::span<const double>(cases[c].defl, 2);
+    if (cases[c].ext) in.vel_external_body_mps = *cases[c].ext;
+    vl.evaluate(in, ws, kept);
+    auto fresh_ws = vl.make_workspace();
+    auto fresh = vl.make_output();
+    vl.evaluate(in, fresh_ws, fresh);
+    EXPECT_TRUE(kept.gamma == fresh.gamma) << "case " << c;
+    EXPECT_TRUE(kept.force_body_n == fresh.force_body_n) << "case " << c;
+    const DirectLattice d = direct_solution(vl, in, kept.gamma);
+    EXPECT_LT((kept.gamma - d.gamma).cwiseAbs().maxCoeff(), 1e-10 * d.gamma.cwiseAbs().maxCoeff()) << "case " << c;
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_LT((kept.panel_force_body_n[i] - d.panel_force[i]).norm(), 1e-9 * kept.force_body_n.norm())
+          << "case " << c << " panel " << i;
+    }
+  }
+}
+
+TEST(VortexLatticeSections, ScaledStripsInduceWithTheirScaledCirculation) {
+  // Past the section's CLmax the strip correction scales circulations; the induced
+  // velocity at the other panels must be that of the scaled ones. The aft panel of
+  // each strip carries the Kutta-Joukowski force alone (profile drag and the
+  // strip-theory blend go to the first), so it compares with the direct sum.
+  const SectionWing w;
+  const double a = deg_to_rad(17.0);
+  VortexLatticeInput in = at_alpha(a);
+  auto out = w.vl.make_output();
+  auto ws = w.vl.make_workspace();
+  w.vl.evaluate(in, ws, out);
+  const DirectLattice d = direct_solution(w.vl, in, out.gamma);
+  int scaled = 0;
+  for (const VortexStrip& st : w.vl.strips()) {
+    const int j = st.first_panel;
+    if (std::abs(out.gamma[j] / d.gamma[j] - 1.0) > 1e-6) ++scaled;
+    const std::size_t aft = static_cast<std::size_t>(j + 1);
+    EXPECT_LT((out.panel_force_body_n[aft] - d.panel_force[aft]).norm(), 1e-9 * out.force_body_n.norm());
+  }
+  EXPECT_GT(scaled, 0) << "no strip past CLmax at 17 deg: the case tests nothing";
+}
+
+}  // namespace
+}  // namespace evtol
