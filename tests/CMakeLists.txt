@@ -27,6 +27,7 @@ evtol_gtest(unit_tests
   unit/no_allocation_test.cpp
   unit/coupled_state_test.cpp
   unit/fast_atan2_test.cpp
+  unit/prandtl_tip_loss_test.cpp
   unit/vortex_lattice_test.cpp
   unit/lifting_surface_config_test.cpp
   unit/tilt_joint_test.cpp

@@ -42,26 +42,8 @@ AirfoilTable::AirfoilTable(std::string name, const std::vector<PolarData>& polar
   }
 }
 
-SectionCoefficients AirfoilTable::lookup(double alpha_rad, double mach) const noexcept {
-  // Wrap to [-pi, pi): the table is periodic. Nearly every call is already inside.
-  double a = alpha_rad;
-  if (a < -kPi || a >= kPi) {
-    a = std::remainder(alpha_rad, 2.0 * kPi);
-    if (a >= kPi) a -= 2.0 * kPi;
-  }
-  // One alpha index for all Mach tables (they share the grid). Clamp before the
-  // cast: a NaN or huge value must not reach static_cast<int>.
-  double u = (a + kPi) / kGridStep_rad;
-  if (!(u >= 0.0)) u = 0.0;
-  u = std::min(u, static_cast<double>(n_alpha_ - 1));
-  const int i = std::min(static_cast<int>(u), n_alpha_ - 2);
-  const double t = u - i;
-  auto at = [&](int m) {
-    const SectionCoefficients& p = grid_[static_cast<std::size_t>(m * n_alpha_ + i)];
-    const SectionCoefficients& q = grid_[static_cast<std::size_t>(m * n_alpha_ + i + 1)];
-    return SectionCoefficients{p.cl + t * (q.cl - p.cl), p.cd + t * (q.cd - p.cd),
-                               p.cm + t * (q.cm - p.cm)};
-  };
+SectionCoefficients AirfoilTable::at_grid(int i, double mach) const noexcept {
+  auto at = [&](int m) { return grid_[static_cast<std::size_t>(m * n_alpha_ + i)]; };
   const int nm = static_cast<int>(machs_.size());
   if (nm == 1 || mach <= machs_.front()) return at(0);
   if (mach >= machs_.back()) return at(nm - 1);
@@ -70,6 +52,25 @@ SectionCoefficients AirfoilTable::lookup(double alpha_rad, double mach) const no
   const double w = (mach - machs_[static_cast<std::size_t>(m)]) * inv_dmach_[static_cast<std::size_t>(m)];
   const SectionCoefficients lo = at(m), hi = at(m + 1);
   return {lo.cl + w * (hi.cl - lo.cl), lo.cd + w * (hi.cd - lo.cd), lo.cm + w * (hi.cm - lo.cm)};
+}
+
+AirfoilTable AirfoilTable::blended(const AirfoilTable& a, const AirfoilTable& b, double t) {
+  if (a.n_alpha_ != b.n_alpha_) throw std::invalid_argument(a.name_ + " / " + b.name_ + ": alpha grids differ");
+  AirfoilTable r;
+  r.name_ = a.name_ + "+" + b.name_;
+  r.n_alpha_ = a.n_alpha_;
+  r.machs_ = a.machs_;
+  r.machs_.insert(r.machs_.end(), b.machs_.begin(), b.machs_.end());
+  std::sort(r.machs_.begin(), r.machs_.end());
+  r.machs_.erase(std::unique(r.machs_.begin(), r.machs_.end()), r.machs_.end());
+  for (std::size_t m = 1; m < r.machs_.size(); ++m) r.inv_dmach_.push_back(1.0 / (r.machs_[m] - r.machs_[m - 1]));
+  for (double mach : r.machs_) {
+    for (int i = 0; i < r.n_alpha_; ++i) {
+      const SectionCoefficients ca = a.at_grid(i, mach), cb = b.at_grid(i, mach);
+      r.grid_.push_back({ca.cl + t * (cb.cl - ca.cl), ca.cd + t * (cb.cd - ca.cd), ca.cm + t * (cb.cm - ca.cm)});
+    }
+  }
+  return r;
 }
 
 }  // namespace evtol

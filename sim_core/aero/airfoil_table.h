@@ -10,6 +10,8 @@
 // Mach outside the tabulated range is clamped to the nearest table (documented in
 // config/airfoils/PROVENANCE.md per airfoil).
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,8 @@ struct PostStallParams {
 
 class AirfoilTable {
  public:
-  static constexpr double kGridStep_rad = 0.25 * 3.14159265358979323846 / 180.0;
+  static constexpr double kPi_ = 3.14159265358979323846;
+  static constexpr double kGridStep_rad = 0.25 * kPi_ / 180.0;
 
   // Throws std::invalid_argument if a polar is malformed (the loader reports
   // file and key before this is reached).
@@ -43,10 +46,21 @@ class AirfoilTable {
 
   SectionCoefficients lookup(double alpha_rad, double mach) const noexcept;
 
+  // The linear blend (1 - t) a + t b of two sections as one table: on the union of
+  // their Mach grids (each section's Mach interpolation and end clamping are
+  // piecewise linear, so they are exact on the finer grid), the same alpha grid.
+  // lookup() of the result equals the blend of the two lookups to rounding, at the
+  // cost of one (the blade elements between two stations use it).
+  static AirfoilTable blended(const AirfoilTable& a, const AirfoilTable& b, double t);
+
   const std::string& name() const { return name_; }
   const std::vector<double>& machs() const { return machs_; }
 
  private:
+  AirfoilTable() = default;
+  // The coefficients at grid angle i, interpolated (and clamped) in Mach.
+  SectionCoefficients at_grid(int i, double mach) const noexcept;
+
   std::string name_;
   std::vector<double> machs_;
   std::vector<double> inv_dmach_;  // 1 / (mach[m+1] - mach[m])
@@ -54,5 +68,36 @@ class AirfoilTable {
   // Grid-major storage: [mach][alpha] for each coefficient.
   std::vector<SectionCoefficients> grid_;
 };
+
+// Inline: the blade-element loop calls it for every element.
+inline SectionCoefficients AirfoilTable::lookup(double alpha_rad, double mach) const noexcept {
+  // Wrap to [-pi, pi): the table is periodic. Nearly every call is already inside.
+  double a = alpha_rad;
+  if (a < -kPi_ || a >= kPi_) {
+    a = std::remainder(alpha_rad, 2.0 * kPi_);
+    if (a >= kPi_) a -= 2.0 * kPi_;
+  }
+  // One alpha index for all Mach tables (they share the grid). Clamp before the
+  // cast: a NaN or huge value must not reach static_cast<int>.
+  double u = (a + kPi_) / kGridStep_rad;
+  if (!(u >= 0.0)) u = 0.0;
+  u = std::min(u, static_cast<double>(n_alpha_ - 1));
+  const int i = std::min(static_cast<int>(u), n_alpha_ - 2);
+  const double t = u - i;
+  auto at = [&](int m) {
+    const SectionCoefficients& p = grid_[static_cast<std::size_t>(m * n_alpha_ + i)];
+    const SectionCoefficients& q = grid_[static_cast<std::size_t>(m * n_alpha_ + i + 1)];
+    return SectionCoefficients{p.cl + t * (q.cl - p.cl), p.cd + t * (q.cd - p.cd),
+                               p.cm + t * (q.cm - p.cm)};
+  };
+  const int nm = static_cast<int>(machs_.size());
+  if (nm == 1 || mach <= machs_.front()) return at(0);
+  if (mach >= machs_.back()) return at(nm - 1);
+  int m = 0;
+  while (m < nm - 2 && mach > machs_[static_cast<std::size_t>(m + 1)]) ++m;
+  const double w = (mach - machs_[static_cast<std::size_t>(m)]) * inv_dmach_[static_cast<std::size_t>(m)];
+  const SectionCoefficients lo = at(m), hi = at(m + 1);
+  return {lo.cl + w * (hi.cl - lo.cl), lo.cd + w * (hi.cd - lo.cd), lo.cm + w * (hi.cm - lo.cm)};
+}
 
 }  // namespace evtol

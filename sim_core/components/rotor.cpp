@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim_core/aero/prandtl_tip_loss.h"
 #include "sim_core/math/fast_atan2.h"
 #include "sim_core/math/units.h"
 
@@ -38,6 +39,94 @@ Rotor::Rotor(RotorParams params) : params_(std::move(params)) {
     const double a = 2.0 * kPi * k / params_.blades;
     cos_blade_.push_back(std::cos(a));
     sin_blade_.push_back(std::sin(a));
+  }
+  for (const BladeElement& el : params_.elements) {
+    const auto& a = params_.airfoils.at(static_cast<std::size_t>(el.airfoil_a));
+    if (el.airfoil_weight_b > 0.0) {
+      const auto& b = params_.airfoils.at(static_cast<std::size_t>(el.airfoil_b));
+      element_tables_.push_back(std::make_shared<const AirfoilTable>(AirfoilTable::blended(*a, *b, el.airfoil_weight_b)));
+    } else {
+      element_tables_.push_back(a);
+    }
+    const double rr = el.r_m / params_.radius_m;
+    tip_exponent_.push_back(0.5 * params_.blades * (1.0 - rr) / rr);
+  }
+}
+
+double Rotor::tip_factor(std::size_t j, double abs_up, double w) const {
+  if (params_.tip_loss != TipLossModel::kPrandtl) return 1.0;
+  // f = b (1 - r/R) / (2 r/R |sin phi|), |sin phi| = |U_P| / W held at >= 1e-3.
+  return PrandtlTipLoss::factor(tip_exponent_[j] * w, std::max(abs_up, 1e-3 * w));
+}
+
+void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double cpsi0, double spsi0,
+                              Vec3& force, Vec3& moment, double& thrust, double& c1x, double& c1y,
+                              double& area_fraction) const {
+  // Rigid hub: element j of blade k sits at p = r_j e_r(psi_k) in the disc plane,
+  // so with Omega_t = omega_hub - s Omega z_hub the air velocity
+  //   U = u_air - Omega_t x p + lambda_i(p) Omega R z_hub + u_ext
+  // is U0 + r U1 + u_ext per blade, U0 = u_air + l0 Omega R z_hub,
+  //   U1 = -Omega_t x e_r + (lx e_r.x + ly e_r.y) / R Omega R z_hub;
+  // U_T = -U.e_t, U_P = U.z_hub (n_down = z_hub). The element force
+  // dF = F_t e_t + F_n z_hub sums per blade to scalars, and its moment
+  // p x dF = r F_t (e_r x e_t) + r F_n (e_r x z_hub).
+  const double R = params_.radius_m;
+  const double s = static_cast<double>(static_cast<int>(params_.direction));
+  const double omega = in.omega_radps;
+  const double tip_speed = std::max(omega * R, 1e-6);
+  const Vec3 z_hub = Vec3::UnitZ();
+  const Vec3 u_air = -in.vel_hub_mps;
+  const Vec3 omega_t = in.omega_hub_radps - s * omega * z_hub;
+  const Vec3 u0 = u_air + (st.inflow.l0 * tip_speed) * z_hub;
+  const bool has_ext = !in.vel_external_hub_mps.empty();
+  const int ne = element_count();
+  const double b = params_.blades;
+  const double inv_a = 1.0 / in.speed_of_sound_mps;
+  const double half_rho = 0.5 * in.density_kgpm3;
+  const bool tip_loss = params_.tip_loss == TipLossModel::kPrandtl;
+  for (int k = 0; k < params_.blades; ++k) {
+    const double cpsi = cpsi0 * cos_blade_[static_cast<std::size_t>(k)] - spsi0 * sin_blade_[static_cast<std::size_t>(k)];
+    const double spsi = spsi0 * cos_blade_[static_cast<std::size_t>(k)] + cpsi0 * sin_blade_[static_cast<std::size_t>(k)];
+    const Vec3 e_r(cpsi, -s * spsi, 0.0);
+    const Vec3 e_t(-spsi, -s * cpsi, 0.0);
+    const Vec3 u1 = -omega_t.cross(e_r) + ((st.inflow.lx * e_r.x() + st.inflow.ly * e_r.y()) / R * tip_speed) * z_hub;
+    const double ut0 = -u0.dot(e_t), ut1 = -u1.dot(e_t);
+    const double up0 = u0.z(), up1 = u1.z();
+    double sum_ft = 0.0, sum_fn = 0.0, sum_rft = 0.0, sum_rfn = 0.0, sum_m = 0.0;
+    for (int j = 0; j < ne; ++j) {
+      const std::size_t ju = static_cast<std::size_t>(j);
+      const BladeElement& el = params_.elements[ju];
+      double ut = ut0 + el.r_m * ut1, up = up0 + el.r_m * up1;
+      if (has_ext) {
+        const Vec3& e = in.vel_external_hub_mps[static_cast<std::size_t>(k * ne + j)];
+        ut -= e.x() * e_t.x() + e.y() * e_t.y();
+        up += e.z();
+      }
+      const double w2 = ut * ut + up * up;
+      if (w2 <= 0.0) continue;
+      const double w = std::sqrt(w2);
+      const double phi = fast_atan2(up, ut);
+      const double alpha = in.collective_rad + el.pitch_rad - phi;
+      const SectionCoefficients c = element_tables_[ju]->lookup(alpha, w * inv_a);
+      const double tip = tip_loss ? tip_factor(ju, std::abs(up), w) : 1.0;
+      area_fraction += tip * 2.0 * (el.r_m / R) * (el.dr_m / R) / b;
+      const double q_dr = half_rho * w2 * el.chord_m * el.dr_m;
+      const double dL = q_dr * c.cl * tip;
+      const double dD = q_dr * c.cd;
+      // Lift normal to the section's relative wind, drag along it (see header).
+      const double ft = (-dL * up - dD * ut) / w;
+      const double fn = (-dL * ut + dD * up) / w;
+      sum_ft += ft;
+      sum_fn += fn;
+      sum_rft += el.r_m * ft;
+      sum_rfn += el.r_m * fn;
+      sum_m += q_dr * el.chord_m * c.cm;
+    }
+    force += sum_ft * e_t + sum_fn * z_hub;
+    moment += sum_rft * e_r.cross(e_t) + sum_rfn * e_r.cross(z_hub) + sum_m * z_hub.cross(e_t);
+    thrust -= sum_fn;
+    c1x -= sum_rfn * e_r.x();
+    c1y -= sum_rfn * e_r.y();
   }
 }
 
@@ -95,7 +184,8 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
   const int nh = hg.states_per_blade();
   const double e_hinge = nh > 0 ? hg.offset_m : 0.0;
 
-  for (int k = 0; k < params_.blades; ++k) {
+  if (nh == 0) rigid_blade_loads(in, st, cpsi0, spsi0, force, moment, thrust, c1x, c1y, area_fraction);
+  for (int k = 0; k < params_.blades && nh > 0; ++k) {
     // psi_k = psi_0 + 2 pi k / b by the angle-sum identities (no trig per blade).
     const double cpsi = cpsi0 * cos_blade_[static_cast<std::size_t>(k)] -
                         spsi0 * sin_blade_[static_cast<std::size_t>(k)];
@@ -148,21 +238,9 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
       const double phi = fast_atan2(up, ut);
       const double alpha = in.collective_rad + el.pitch_rad + theta_e - phi;
       const double mach = w / in.speed_of_sound_mps;
-      SectionCoefficients c = params_.airfoils[static_cast<std::size_t>(el.airfoil_a)]->lookup(alpha, mach);
-      if (el.airfoil_weight_b > 0.0) {
-        const SectionCoefficients cb =
-            params_.airfoils[static_cast<std::size_t>(el.airfoil_b)]->lookup(alpha, mach);
-        const double t = el.airfoil_weight_b;
-        c = {c.cl + t * (cb.cl - c.cl), c.cd + t * (cb.cd - c.cd), c.cm + t * (cb.cm - c.cm)};
-      }
-      double tip_factor = 1.0;
-      if (params_.tip_loss == TipLossModel::kPrandtl) {
-        const double rr = el.r_m / R;
-        const double sphi = std::max(std::abs(up) / w, 1e-3);
-        const double f = 0.5 * b * (1.0 - rr) / (rr * sphi);
-        // Beyond f = 12, 1 - F < 4e-6: skip the transcendental functions.
-        if (f < 12.0) tip_factor = (2.0 / kPi) * std::acos(std::exp(-f));
-      }
+      const SectionCoefficients c =
+          element_tables_[static_cast<std::size_t>(j)]->lookup(alpha, mach);
+      const double tip_factor = this->tip_factor(static_cast<std::size_t>(j), std::abs(up), w);
       area_fraction += tip_factor * 2.0 * (el.r_m / R) * (el.dr_m / R) / b;
       const double q_dr = 0.5 * in.density_kgpm3 * w2 * el.chord_m * el.dr_m;
       const double dL = q_dr * c.cl * tip_factor;

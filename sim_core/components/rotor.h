@@ -180,8 +180,22 @@ class Rotor {
                               double y_hub_m) const;
 
  private:
+  // Loads of a rigid hub (no hinge states): the element kinematics are linear in
+  // the radius along each blade, so the loop is scalar (see rotor.cpp).
+  void rigid_blade_loads(const RotorInput& in, const RotorState& st, double cpsi0, double spsi0,
+                         Vec3& force, Vec3& moment, double& thrust, double& c1x, double& c1y,
+                         double& area_fraction) const;
+  // Prandtl's tip-loss factor of element j at |U_P| and W = |U_TP| (1 when
+  // tip_loss is none).
+  double tip_factor(std::size_t j, double abs_up, double w) const;
+
   RotorParams params_;
   std::vector<double> cos_blade_, sin_blade_;  // blade azimuth offsets 2 pi k / b
+  // Per element: its section table (the blend of two sections precomputed as one,
+  // AirfoilTable::blended) and the constant part of the tip-loss exponent,
+  // b (1 - r/R) / (2 r/R).
+  std::vector<std::shared_ptr<const AirfoilTable>> element_tables_;
+  std::vector<double> tip_exponent_;
   double pitch_ref_rad_ = 0.0;                 // built-in pitch at 0.75 R
 };
 

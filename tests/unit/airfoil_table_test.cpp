@@ -159,5 +159,28 @@ TEST(ShippedAirfoils, AllLoadAndCoverTheAttachedRange) {
   EXPECT_GE(count, 7);
 }
 
+TEST(AirfoilTable, BlendedTableEqualsTheBlendOfTwoLookups) {
+  // The paper rotor's blade blends v43030 (Mach 0.2, 0.4) into vr7 (0.2, 0.4, 0.6):
+  // the precomputed blend on the union Mach grid must give the blend of the two
+  // lookups everywhere, inside, between and beyond both Mach grids, stalled or not.
+  const std::string dir = std::string(EVTOL_SOURCE_DIR) + "/config/airfoils/";
+  const auto a = load_airfoil(dir + "v43030.yaml"), b = load_airfoil(dir + "vr7.yaml");
+  ASSERT_NE(a->machs(), b->machs());
+  for (double t : {0.0, 0.3, 0.8}) {
+    const AirfoilTable ab = AirfoilTable::blended(*a, *b, t);
+    double worst = 0.0;
+    for (double alpha = -3.3; alpha < 3.3; alpha += 0.00731) {
+      for (double mach : {0.0, 0.2, 0.31, 0.4, 0.47, 0.6, 0.9}) {
+        const SectionCoefficients ca = a->lookup(alpha, mach), cb = b->lookup(alpha, mach);
+        const SectionCoefficients c = ab.lookup(alpha, mach);
+        worst = std::max({worst, std::abs(c.cl - (ca.cl + t * (cb.cl - ca.cl))),
+                          std::abs(c.cd - (ca.cd + t * (cb.cd - ca.cd))),
+                          std::abs(c.cm - (ca.cm + t * (cb.cm - ca.cm)))});
+      }
+    }
+    EXPECT_LT(worst, 1e-13) << "t " << t;
+  }
+}
+
 }  // namespace
 }  // namespace evtol
