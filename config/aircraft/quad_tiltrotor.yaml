@@ -18,6 +18,7 @@ aircraft:
     propeller_wing: true
     propeller_tail: true
     propeller_propeller: true
+    field_update: frame   # refreshed at each 20 ms frame's start, held over its 4 steps
     tail_surfaces: []
     slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5, initial_spread_over_r0: 0.5,
                  tangential_spread_ratio: 1.0, spread_rate: 0.2241, swirl_width_over_rs: 0.6,

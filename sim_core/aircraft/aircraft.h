@@ -172,7 +172,13 @@ struct AircraftSystem {
   void derivative(double, const StateVector& x, StateVector& xdot) const {
     aircraft.derivative(controls, environment, x, xdot, workspace);
   }
-  void pre_step(const StateVector& x) const { aircraft.prepare_step(controls, environment, x, workspace); }
+  // The first step of a frame (the simulation sets it; a frame-held wake field is
+  // refreshed only then, InterferenceParams::field_update).
+  bool frame_start = true;
+  void pre_step(const StateVector& x) const {
+    const bool held = aircraft.params().interference.field_update == InterferenceParams::FieldUpdate::kFrame;
+    if (frame_start || !held || !workspace.step_field_valid) aircraft.prepare_step(controls, environment, x, workspace);
+  }
   void post_step(StateVector& x) const { RigidBody::normalize(aircraft.body_slice().data(x)); }
 };
 

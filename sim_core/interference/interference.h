@@ -57,6 +57,14 @@ SlipstreamCorrection load_slipstream_correction(const std::string& path);
 
 struct InterferenceParams {
   bool propeller_wing = false, propeller_tail = false, propeller_propeller = false;
+  // How often the simulation refreshes the wake field it holds (config key
+  // field_update): every RK4 step, or once per frame at its first step (the field of
+  // the frame's start held over its steps; a 20 ms hold is shorter than the time the
+  // slipstream takes from the disc to the wing, which the quasi-steady model leaves
+  // out altogether; tests/validation/interference_aircraft_test.cpp bounds its
+  // effect on the paper 5.3 pulse). Analysis (trim, modes) is unaffected: it
+  // evaluates the wakes of each state.
+  enum class FieldUpdate { kStep, kFrame } field_update = FieldUpdate::kStep;
   std::vector<std::string> tail_surfaces;
   SlipstreamParams slipstream;
   bool has_correction = false;

@@ -34,6 +34,7 @@ Simulation::Simulation(const Scenario& scenario)
       aircraft_(aircraft_params(scenario)),
       rk4_(aircraft_.state_size()),
       ws_(aircraft_.make_workspace()),
+      truth_ws_(aircraft_.make_workspace()),
       x_(StateVector::Zero(aircraft_.state_size())),
       xdot_(StateVector::Zero(aircraft_.state_size())),
       rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
@@ -155,6 +156,7 @@ void Simulation::apply_effective_controls() {
 
 void Simulation::step() {
   AircraftSystem sys{aircraft_, effective_, environment(), ws_};
+  sys.frame_start = step_ == 0;
   rk4_.step(sys, static_cast<double>(time_ns()) * 1e-9, step_s(), x_);
   truth_valid_ = false;
   if (++step_ == scenario_.steps_per_frame) {
@@ -171,8 +173,9 @@ void Simulation::step_frame() {
 
 void Simulation::compute_truth() {
   AircraftLoads loads;
-  Aircraft::clear_step(ws_);  // the truth of this state, not the last step's held field
-  aircraft_.derivative(effective_, environment(), x_, xdot_, ws_, &loads);
+  // The truth of this state in a workspace of its own: not the held wake field, and
+  // without touching it (a frame-held field must not depend on when truth is read).
+  aircraft_.derivative(effective_, environment(), x_, xdot_, truth_ws_, &loads);
   const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
   const RigidBodyState d = RigidBody::read(aircraft_.body_slice().data(xdot_));
   VehicleTruth& t = truth_;
@@ -194,7 +197,7 @@ void Simulation::compute_truth() {
   t.sideslip_rad = t.true_airspeed_mps > 0.0 ? std::asin(std::clamp(air.y() / t.true_airspeed_mps, -1.0, 1.0)) : 0.0;
   for (std::size_t i = 0; i < t.rotor_speed_radps.size(); ++i) {
     t.rotor_speed_radps[i] = effective_.rotor_speed_radps[i];
-    t.rotor_thrust_n[i] = ws_.rotor_thrust_n[i];
+    t.rotor_thrust_n[i] = truth_ws_.rotor_thrust_n[i];
     t.tilt_rad[i] = x_[aircraft_.joint_slice(static_cast<int>(i)).offset];
   }
   std::copy(effective_.deflection_rad.begin(), effective_.deflection_rad.end(), t.surface_deflection_rad.begin());

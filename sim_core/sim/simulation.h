@@ -75,7 +75,8 @@ class Simulation {
   Scenario scenario_;
   Aircraft aircraft_;
   Rk4 rk4_;
-  Aircraft::Workspace ws_;
+  Aircraft::Workspace ws_;        // stepping (holds the wake field)
+  Aircraft::Workspace truth_ws_;  // compute_truth() only
   StateVector x_, x0_, xdot_, scenario_x0_;
   AircraftControls scenario_controls_;
   AircraftControls initial_controls_, controls_, effective_;

@@ -170,11 +170,17 @@ void PaperAircraftFrame(benchmark::State& state) {
   Rk4 rk4(a.state_size());
   for (auto _ : state) {
     x = x0;
-    for (int i = 0; i < 4; ++i) rk4.step(sys, 0.0, 0.005, x);
+    Aircraft::clear_step(ws);
+    for (int i = 0; i < 4; ++i) {
+      sys.frame_start = i == 0;  // as Simulation::step does
+      rk4.step(sys, 0.0, 0.005, x);
+    }
     benchmark::DoNotOptimize(x.data());
   }
 }
 BENCHMARK(PaperAircraftFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Unit(benchmark::kMicrosecond);
+// Fixed count for callgrind (tools/bench/frame_instructions.sh): instructions per frame.
+BENCHMARK(PaperAircraftFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Iterations(20)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace evtol

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -130,6 +131,31 @@ TEST(Aircraft, UnknownComponentTypeIsNamed) {
                 .find("aircraft.components[0].type: unknown component type 'jet_engine', expected one of "
                       "{fuselage, landing_gear, lifting_surfaces, rotor}"),
             std::string::npos);
+}
+
+TEST(Aircraft, UnknownFieldUpdateIsNamed) {
+  // The paper aircraft's file with a field_update the loader does not know; the
+  // file sits in a copy of config/aircraft so its relative paths still resolve.
+  const std::filesystem::path src = std::filesystem::path(EVTOL_SOURCE_DIR) / "config";
+  const auto root = std::filesystem::temp_directory_path() / "evtol_field_update_test";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "aircraft");
+  for (const char* d : {"rotors", "wings", "fuselages", "airfoils", "interference"}) {
+    std::filesystem::create_directory_symlink(src / d, root / d);
+  }
+  std::ifstream in(src / "aircraft/paper_evtol.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "field_update: frame";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "field_update: hourly");
+  const auto path = root / "aircraft/bad.yaml";
+  std::ofstream(path) << text;
+  const std::string err = test::config_error_of([&] { load_aircraft_file(path.string()); });
+  std::filesystem::remove_all(root);
+  EXPECT_NE(err.find("bad.yaml"), std::string::npos) << err;
+  EXPECT_NE(err.find("aircraft.interference.field_update: unknown field_update 'hourly', expected step or frame"),
+            std::string::npos)
+      << err;
 }
 
 }  // namespace

@@ -124,7 +124,9 @@ struct Pulse {
 
 // Paper 5.3: controls frozen at trim, elevator (both ruddervators) 3 deg down for
 // 0.5 s, then back; the largest pitch-attitude and pitch-rate excursions in 5 s.
-Pulse elevator_pulse(const Aircraft& a, double v) {
+// frame_hold: refresh the wake field only at each 20 ms frame's first step, as the
+// simulation does with field_update: frame (otherwise every step).
+Pulse elevator_pulse(const Aircraft& a, double v, bool frame_hold = false) {
   const TrimResult t = trim(a, v);
   AircraftControls c = t.controls;
   std::vector<std::size_t> elevators;
@@ -143,12 +145,29 @@ Pulse elevator_pulse(const Aircraft& a, double v) {
   Pulse p;
   for (int n = 0; n < 1000; ++n) {  // 5 s at 5 ms
     for (std::size_t e : elevators) c.deflection_rad[e] = t.controls.deflection_rad[e] + (n < 100 ? deg_to_rad(3.0) : 0.0);
+    sys.frame_start = !frame_hold || n % 4 == 0;
     rk4.step(sys, n * 0.005, 0.005, x);
     const RigidBodyState s = RigidBody::read(a.body_slice().data(x));
     p.pitch_amplitude_rad = std::max(p.pitch_amplitude_rad, std::abs(euler_from_quat(s.q_ned_body).pitch_rad - theta0));
     p.rate_amplitude_radps = std::max(p.rate_amplitude_radps, std::abs(s.omega_body_radps.y()));
   }
   return p;
+}
+
+TEST(InterferenceAircraft, AFrameHeldWakeFieldFliesThePulseAsAStepHeldOne) {
+  // field_update: frame (the shipped aircraft) holds the wakes of a frame's start over
+  // its four steps. Its cost is a fifth of the step-held field's; its effect on the
+  // paper 5.3 pulse at 55 m/s must stay far below the interference effect itself
+  // (+8 % amplitude): within 0.5 % of the step-held response.
+  const Aircraft on = paper(true, true, true);
+  ASSERT_EQ(on.params().interference.field_update, InterferenceParams::FieldUpdate::kFrame);
+  const Pulse step = elevator_pulse(on, 55.0, false), frame = elevator_pulse(on, 55.0, true);
+  std::printf("  pitch amplitude %.4f deg step-held, %.4f frame-held; pitch rate %.4f / %.4f deg/s\n",
+              rad_to_deg(step.pitch_amplitude_rad), rad_to_deg(frame.pitch_amplitude_rad),
+              rad_to_deg(step.rate_amplitude_radps), rad_to_deg(frame.rate_amplitude_radps));
+  EXPECT_NEAR(frame.pitch_amplitude_rad / step.pitch_amplitude_rad, 1.0, 0.005);
+  EXPECT_NEAR(frame.rate_amplitude_radps / step.rate_amplitude_radps, 1.0, 0.005);
+  EXPECT_NE(frame.pitch_amplitude_rad, step.pitch_amplitude_rad);  // the hold is in use
 }
 
 TEST(InterferenceAircraft, ElevatorPulseAt55And80) {
