@@ -226,6 +226,13 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   }
   g_ = b_s_ * h_;
   bs_p6_ = b_s_ * p6_;
+  // q_S = -(V - omega x p_i) . m_i = M6_i q, M6_i = [-m_i, p_i x m_i] (m_i = l_i x n0_i).
+  d6_ = bs_p6_;
+  for (int r = 0; r < k; ++r) {
+    const VortexPanel& p = panels_[static_cast<std::size_t>(control_rows_[static_cast<std::size_t>(r)])];
+    d6_.block<1, 3>(r, 0) += p.normal_rate.transpose();
+    d6_.block<1, 3>(r, 3) -= p.control_point.cross(p.normal_rate).transpose();
+  }
   w_n_h_ = w_n_ * h_;
   w_m_h_ = w_m_ * h_;
 }
@@ -251,6 +258,13 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   w.r_ext = w.y_ext = w.v_n_ext = w.v_m_ext = Eigen::VectorXd::Zero(n);
   w.bs_ext = Eigen::VectorXd::Zero(k);
   w.vy = Eigen::VectorXd::Zero(k);
+  w.sin_d = Eigen::VectorXd::Zero(k);
+  w.z6.setZero(k, 6);
+  w.s_d6.setZero(k, 6);
+  w.y6.setZero(n, 6);
+  w.v_n6.setZero(n, 6);
+  w.v_m6.setZero(n, 6);
+  w.y_ext_d = w.v_n_ext_d = w.v_m_ext_d = Eigen::VectorXd::Zero(n);
   w.z = Eigen::VectorXd::Zero(k);
   w.deflections = Eigen::VectorXd::Zero(control_count());
   w.capacitance = Eigen::MatrixXd::Identity(k, k);
@@ -295,47 +309,71 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     ws.valid_external = true;
   }
   ws.q << in.vel_air_body_mps, in.omega_body_radps;
-  ws.y.noalias() = p6_ * ws.q;
-  ws.y += ws.y_ext;
-  ws.v_n.noalias() = w_n_p6_ * ws.q;
-  ws.v_n += ws.v_n_ext;
-  ws.v_m.noalias() = w_m_p6_ * ws.q;
-  ws.v_m += ws.v_m_ext;
   bool deflected = false;
   for (double d : in.deflection_rad) deflected = deflected || d != 0.0;
   if (deflected && k > 0) {
     // Deflected rows: the right-hand side also turns with the normal,
     // r_i(d) = cos d r_i - sin d (u . l x n0), so A(d) gamma = r(d) with
-    // A(d) = A0 + E_S V; handled by Woodbury (see the header).
+    // A(d) = A0 + E_S V; handled by Woodbury (see the header). The deflected right-hand
+    // side is r + E_S dr, dr = (c - 1) r_S + s q_S; with V y = (c - 1) r_S + s B_S y,
+    // Woodbury gives gamma = y - H C^-1 (V y - dr) and V y - dr = s (B_S y - q_S),
+    // where B_S y - q_S = D6 q + f: D6 = B_S P6 - M6 (q_S = M6 q - u_ext . m),
+    // f = B_S y_ext + u_ext . m. So z = C^-1 s (D6 q + f) = Z6 q + z_f, and gamma and
+    // the induced velocities are again n x 6 matrices times q plus the external part,
+    // kept while the deflections (and the external field) stay.
     bool same_deflections = ws.valid_capacitance;
     for (int c = 0; c < control_count(); ++c) {
       if (!(ws.deflections[c] == in.deflection_rad[static_cast<std::size_t>(c)])) same_deflections = false;
       ws.deflections[c] = in.deflection_rad[static_cast<std::size_t>(c)];
     }
-    ws.vy.noalias() = bs_p6_ * ws.q;
-    ws.vy += ws.bs_ext;
-    for (int r = 0; r < k; ++r) {
-      const int i = control_rows_[static_cast<std::size_t>(r)];
-      const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
-      const double d = in.deflection_rad[static_cast<std::size_t>(p.control)];
-      const double c = std::cos(d), s = std::sin(d);
-      const double rhs_rate = -onset(p.control_point, i).dot(p.normal_rate);
-      // The deflected right-hand side is r + E_S dr, dr = (c - 1) r_S + s q_S; with
-      // V y = (c - 1) r_S + s B_S y, Woodbury gives gamma = y - H C^-1 (V y - dr)
-      // and V y - dr = s (B_S y - q_S).
-      ws.vy[r] = s * (ws.vy[r] - rhs_rate);
-      if (!same_deflections) {
+    if (!same_deflections) {
+      for (int r = 0; r < k; ++r) {
+        const int i = control_rows_[static_cast<std::size_t>(r)];
+        const double d = in.deflection_rad[static_cast<std::size_t>(panels_[static_cast<std::size_t>(i)].control)];
+        const double c = std::cos(d), s = std::sin(d);
+        ws.sin_d[r] = s;
         for (int q = 0; q < k; ++q) ws.capacitance(r, q) = s * g_(r, q) + (r == q ? c : 0.0);
       }
-    }
-    if (!same_deflections) {
       ws.lu.compute(ws.capacitance);
+      ws.s_d6.noalias() = ws.sin_d.asDiagonal() * d6_;
+      ws.z6 = ws.lu.solve(ws.s_d6);
+      ws.y6 = p6_;
+      ws.y6.noalias() -= h_ * ws.z6;
+      ws.v_n6 = w_n_p6_;
+      ws.v_n6.noalias() -= w_n_h_ * ws.z6;
+      ws.v_m6 = w_m_p6_;
+      ws.v_m6.noalias() -= w_m_h_ * ws.z6;
       ws.valid_capacitance = true;
     }
-    ws.z = ws.lu.solve(ws.vy);
-    ws.y.noalias() -= h_ * ws.z;
-    ws.v_n.noalias() -= w_n_h_ * ws.z;
-    ws.v_m.noalias() -= w_m_h_ * ws.z;
+    if (!same_deflections || !same_external) {
+      for (int r = 0; r < k; ++r) {
+        const int i = control_rows_[static_cast<std::size_t>(r)];
+        const double u_m = ext ? in.vel_external_body_mps[static_cast<std::size_t>(i)].dot(
+                                     panels_[static_cast<std::size_t>(i)].normal_rate)
+                               : 0.0;
+        ws.vy[r] = ws.sin_d[r] * (ws.bs_ext[r] + u_m);
+      }
+      ws.z = ws.lu.solve(ws.vy);
+      ws.y_ext_d = ws.y_ext;
+      ws.y_ext_d.noalias() -= h_ * ws.z;
+      ws.v_n_ext_d = ws.v_n_ext;
+      ws.v_n_ext_d.noalias() -= w_n_h_ * ws.z;
+      ws.v_m_ext_d = ws.v_m_ext;
+      ws.v_m_ext_d.noalias() -= w_m_h_ * ws.z;
+    }
+    ws.y.noalias() = ws.y6 * ws.q;
+    ws.y += ws.y_ext_d;
+    ws.v_n.noalias() = ws.v_n6 * ws.q;
+    ws.v_n += ws.v_n_ext_d;
+    ws.v_m.noalias() = ws.v_m6 * ws.q;
+    ws.v_m += ws.v_m_ext_d;
+  } else {
+    ws.y.noalias() = p6_ * ws.q;
+    ws.y += ws.y_ext;
+    ws.v_n.noalias() = w_n_p6_ * ws.q;
+    ws.v_n += ws.v_n_ext;
+    ws.v_m.noalias() = w_m_p6_ * ws.q;
+    ws.v_m += ws.v_m_ext;
   }
   out.gamma = ws.y;
 

@@ -34,9 +34,11 @@
 //   m_i = l_i x n0_i (W_n, W_m; not three Cartesian ones). Their products with P6
 //   and H are precomputed too; the strip correction adds W[:, j] (s - 1) Gamma_j for
 //   the few strips it scales.
-// - The capacitance matrix depends on the deflections only; its factorisation is
-//   kept while they stay the same (the controls are held over a frame).
-// So a step's four evaluations cost O((6 + k) n) each plus one O(n^2) per step.
+// - The capacitance matrix depends on the deflections only; its factorisation, and
+//   what it makes of the q-part (n x 6 again) are kept while they stay the same (the
+//   controls are held over a frame).
+// So an evaluation costs O(6 n) plus the strips; O(6 k n) when the deflections
+// change and O(n^2) when the external field does (once per frame or step).
 //
 // Reads: air velocity relative to the body origin (body axes), body rates,
 // density, a deflection per control surface, and an external velocity per control
@@ -170,8 +172,10 @@ class VortexLattice {
     bool valid_external = false;
     Eigen::VectorXd r_ext, y_ext, v_n_ext, v_m_ext, bs_ext;
     bool valid_capacitance = false;
-    Eigen::VectorXd deflections;
+    Eigen::VectorXd deflections, sin_d;
     Eigen::MatrixXd capacitance;
+    Eigen::Matrix<double, Eigen::Dynamic, 6> s_d6, z6, y6, v_n6, v_m6;  // with the deflections
+    Eigen::VectorXd y_ext_d, v_n_ext_d, v_m_ext_d;                 // and the external field
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
   Workspace make_workspace() const;
@@ -196,6 +200,7 @@ class VortexLattice {
   Eigen::Matrix<double, Eigen::Dynamic, 6> p6_;  // A0^-1 N6
   Eigen::MatrixXd b_s_;            // k x n
   Eigen::Matrix<double, Eigen::Dynamic, 6> bs_p6_;  // B_S P6, k x 6
+  Eigen::Matrix<double, Eigen::Dynamic, 6> d6_;     // B_S P6 - M6, k x 6
   Eigen::MatrixXd h_;              // n x k = A0^-1 E_S
   Eigen::MatrixXd g_;              // k x k = B_S A0^-1 E_S
   // Induced velocity at the bound midpoints per unit gamma, along n0_i and m_i,

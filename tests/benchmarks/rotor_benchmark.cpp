@@ -168,9 +168,14 @@ void PaperAircraftFrame(benchmark::State& state) {
   const StateVector x0 = x;
   AircraftSystem sys{a, c, {}, ws};
   Rk4 rk4(a.state_size());
+  bool odd = false;
   for (auto _ : state) {
     x = x0;
     Aircraft::clear_step(ws);
+    // A controller changes the surfaces every frame: so must the benchmark, or what
+    // the lattice keeps while the deflections stay would never be recomputed.
+    odd = !odd;
+    for (auto& d : c.deflection_rad) d = odd ? 0.05 : 0.0501;
     for (int i = 0; i < 4; ++i) {
       sys.frame_start = i == 0;  // as Simulation::step does
       rk4.step(sys, 0.0, 0.005, x);
