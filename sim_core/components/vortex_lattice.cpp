@@ -265,11 +265,36 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   w.v_n6.setZero(n, 6);
   w.v_m6.setZero(n, 6);
   w.y_ext_d = w.v_n_ext_d = w.v_m_ext_d = Eigen::VectorXd::Zero(n);
+  w.strip_flow.assign(strips_.size(), StripFlow{});
+  w.scaled_panels = Eigen::VectorXi::Zero(n);
+  w.dgamma = Eigen::VectorXd::Zero(n);
   w.z = Eigen::VectorXd::Zero(k);
   w.deflections = Eigen::VectorXd::Zero(control_count());
   w.capacitance = Eigen::MatrixXd::Identity(k, k);
   w.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
   return w;
+}
+
+VortexLattice::StripFlow VortexLattice::strip_flow(const VortexStrip& st, const Vec3& u_full,
+                                                   double speed_of_sound_mps) const {
+  constexpr double kBlend_rad = 10.0 * kPi / 180.0;
+  StripFlow sf;
+  const AirfoilTable* af = airfoils_[static_cast<std::size_t>(st.surface)].get();
+  if (af == nullptr) return sf;
+  sf.u_plane = u_full - u_full.dot(st.span_axis) * st.span_axis;  // in the section's plane
+  sf.speed = sf.u_plane.norm();
+  if (sf.speed <= 1e-9) return sf;
+  sf.mach = sf.speed / speed_of_sound_mps;
+  const SectionStall ss = stall_at(stall_[static_cast<std::size_t>(st.surface)], af->machs(), sf.mach);
+  const double a0 = alpha0_[static_cast<std::size_t>(st.surface)];
+  const double alpha = std::atan2(sf.u_plane.dot(st.normal), sf.u_plane.dot(st.chord_dir)) + a0;  // chord line
+  sf.alpha_rad = alpha;
+  double w = 0.0;
+  if (alpha > ss.alpha_max_rad) w = (alpha - ss.alpha_max_rad) / kBlend_rad;
+  if (alpha < ss.alpha_min_rad) w = (ss.alpha_min_rad - alpha) / kBlend_rad;
+  if (std::abs(alpha) > 0.5 * kPi) w = 1.0;  // flow from the trailing edge
+  sf.weight = std::min(w, 1.0);
+  return sf;
 }
 
 void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
@@ -377,7 +402,20 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   }
   out.gamma = ws.y;
 
+  // Each strip's weight of plain strip theory (header; from the onset flow alone).
+  // The panels of strips at weight 1 carry no lattice force: their induced velocities
+  // are not needed.
+  int active = 0;
+  for (std::size_t si = 0; si < strips_.size(); ++si) {
+    const VortexStrip& st = strips_[si];
+    const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
+    StripFlow& sf = ws.strip_flow[si];
+    sf = strip_flow(st, onset(0.5 * (p0.a + p0.b), st.first_panel), in.speed_of_sound_mps);
+    if (sf.weight < 1.0) active += st.panel_count;
+  }
+
   // Strip correction from the section tables (see the header).
+  int scaled = 0;
   for (std::size_t si = 0; si < strips_.size(); ++si) {
     const VortexStrip& st = strips_[si];
     const AirfoilTable* af = airfoils_[static_cast<std::size_t>(st.surface)].get();
@@ -406,12 +444,27 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     if (scale == 1.0) continue;
     for (int q = 0; q < st.panel_count; ++q) {
       const int j = st.first_panel + q;
-      const double dgamma = (scale - 1.0) * out.gamma[j];
-      ws.v_n += w_n_.col(j) * dgamma;
-      ws.v_m += w_m_.col(j) * dgamma;
+      ws.dgamma[j] = (scale - 1.0) * out.gamma[j];
+      ws.scaled_panels[scaled++] = j;
       out.gamma[j] *= scale;
     }
   }
+  // What the scaled circulations change in the induced velocities: column by column
+  // for a few, one product when many are scaled (a stalled wing), and only where a
+  // lattice force is still wanted.
+  if (scaled > 0 && active > 0) {
+    if (8 * scaled > n) {
+      ws.v_n.noalias() += w_n_ * ws.dgamma;
+      ws.v_m.noalias() += w_m_ * ws.dgamma;
+    } else {
+      for (int a = 0; a < scaled; ++a) {
+        const int j = ws.scaled_panels[a];
+        ws.v_n += w_n_.col(j) * ws.dgamma[j];
+        ws.v_m += w_m_.col(j) * ws.dgamma[j];
+      }
+    }
+  }
+  for (int a = 0; a < scaled; ++a) ws.dgamma[ws.scaled_panels[a]] = 0.0;
 
   // Kutta-Joukowski at each bound midpoint with the local velocity (of the induced
   // part only the components normal to the vortex count, see the header).
@@ -420,6 +473,10 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   out.profile_force_body_n.setZero();
   for (int i = 0; i < n; ++i) {
     const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
+    if (ws.strip_flow[static_cast<std::size_t>(p.strip)].weight >= 1.0) {
+      out.panel_force_body_n[static_cast<std::size_t>(i)].setZero();
+      continue;
+    }
     const Vec3 mid = 0.5 * (p.a + p.b);
     const Vec3 v = onset(mid, i) + ws.v_n[i] * p.normal + ws.v_m[i] * p.normal_rate;
     const Vec3 f = (in.density_kgpm3 * out.gamma[i]) * v.cross(p.b - p.a);
@@ -429,7 +486,6 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   }
   // Per strip: profile drag along the onset flow at the strip's first bound-vortex
   // midpoint, then, beyond the attached range, the blend into strip theory (header).
-  constexpr double kBlend_rad = 10.0 * kPi / 180.0;
   for (std::size_t si = 0; si < strips_.size(); ++si) {
     const VortexStrip& st = strips_[si];
     const AirfoilTable* af = airfoils_[static_cast<std::size_t>(st.surface)].get();
@@ -447,17 +503,9 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     out.force_body_n += f;
     out.moment_body_nm += mid.cross(f);
 
-    const Vec3 u = u_full - u_full.dot(st.span_axis) * st.span_axis;  // in the section's plane
-    const double speed = u.norm();
-    if (speed <= 1e-9) continue;
-    const double mach = speed / in.speed_of_sound_mps;
-    const SectionStall ss = stall_at(stall_[static_cast<std::size_t>(st.surface)], af->machs(), mach);
-    const double alpha = std::atan2(u.dot(st.normal), u.dot(st.chord_dir)) + a0;  // chord-line angle
-    double w = 0.0;
-    if (alpha > ss.alpha_max_rad) w = (alpha - ss.alpha_max_rad) / kBlend_rad;
-    if (alpha < ss.alpha_min_rad) w = (ss.alpha_min_rad - alpha) / kBlend_rad;
-    if (std::abs(alpha) > 0.5 * kPi) w = 1.0;  // flow from the trailing edge
-    w = std::min(w, 1.0);
+    const StripFlow& sf = ws.strip_flow[si];
+    const double w = sf.weight, speed = sf.speed, mach = sf.mach, alpha = sf.alpha_rad;
+    const Vec3& u = sf.u_plane;
     if (w <= 0.0) continue;
     const SectionCoefficients c = af->lookup(alpha, mach);
     const Vec3 e_drag = u / speed;

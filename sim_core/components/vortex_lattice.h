@@ -66,7 +66,9 @@
 // the section's stall angle, up to reverse flow), the strip's force blends over
 // 10 deg into plain strip theory, q c w (cl e_lift + cd e_drag) at that angle from
 // the full-circle table, because the linear lattice with its fixed wake has no
-// meaning there (a wing in vertical climb or flying backwards).
+// meaning there (a wing in vertical climb or flying backwards). A strip wholly in
+// strip theory carries f_strip at its first bound-vortex midpoint and no lattice force
+// (its circulation still induces at the other strips).
 
 #include <span>
 #include <string>
@@ -164,6 +166,11 @@ class VortexLattice {
 
   // Sized output and scratch for this lattice (allocate once, reuse every step).
   VortexLatticeOutput make_output() const;
+  // A strip's onset flow in its section plane and its weight of plain strip theory.
+  struct StripFlow {
+    Vec3 u_plane = Vec3::Zero();
+    double speed = 0.0, mach = 0.0, alpha_rad = 0.0, weight = 0.0;
+  };
   struct Workspace {
     Eigen::VectorXd y, vy, z, v_n, v_m;
     Eigen::Matrix<double, 6, 1> q;
@@ -176,6 +183,9 @@ class VortexLattice {
     Eigen::MatrixXd capacitance;
     Eigen::Matrix<double, Eigen::Dynamic, 6> s_d6, z6, y6, v_n6, v_m6;  // with the deflections
     Eigen::VectorXd y_ext_d, v_n_ext_d, v_m_ext_d;                 // and the external field
+    std::vector<StripFlow> strip_flow;
+    Eigen::VectorXi scaled_panels;  // panels whose strip the section correction scaled
+    Eigen::VectorXd dgamma;         // their circulation change (zero elsewhere)
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   };
   Workspace make_workspace() const;
@@ -188,6 +198,8 @@ class VortexLattice {
   Vec3 horseshoe_velocity(int j, const Vec3& p) const;
 
  private:
+  StripFlow strip_flow(const VortexStrip& st, const Vec3& u_full, double speed_of_sound_mps) const;
+
   std::vector<VortexPanel> panels_;
   std::vector<VortexStrip> strips_;
   std::vector<std::shared_ptr<const AirfoilTable>> airfoils_;  // per surface (may be null)

@@ -12,6 +12,7 @@
 //     propeller_wing: true          # rotors on the lifting surfaces not listed as tails
 //     propeller_tail: true          # rotors on the surfaces listed in tail_surfaces
 //     propeller_propeller: true     # rotors on other rotors' blade elements
+//     field_update: frame           # wakes refreshed per 20 ms frame, or step (per RK4 step)
 //     tail_surfaces: [vtail]        # lifting-surface names
 //     slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5,
 //                  initial_spread_over_r0: 0.5, tangential_spread_ratio: 1.0,
