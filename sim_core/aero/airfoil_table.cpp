@@ -42,18 +42,6 @@ AirfoilTable::AirfoilTable(std::string name, const std::vector<PolarData>& polar
   }
 }
 
-SectionCoefficients AirfoilTable::at_grid(int i, double mach) const noexcept {
-  auto at = [&](int m) { return grid_[static_cast<std::size_t>(m * n_alpha_ + i)]; };
-  const int nm = static_cast<int>(machs_.size());
-  if (nm == 1 || mach <= machs_.front()) return at(0);
-  if (mach >= machs_.back()) return at(nm - 1);
-  int m = 0;
-  while (m < nm - 2 && mach > machs_[static_cast<std::size_t>(m + 1)]) ++m;
-  const double w = (mach - machs_[static_cast<std::size_t>(m)]) * inv_dmach_[static_cast<std::size_t>(m)];
-  const SectionCoefficients lo = at(m), hi = at(m + 1);
-  return {lo.cl + w * (hi.cl - lo.cl), lo.cd + w * (hi.cd - lo.cd), lo.cm + w * (hi.cm - lo.cm)};
-}
-
 AirfoilTable AirfoilTable::blended(const AirfoilTable& a, const AirfoilTable& b, double t) {
   if (a.n_alpha_ != b.n_alpha_) throw std::invalid_argument(a.name_ + " / " + b.name_ + ": alpha grids differ");
   AirfoilTable r;
@@ -66,8 +54,7 @@ AirfoilTable AirfoilTable::blended(const AirfoilTable& a, const AirfoilTable& b,
   for (std::size_t m = 1; m < r.machs_.size(); ++m) r.inv_dmach_.push_back(1.0 / (r.machs_[m] - r.machs_[m - 1]));
   for (double mach : r.machs_) {
     for (int i = 0; i < r.n_alpha_; ++i) {
-      const SectionCoefficients ca = a.at_grid(i, mach), cb = b.at_grid(i, mach);
-      r.grid_.push_back({ca.cl + t * (cb.cl - ca.cl), ca.cd + t * (cb.cd - ca.cd), ca.cm + t * (cb.cm - ca.cm)});
+      r.grid_.push_back(lerp(a.at_grid(i, mach), b.at_grid(i, mach), t));
     }
   }
   return r;

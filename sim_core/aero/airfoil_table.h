@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "sim_core/math/units.h"
+
 namespace evtol {
 
 struct SectionCoefficients {
@@ -36,8 +38,7 @@ struct PostStallParams {
 
 class AirfoilTable {
  public:
-  static constexpr double kPi_ = 3.14159265358979323846;
-  static constexpr double kGridStep_rad = 0.25 * kPi_ / 180.0;
+  static constexpr double kGridStep_rad = 0.25 * kRadPerDeg;
 
   // Throws std::invalid_argument if a polar is malformed (the loader reports
   // file and key before this is reached).
@@ -58,8 +59,23 @@ class AirfoilTable {
 
  private:
   AirfoilTable() = default;
+  static SectionCoefficients lerp(const SectionCoefficients& a, const SectionCoefficients& b, double t) noexcept {
+    return {a.cl + t * (b.cl - a.cl), a.cd + t * (b.cd - a.cd), a.cm + t * (b.cm - a.cm)};
+  }
+  // Linear in Mach between the tables at(m), clamped to the first and last.
+  template <class At>
+  SectionCoefficients interpolate_mach(double mach, const At& at) const noexcept {
+    const int nm = static_cast<int>(machs_.size());
+    if (nm == 1 || mach <= machs_.front()) return at(0);
+    if (mach >= machs_.back()) return at(nm - 1);
+    int m = 0;
+    while (m < nm - 2 && mach > machs_[static_cast<std::size_t>(m + 1)]) ++m;
+    return lerp(at(m), at(m + 1), (mach - machs_[static_cast<std::size_t>(m)]) * inv_dmach_[static_cast<std::size_t>(m)]);
+  }
   // The coefficients at grid angle i, interpolated (and clamped) in Mach.
-  SectionCoefficients at_grid(int i, double mach) const noexcept;
+  SectionCoefficients at_grid(int i, double mach) const noexcept {
+    return interpolate_mach(mach, [&](int m) { return grid_[static_cast<std::size_t>(m * n_alpha_ + i)]; });
+  }
 
   std::string name_;
   std::vector<double> machs_;
@@ -73,31 +89,20 @@ class AirfoilTable {
 inline SectionCoefficients AirfoilTable::lookup(double alpha_rad, double mach) const noexcept {
   // Wrap to [-pi, pi): the table is periodic. Nearly every call is already inside.
   double a = alpha_rad;
-  if (a < -kPi_ || a >= kPi_) {
-    a = std::remainder(alpha_rad, 2.0 * kPi_);
-    if (a >= kPi_) a -= 2.0 * kPi_;
+  if (a < -kPi || a >= kPi) {
+    a = std::remainder(alpha_rad, 2.0 * kPi);
+    if (a >= kPi) a -= 2.0 * kPi;
   }
   // One alpha index for all Mach tables (they share the grid). Clamp before the
   // cast: a NaN or huge value must not reach static_cast<int>.
-  double u = (a + kPi_) / kGridStep_rad;
+  double u = (a + kPi) / kGridStep_rad;
   if (!(u >= 0.0)) u = 0.0;
   u = std::min(u, static_cast<double>(n_alpha_ - 1));
   const int i = std::min(static_cast<int>(u), n_alpha_ - 2);
   const double t = u - i;
-  auto at = [&](int m) {
-    const SectionCoefficients& p = grid_[static_cast<std::size_t>(m * n_alpha_ + i)];
-    const SectionCoefficients& q = grid_[static_cast<std::size_t>(m * n_alpha_ + i + 1)];
-    return SectionCoefficients{p.cl + t * (q.cl - p.cl), p.cd + t * (q.cd - p.cd),
-                               p.cm + t * (q.cm - p.cm)};
-  };
-  const int nm = static_cast<int>(machs_.size());
-  if (nm == 1 || mach <= machs_.front()) return at(0);
-  if (mach >= machs_.back()) return at(nm - 1);
-  int m = 0;
-  while (m < nm - 2 && mach > machs_[static_cast<std::size_t>(m + 1)]) ++m;
-  const double w = (mach - machs_[static_cast<std::size_t>(m)]) * inv_dmach_[static_cast<std::size_t>(m)];
-  const SectionCoefficients lo = at(m), hi = at(m + 1);
-  return {lo.cl + w * (hi.cl - lo.cl), lo.cd + w * (hi.cd - lo.cd), lo.cm + w * (hi.cm - lo.cm)};
+  return interpolate_mach(mach, [&](int m) {
+    return lerp(grid_[static_cast<std::size_t>(m * n_alpha_ + i)], grid_[static_cast<std::size_t>(m * n_alpha_ + i + 1)], t);
+  });
 }
 
 }  // namespace evtol

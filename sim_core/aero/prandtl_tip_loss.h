@@ -14,6 +14,8 @@
 #include <array>
 #include <cmath>
 
+#include "sim_core/math/units.h"
+
 namespace evtol {
 
 class PrandtlTipLoss {
@@ -40,7 +42,6 @@ class PrandtlTipLoss {
   static double exact(double f) { return (2.0 / kPi) * std::acos(std::exp(-f)); }
 
  private:
-  static constexpr double kPi = 3.14159265358979323846;
   static constexpr double kInvStep = 128.0;  // s step 1/128
   // sqrt(12) * 128 = 443.4: 444 intervals reach past s = sqrt(12).
   static constexpr int kIntervals = 444;

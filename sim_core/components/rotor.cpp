@@ -83,7 +83,6 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
   const double b = params_.blades;
   const double inv_a = 1.0 / in.speed_of_sound_mps;
   const double half_rho = 0.5 * in.density_kgpm3;
-  const bool tip_loss = params_.tip_loss == TipLossModel::kPrandtl;
   for (int k = 0; k < params_.blades; ++k) {
     const double cpsi = cpsi0 * cos_blade_[static_cast<std::size_t>(k)] - spsi0 * sin_blade_[static_cast<std::size_t>(k)];
     const double spsi = spsi0 * cos_blade_[static_cast<std::size_t>(k)] + cpsi0 * sin_blade_[static_cast<std::size_t>(k)];
@@ -108,7 +107,7 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
       const double phi = fast_atan2(up, ut);
       const double alpha = in.collective_rad + el.pitch_rad - phi;
       const SectionCoefficients c = element_tables_[ju]->lookup(alpha, w * inv_a);
-      const double tip = tip_loss ? tip_factor(ju, std::abs(up), w) : 1.0;
+      const double tip = tip_factor(ju, std::abs(up), w);
       area_fraction += tip * 2.0 * (el.r_m / R) * (el.dr_m / R) / b;
       const double q_dr = half_rho * w2 * el.chord_m * el.dr_m;
       const double dL = q_dr * c.cl * tip;
@@ -182,8 +181,9 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
 
   const BladeHinges& hg = params_.hinges;
   const int nh = hg.states_per_blade();
-  const double e_hinge = nh > 0 ? hg.offset_m : 0.0;
+  const double e_hinge = hg.offset_m;
 
+  // A rigid hub has its own loop; what follows is the hinged blade.
   if (nh == 0) rigid_blade_loads(in, st, cpsi0, spsi0, force, moment, thrust, c1x, c1y, area_fraction);
   for (int k = 0; k < params_.blades && nh > 0; ++k) {
     // psi_k = psi_0 + 2 pi k / b by the angle-sum identities (no trig per blade).
@@ -204,18 +204,14 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
       if (hg.pitch.enabled) { theta_e = hx[i]; theta_e_dot = hx[i + 1]; }
     }
     // Blade axes after lag (about a_zeta, toward -e_t) and flap (about a_beta, up = -z).
-    Vec3 e_r = e_r0, e_t = e_t0, n_down = z_hub, e_r1 = e_r0;
-    Vec3 a_zeta = Vec3::Zero(), a_beta = Vec3::Zero();
-    if (nh > 0) {
-      a_zeta = e_t0.cross(e_r0);
-      const double cz = std::cos(zeta), sz = std::sin(zeta);
-      e_r1 = cz * e_r0 - sz * e_t0;
-      e_t = sz * e_r0 + cz * e_t0;
-      a_beta = z_hub.cross(e_r1);
-      const double cb = std::cos(beta), sb = std::sin(beta);
-      e_r = cb * e_r1 - sb * z_hub;
-      n_down = cb * z_hub + sb * e_r1;  // minus the blade's upper normal
-    }
+    const Vec3 a_zeta = e_t0.cross(e_r0);
+    const double cz = std::cos(zeta), sz = std::sin(zeta);
+    const Vec3 e_r1 = cz * e_r0 - sz * e_t0;
+    const Vec3 e_t = sz * e_r0 + cz * e_t0;
+    const Vec3 a_beta = z_hub.cross(e_r1);
+    const double cb = std::cos(beta), sb = std::sin(beta);
+    const Vec3 e_r = cb * e_r1 - sb * z_hub;
+    const Vec3 n_down = cb * z_hub + sb * e_r1;  // minus the blade's upper normal
     const Vec3 hinge = e_hinge * e_r0;
     // Section pitching moments act about the nose-up axis n_down x e_t.
     const Vec3 pitch_axis = n_down.cross(e_t);
@@ -228,7 +224,7 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
       const Vec3 p = hinge + arm;
       const double lambda_i = st.inflow.l0 + (st.inflow.lx * p.x() + st.inflow.ly * p.y()) / R;
       Vec3 U = u_air - (omega_vec + in.omega_hub_radps).cross(p) + (lambda_i * tip_speed) * z_hub;
-      if (nh > 0) U -= zeta_dot * a_zeta.cross(arm) + beta_dot * a_beta.cross(arm);
+      U -= zeta_dot * a_zeta.cross(arm) + beta_dot * a_beta.cross(arm);
       if (has_ext) U += in.vel_external_hub_mps[static_cast<std::size_t>(k * ne + j)];
       const double ut = -U.dot(e_t);
       const double up = U.dot(n_down);
@@ -249,64 +245,57 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
       const Vec3 dF = ((-dL * up - dD * ut) / w) * e_t + ((-dL * ut + dD * up) / w) * n_down;
       const double dM_pitch = q_dr * el.chord_m * c.cm;
       blade_force += dF;
-      if (nh > 0) {
-        const Vec3 arm_x_f = arm.cross(dF);
-        blade_moment += arm_x_f;
-        m_beta += arm_x_f.dot(a_beta);
-        m_zeta += arm_x_f.dot(a_zeta);
-        m_theta += dM_pitch;
-      } else {
-        moment += p.cross(dF);
-      }
+      const Vec3 arm_x_f = arm.cross(dF);
+      blade_moment += arm_x_f;
+      m_beta += arm_x_f.dot(a_beta);
+      m_zeta += arm_x_f.dot(a_zeta);
+      m_theta += dM_pitch;
       if (!hg.pitch.enabled) moment += dM_pitch * pitch_axis;
       const double dT = -dF.z();
       thrust += dT;
       c1x += dT * p.x();
       c1y += dT * p.y();
     }
-    if (nh == 0) force += blade_force;
-    if (nh > 0) {
-      // What the hinges pass to the hub: the blade's aerodynamic and centrifugal
-      // force at the hinge point, and the spring/damper moments (the aerodynamic
-      // hinge moments themselves go into the blade's motion). The centrifugal force
-      // of a lagged blade is what carries the shaft torque through a lag hinge.
-      blade_force += (omega * omega) * (hg.mass_kg * e_hinge * e_r0 +
-                                        hg.first_moment_kgm * std::cos(beta) * e_r1);
-      const double spring_beta = hg.flap.spring_nm_per_rad * beta + hg.flap.damping_nms_per_rad * beta_dot;
-      const double spring_zeta = hg.lag.spring_nm_per_rad * zeta + hg.lag.damping_nms_per_rad * zeta_dot;
-      const double spring_theta =
-          hg.pitch.spring_nm_per_rad * theta_e + hg.pitch.damping_nms_per_rad * theta_e_dot;
-      // About a free hinge axis only the spring and damper pass; about every other
-      // axis (a hinge that is absent is rigid) the aerodynamic moment passes whole.
-      if (hg.flap.enabled) blade_moment += (spring_beta - m_beta) * a_beta;
-      if (hg.lag.enabled) blade_moment += (spring_zeta - m_zeta) * a_zeta;
-      if (hg.pitch.enabled) blade_moment += spring_theta * pitch_axis;
-      force += blade_force;
-      moment += hinge.cross(blade_force) + blade_moment;
-      if (xdot != nullptr) {
-        double* hd = xdot + kRigidHubStateSize + k * nh;
-        const double om2 = omega * omega;
-        const double Ib = hg.inertia_kgm2, Sb = hg.first_moment_kgm;
-        int i = 0;
-        if (hg.flap.enabled) {
-          hd[i] = beta_dot;
-          hd[i + 1] = (m_beta - (Ib + e_hinge * Sb) * om2 * std::sin(beta) * std::cos(beta) - spring_beta) / Ib;
-          i += 2;
-        }
-        if (hg.lag.enabled) {
-          hd[i] = zeta_dot;
-          hd[i + 1] = (m_zeta - e_hinge * Sb * om2 * std::sin(zeta) * std::cos(zeta) -
-                       2.0 * omega * Ib * beta * beta_dot - spring_zeta) / Ib;
-          i += 2;
-        }
-        if (hg.pitch.enabled) {
-          const double If = hg.feathering_inertia_kgm2;
-          hd[i] = theta_e_dot;
-          // The propeller moment acts on the whole pitch angle to the rotor plane,
-          // taken at the 0.75 R reference station.
-          const double theta_total = in.collective_rad + pitch_ref_rad_ + theta_e;
-          hd[i + 1] = (m_theta - If * om2 * std::sin(theta_total) * std::cos(theta_total) - spring_theta) / If;
-        }
+    // What the hinges pass to the hub: the blade's aerodynamic and centrifugal
+    // force at the hinge point, and the spring/damper moments (the aerodynamic
+    // hinge moments themselves go into the blade's motion). The centrifugal force
+    // of a lagged blade is what carries the shaft torque through a lag hinge.
+    blade_force += (omega * omega) * (hg.mass_kg * e_hinge * e_r0 +
+                                      hg.first_moment_kgm * std::cos(beta) * e_r1);
+    const double spring_beta = hg.flap.spring_nm_per_rad * beta + hg.flap.damping_nms_per_rad * beta_dot;
+    const double spring_zeta = hg.lag.spring_nm_per_rad * zeta + hg.lag.damping_nms_per_rad * zeta_dot;
+    const double spring_theta =
+        hg.pitch.spring_nm_per_rad * theta_e + hg.pitch.damping_nms_per_rad * theta_e_dot;
+    // About a free hinge axis only the spring and damper pass; about every other
+    // axis (a hinge that is absent is rigid) the aerodynamic moment passes whole.
+    if (hg.flap.enabled) blade_moment += (spring_beta - m_beta) * a_beta;
+    if (hg.lag.enabled) blade_moment += (spring_zeta - m_zeta) * a_zeta;
+    if (hg.pitch.enabled) blade_moment += spring_theta * pitch_axis;
+    force += blade_force;
+    moment += hinge.cross(blade_force) + blade_moment;
+    if (xdot != nullptr) {
+      double* hd = xdot + kRigidHubStateSize + k * nh;
+      const double om2 = omega * omega;
+      const double Ib = hg.inertia_kgm2, Sb = hg.first_moment_kgm;
+      int i = 0;
+      if (hg.flap.enabled) {
+        hd[i] = beta_dot;
+        hd[i + 1] = (m_beta - (Ib + e_hinge * Sb) * om2 * std::sin(beta) * std::cos(beta) - spring_beta) / Ib;
+        i += 2;
+      }
+      if (hg.lag.enabled) {
+        hd[i] = zeta_dot;
+        hd[i + 1] = (m_zeta - e_hinge * Sb * om2 * std::sin(zeta) * std::cos(zeta) -
+                     2.0 * omega * Ib * beta * beta_dot - spring_zeta) / Ib;
+        i += 2;
+      }
+      if (hg.pitch.enabled) {
+        const double If = hg.feathering_inertia_kgm2;
+        hd[i] = theta_e_dot;
+        // The propeller moment acts on the whole pitch angle to the rotor plane,
+        // taken at the 0.75 R reference station.
+        const double theta_total = in.collective_rad + pitch_ref_rad_ + theta_e;
+        hd[i + 1] = (m_theta - If * om2 * std::sin(theta_total) * std::cos(theta_total) - spring_theta) / If;
       }
     }
   }

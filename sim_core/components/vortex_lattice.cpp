@@ -279,6 +279,7 @@ VortexLattice::StripFlow VortexLattice::strip_flow(const VortexStrip& st, const 
                                                    double speed_of_sound_mps) const {
   constexpr double kBlend_rad = 10.0 * kPi / 180.0;
   StripFlow sf;
+  sf.u_full = u_full;
   const AirfoilTable* af = airfoils_[static_cast<std::size_t>(st.surface)].get();
   if (af == nullptr) return sf;
   sf.u_plane = u_full - u_full.dot(st.span_axis) * st.span_axis;  // in the section's plane
@@ -419,8 +420,7 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   for (std::size_t si = 0; si < strips_.size(); ++si) {
     const VortexStrip& st = strips_[si];
     const AirfoilTable* af = airfoils_[static_cast<std::size_t>(st.surface)].get();
-    const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
-    const double speed = onset(0.5 * (p0.a + p0.b), st.first_panel).norm();
+    const double speed = ws.strip_flow[si].u_full.norm();
     double gamma_sum = 0.0;
     for (int q = 0; q < st.panel_count; ++q) gamma_sum += out.gamma[st.first_panel + q];
     const double alpha_e = speed > 0.0 ? 2.0 * gamma_sum / (speed * st.chord_m) / (2.0 * kPi) : 0.0;
@@ -492,7 +492,8 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     if (af == nullptr) continue;
     const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
     const Vec3 mid = 0.5 * (p0.a + p0.b);
-    const Vec3 u_full = onset(mid, st.first_panel);
+    const StripFlow& sf = ws.strip_flow[si];
+    const Vec3& u_full = sf.u_full;
     const double a0 = alpha0_[static_cast<std::size_t>(st.surface)];
     const double full_speed = u_full.norm();
     if (full_speed <= 0.0) continue;
@@ -503,7 +504,6 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     out.force_body_n += f;
     out.moment_body_nm += mid.cross(f);
 
-    const StripFlow& sf = ws.strip_flow[si];
     const double w = sf.weight, speed = sf.speed, mach = sf.mach, alpha = sf.alpha_rad;
     const Vec3& u = sf.u_plane;
     if (w <= 0.0) continue;

@@ -166,9 +166,10 @@ class VortexLattice {
 
   // Sized output and scratch for this lattice (allocate once, reuse every step).
   VortexLatticeOutput make_output() const;
-  // A strip's onset flow in its section plane and its weight of plain strip theory.
+  // A strip's onset flow (at its first bound-vortex midpoint), the part in its
+  // section plane and its weight of plain strip theory.
   struct StripFlow {
-    Vec3 u_plane = Vec3::Zero();
+    Vec3 u_full = Vec3::Zero(), u_plane = Vec3::Zero();
     double speed = 0.0, mach = 0.0, alpha_rad = 0.0, weight = 0.0;
   };
   struct Workspace {

@@ -8,10 +8,11 @@
 
 #include <cmath>
 
+#include "sim_core/math/units.h"
+
 namespace evtol {
 
 inline double fast_atan2(double y, double x) noexcept {
-  constexpr double kPi = 3.14159265358979323846;
   constexpr double kTanPi8 = 0.41421356237309503;
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = ax > ay ? ax : ay, lo = ax > ay ? ay : ax;

@@ -171,7 +171,6 @@ void PaperAircraftFrame(benchmark::State& state) {
   bool odd = false;
   for (auto _ : state) {
     x = x0;
-    Aircraft::clear_step(ws);
     // A controller changes the surfaces every frame: so must the benchmark, or what
     // the lattice keeps while the deflections stay would never be recomputed.
     odd = !odd;
