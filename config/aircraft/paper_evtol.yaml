@@ -44,7 +44,8 @@ aircraft:
     tail_surfaces: [vtail]
     slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5, initial_spread_over_r0: 0.5,
                  tangential_spread_ratio: 1.0, spread_rate: 0.2241, swirl_width_over_rs: 0.6,
-                 profile_drag_coefficient: 0.01}
+                 profile_drag_coefficient: 0.01,
+                 coflow_spread: velocity_ratio}
     correction: none
   components:
     - type: rotor

@@ -27,7 +27,8 @@ propellers:
   advance_ratio: 0.85
   slipstream: {contraction_length_over_r: 2.0, peak_offset_over_r0: 0.5, initial_spread_over_r0: 0.5,
                tangential_spread_ratio: 1.0, spread_rate: 0.2241, swirl_width_over_rs: 0.6,
-               profile_drag_coefficient: 0.01}
+               profile_drag_coefficient: 0.01,
+               coflow_spread: velocity_ratio}
   units:
     - {rotor: ../rotors/prowim_propeller.yaml, hub_position_body_m: [0.2618, 0.300, 0.0], direction: ccw}
     - {rotor: ../rotors/prowim_propeller.yaml, hub_position_body_m: [0.2618, -0.300, 0.0], direction: cw}

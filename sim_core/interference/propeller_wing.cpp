@@ -20,6 +20,15 @@ SlipstreamParams read_slipstream_params(const ConfigNode& node) {
   sp.spread_rate = sr.positive("spread_rate");
   sp.swirl_width_over_rs = sr.positive("swirl_width_over_rs");
   sp.profile_drag_coefficient = sr.non_negative("profile_drag_coefficient");
+  const ConfigNode cs = sr.required("coflow_spread");
+  const std::string spread = cs.as_string();
+  if (spread == "velocity_ratio") {
+    sp.coflow_spread = SlipstreamParams::CoflowSpread::kVelocityRatio;
+  } else if (spread == "none") {
+    sp.coflow_spread = SlipstreamParams::CoflowSpread::kNone;
+  } else {
+    cs.fail("expected velocity_ratio or none, got '" + spread + "'");
+  }
   sr.finish();
   return sp;
 }

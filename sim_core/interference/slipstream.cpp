@@ -90,12 +90,17 @@ Slipstream::Slipstream(const SlipstreamModel& model, const SlipstreamInput& in)
   active_ = true;
   axis_ = through.normalized();  // skewed wake axis
   uinf_ = std::max(0.0, in.vel_air_hub_body_mps.dot(axis_));
-  beta_ = p.spread_rate;
   k_ = p.tangential_spread_ratio;
 
   // Contraction end (eq. 1): k_d, radius by continuity, top-hat axial momentum.
   x0_ = p.contraction_length_over_r * R_;
   const double us0 = kd(x0_) * vi_;
+  // The shear layer's growth in the moving stream (header).
+  beta_ = p.spread_rate;
+  if (p.coflow_spread == SlipstreamParams::CoflowSpread::kVelocityRatio) {
+    const double c = normal_.dot(axis_), along = c * c;
+    beta_ *= along * us0 / (us0 + 2.0 * uinf_) + (1.0 - along);
+  }
   r0_ = R_ * std::sqrt((uinf_ + vi_) / (uinf_ + us0));
   momentum_ = 0.5 * (uinf_ + us0) * us0 * r0_ * r0_;
   H_ = in.torque_nm / (2.0 * std::numbers::pi * rho_);

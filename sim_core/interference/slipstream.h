@@ -17,6 +17,22 @@
 //  established flow (ZEF), x >= x_d (eqs. 5-8): b = b_d + beta (x - x_d) (eq. 8,
 //    beta = 0.2241), the eq.-3 profile, amplitude from axial momentum conservation.
 //
+// The spread rate in a moving stream. Eq. 8's 0.2241 is a jet's into still fluid (the
+// ship-propeller jet the profiles come from). A slipstream that convects with the free
+// stream is a co-flowing jet, whose shear layer grows more slowly, in proportion to the
+// velocity difference across it over the sum of the velocities (Abramovich's mixing
+// layer: db/dx ~ (1 - m) / (1 + m), m = u_outer / u_inner), here
+//    r = u_s0 / (u_s0 + 2 u_inf),   u_s0 = k_d(x0) v_i,
+// with the jet's excess over the free stream at the end of the contraction. That holds
+// for the part of the excess along the wake axis; an edgewise rotor pushes its excess
+// across the stream (the disc normal nearly square to the skewed axis), a jet in
+// cross-flow, which mixes at least as fast as a free jet. With `coflow_spread:
+// velocity_ratio` the two are weighted by the excess's share along the axis,
+//    beta = spread_rate * (c^2 r + 1 - c^2),   c = n . axis,
+// so eq. 8's rate in hover and edgewise flight, a tenth of it for a cruise propeller at
+// u_s0 / u_inf = 0.2. `none` keeps eq. 8's rate everywhere (the paper as printed). The
+// weighting is a modelling choice, not a fit; the propeller-pair validation shows what
+// it changes.
 // Where the paper leaves numbers open we derive them instead of fitting them:
 //  - u0 and w0 match the axial-momentum and angular-momentum fluxes at the end of the
 //    contraction (so eqs. 3-4 continue eqs. 1-2 without a jump in either flux);
@@ -47,6 +63,8 @@ struct SlipstreamParams {
   double spread_rate = 0.2241;             // db/dx, eq. 8 (used in the ZFE too)
   double swirl_width_over_rs = 0.6;        // d / r_s in eq. 2
   double profile_drag_coefficient = 0.01;  // c_d0 of the profile torque in the swirl estimate
+  enum class CoflowSpread { kNone, kVelocityRatio };
+  CoflowSpread coflow_spread = CoflowSpread::kVelocityRatio;  // spread_rate in a moving stream (above)
 };
 
 // What a rotor's wake needs from the rotor at one instant, body axes.
@@ -104,6 +122,7 @@ class Slipstream {
   double x0_m() const { return x0_; }
   double xd_m() const { return xd_; }
   double free_stream_mps() const { return uinf_; }
+  double spread_rate() const { return beta_; }  // db/dx in use (after the co-flow scaling)
   double contracted_radius_m(double x_m) const;  // r_s in the contraction zone
   const Vec3& axis_body() const { return axis_; }
   // Wake radius beyond which nothing is added, at station x.

@@ -309,7 +309,7 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
 TEST_F(SimNodeTest, LockstepTimeoutPolicyHoldLastKeepsGoing) {
   Probe probe;
   ScenarioOptions o;
-  o.timeout_s = 0.1;
+  o.timeout_s = 0.25;  // long enough that an answer on a loaded machine is not late (0.1 s was not)
   o.policy = "hold_last";
   auto echo = start_echo("silent", {"--silent-after", "20"});
   auto sim = start_sim(write_scenario(o), {"--frames", "40"});

@@ -133,11 +133,11 @@ TEST(Aircraft, UnknownComponentTypeIsNamed) {
             std::string::npos);
 }
 
-TEST(Aircraft, UnknownFieldUpdateIsNamed) {
-  // The paper aircraft's file with a field_update the loader does not know; the
-  // file sits in a copy of config/aircraft so its relative paths still resolve.
+// The loader's error for the paper aircraft's file with `key` replaced by `bad`; the
+// file sits in a copy of config/aircraft so its relative paths still resolve.
+std::string error_with_replaced(const std::string& key, const std::string& bad) {
   const std::filesystem::path src = std::filesystem::path(EVTOL_SOURCE_DIR) / "config";
-  const auto root = std::filesystem::temp_directory_path() / "evtol_field_update_test";
+  const auto root = std::filesystem::temp_directory_path() / "evtol_bad_aircraft_test";
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root / "aircraft");
   for (const char* d : {"rotors", "wings", "fuselages", "airfoils", "interference"}) {
@@ -145,15 +145,27 @@ TEST(Aircraft, UnknownFieldUpdateIsNamed) {
   }
   std::ifstream in(src / "aircraft/paper_evtol.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "field_update: frame";
-  ASSERT_NE(text.find(key), std::string::npos);
-  text.replace(text.find(key), key.size(), "field_update: hourly");
+  EXPECT_NE(text.find(key), std::string::npos) << key;
+  if (text.find(key) == std::string::npos) return {};
+  text.replace(text.find(key), key.size(), bad);
   const auto path = root / "aircraft/bad.yaml";
   std::ofstream(path) << text;
   const std::string err = test::config_error_of([&] { load_aircraft_file(path.string()); });
   std::filesystem::remove_all(root);
   EXPECT_NE(err.find("bad.yaml"), std::string::npos) << err;
+  return err;
+}
+
+TEST(Aircraft, UnknownFieldUpdateIsNamed) {
+  const std::string err = error_with_replaced("field_update: frame", "field_update: hourly");
   EXPECT_NE(err.find("aircraft.interference.field_update: unknown field_update 'hourly', expected step or frame"),
+            std::string::npos)
+      << err;
+}
+
+TEST(Aircraft, UnknownCoflowSpreadIsNamed) {
+  const std::string err = error_with_replaced("coflow_spread: velocity_ratio", "coflow_spread: fast");
+  EXPECT_NE(err.find("aircraft.interference.slipstream.coflow_spread: expected velocity_ratio or none, got 'fast'"),
             std::string::npos)
       << err;
 }

@@ -58,6 +58,28 @@ TrimResult trim_at(const Aircraft& a, double v) {
   return t;
 }
 
+TEST(ControllerConfig, TheFeedforwardIsTheAircraftsTrim) {
+  // The shipped feedforward table is data derived from the aircraft model (its comment
+  // says how: evtol_analyze trim at sea level, 150 m/s tip speed, scheduled tilt, with
+  // interference). A change to the model must come with a new table: each entry equals
+  // the trim to the table's printed precision (and the trim's own tolerance).
+  const ControllerConfig cfg = paper_config();
+  const Aircraft a(load_aircraft_file(cfg.aircraft_file));
+  const Feedforward& ff = cfg.feedforward;
+  for (std::size_t i = 0; i < ff.speed_mps.size(); ++i) {
+    TrimRequest r;
+    r.airspeed_mps = ff.speed_mps[i];
+    r.tilt_rad = a.params().scheduled_tilt_rad(r.airspeed_mps);
+    r.rotor_speed_radps = 150.0 / a.rotor(0).params().radius_m;
+    const TrimResult t = trim_level_flight(a, r);
+    ASSERT_TRUE(t.converged) << r.airspeed_mps;
+    const double tol = deg_to_rad(0.005);
+    EXPECT_NEAR(ff.collective_rad[i], t.collective_rad, tol) << r.airspeed_mps << " m/s";
+    EXPECT_NEAR(ff.pitch_rad[i], t.pitch_rad, tol) << r.airspeed_mps << " m/s";
+    EXPECT_NEAR(ff.pitch_control_rad[i], t.pitch_control_rad, tol) << r.airspeed_mps << " m/s";
+  }
+}
+
 TEST(FlightControllerMixer, EachRotorAxisMovesOnlyItsAxisInHover) {
   const ControllerConfig c = paper_config();
   const Aircraft a(load_aircraft_file(c.aircraft_file));

@@ -49,6 +49,46 @@ TEST(Slipstream, HoverContractionTendsToMomentumTheory) {
   EXPECT_LT(u, 0.01 * in.induced_mps) << "outside the contracted stream tube";
 }
 
+TEST(Slipstream, SpreadRateFollowsTheVelocityRatioInAMovingStream) {
+  // Eq. 8's rate in hover (a jet into still air); in axial flight scaled by the mixing
+  // layer's velocity ratio u_s0 / (u_s0 + 2 u_inf) (slipstream.h), with u_s0 = k_d(x0) v_i;
+  // in edgewise flight weighted back towards eq. 8's by the excess's share across the axis.
+  for (auto mode : {SlipstreamParams::CoflowSpread::kVelocityRatio, SlipstreamParams::CoflowSpread::kNone}) {
+    SlipstreamParams p;
+    p.coflow_spread = mode;
+    const SlipstreamModel m(p);
+    SlipstreamInput in = hover_input();
+    EXPECT_DOUBLE_EQ(Slipstream(m, in).spread_rate(), 0.2241);
+    in.vel_air_hub_body_mps = Vec3(0.0, 0.0, 30.0);
+    in.induced_mps = 3.0;
+    const Slipstream s(m, in);
+    const double us0 = (1.0 + 2.0 / std::sqrt(5.0)) * 3.0;  // x0 = 2 R
+    const bool scaled = mode == SlipstreamParams::CoflowSpread::kVelocityRatio;
+    EXPECT_NEAR(s.spread_rate(), scaled ? 0.2241 * us0 / (us0 + 60.0) : 0.2241, 1e-12);
+    // Edgewise (the excess across the stream): mostly eq. 8's rate again.
+    SlipstreamInput edge = in;
+    edge.vel_air_hub_body_mps = Vec3(30.0, 0.0, 0.0);
+    const Slipstream e(m, edge);
+    const Vec3 axis = Vec3(30.0, 0.0, 3.0).normalized();
+    const double c2 = axis.z() * axis.z(), u_along = 30.0 * axis.x();
+    EXPECT_NEAR(e.spread_rate(), scaled ? 0.2241 * (c2 * us0 / (us0 + 2.0 * u_along) + 1.0 - c2) : 0.2241, 1e-12);
+    if (scaled) {
+      EXPECT_GT(e.spread_rate(), 0.97 * 0.2241);
+    }
+    // Slower growth keeps the wake narrower and faster on its axis far downstream.
+    double u_axis, u_edge, w;
+    s.profile(20.0 * in.radius_m, 0.0, u_axis, w);
+    s.profile(20.0 * in.radius_m, 2.5 * in.radius_m, u_edge, w);
+    if (scaled) {
+      EXPECT_GT(u_axis, 1.5 * 3.0) << "still most of the far-wake excess 2 v_i";
+      EXPECT_LT(u_edge, 0.01 * u_axis) << "nothing two and a half radii out";
+    } else {
+      EXPECT_LT(u_axis, 1.0 * 3.0) << "spread over several radii";
+      EXPECT_GT(u_edge, 0.3 * u_axis);
+    }
+  }
+}
+
 class Conservation : public ::testing::TestWithParam<double> {};
 
 TEST_P(Conservation, AxialAndAngularMomentumFluxesAreKeptDownstream) {
@@ -72,7 +112,7 @@ TEST_P(Conservation, AxialAndAngularMomentumFluxesAreKeptDownstream) {
   EXPECT_NEAR(s.momentum_flux_n(s.x0_m() * 0.9999), ref, 0.03 * ref);
   // Exact at the ZFE's ends and everywhere in the ZEF; in between, the paper's linear
   // decay (eq. 3) with a linearly growing b is within a few per cent of it.
-  for (double x : {s.x0_m() * 1.0001, s.xd_m() * 0.9999, s.xd_m() * 1.0001, 3.0 * s.xd_m(), 10.0 * R}) {
+  for (double x : {s.x0_m() * 1.0001, s.xd_m() * 0.9999, s.xd_m() * 1.0001, 3.0 * s.xd_m(), std::max(10.0 * R, 1.5 * s.xd_m())}) {
     EXPECT_NEAR(s.momentum_flux_n(x), ref, 0.005 * ref) << "x/R " << x / R;
   }
   EXPECT_NEAR(s.momentum_flux_n(0.5 * (s.x0_m() + s.xd_m())), ref, 0.05 * ref);

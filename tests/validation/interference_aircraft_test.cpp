@@ -158,7 +158,7 @@ TEST(InterferenceAircraft, AFrameHeldWakeFieldFliesThePulseAsAStepHeldOne) {
   // field_update: frame (the shipped aircraft) holds the wakes of a frame's start over
   // its four steps. Its cost is a fifth of the step-held field's; its effect on the
   // paper 5.3 pulse at 55 m/s must stay far below the interference effect itself
-  // (+8 % amplitude): within 0.5 % of the step-held response.
+  // (+10 % amplitude): within 0.5 % of the step-held response.
   const Aircraft on = paper(true, true, true);
   ASSERT_EQ(on.params().interference.field_update, InterferenceParams::FieldUpdate::kFrame);
   const Pulse step = elevator_pulse(on, 55.0, false), frame = elevator_pulse(on, 55.0, true);
@@ -175,11 +175,13 @@ TEST(InterferenceAircraft, ElevatorPulseAt55And80) {
   // the pulse is about 20 % larger at 55 m/s, the short period slower and less damped,
   // and the effect smaller at 80 m/s. With the fixed-wing trim on the tail alone
   // (analysis/trim.h) every propeller pushes and its slipstream reaches the wing. We
-  // reach +8 % at 55 m/s and +3 % at 80 m/s, the short period 5 % slower with
-  // interference at 55 m/s; the damping is unchanged (0.58 / 0.57). The amplitude
-  // gain is under the paper's: our slipstream adds less lift than PROWIM measures
-  // (interference issue notes), so the direction and the ordering are asserted, and
-  // the figures printed, rather than the paper's number.
+  // reach +10 % at 55 m/s and +5 % at 80 m/s; at 55 m/s the short period is 6 % slower
+  // with interference (2.48 / 2.65 rad/s) and decays 2.5 % more slowly (-Re(lambda) 1.47
+  // / 1.50 1/s), while its damping ratio is not lower (0.59 / 0.57): the frequency falls
+  // faster than the decay rate. The paper's "damping" is asserted as the decay rate,
+  // the ratio printed. The amplitude gain is under the paper's: our slipstream adds
+  // less lift than PROWIM measures (interference issue notes), so the direction and
+  // the ordering are asserted, and the figures printed, rather than the paper's number.
   const Aircraft on = paper(true, true, true), off = paper(false, false, false);
   double gain_55 = 0.0;
   for (double v : {55.0, 80.0}) {
@@ -192,11 +194,14 @@ TEST(InterferenceAircraft, ElevatorPulseAt55And80) {
                 rad_to_deg(a.rate_amplitude_radps), rad_to_deg(b.rate_amplitude_radps),
                 m_on.short_period.natural_frequency_radps, m_off.short_period.natural_frequency_radps,
                 m_on.short_period.damping_ratio, m_off.short_period.damping_ratio);
+    std::printf("          short-period decay rate -Re(lambda) %.3f / %.3f 1/s\n", -m_on.short_period.real_part,
+                -m_off.short_period.real_part);
     EXPECT_GT(a.pitch_amplitude_rad, deg_to_rad(1.0)) << "the pulse moves the aircraft";
     EXPECT_GT(gain, 1.0) << "interference makes the pitch response larger";
     if (v == 55.0) {
       gain_55 = gain;
       EXPECT_LT(m_on.short_period.natural_frequency_radps, m_off.short_period.natural_frequency_radps);
+      EXPECT_LT(-m_on.short_period.real_part, -m_off.short_period.real_part) << "the short period decays more slowly";
     } else {
       EXPECT_LT(gain, gain_55) << "the effect is smaller at 80 m/s";
     }

@@ -4,17 +4,17 @@
 // two GWS 5x4.3 propellers (config/rotors/gws_5x4.3.yaml) with the same spacings and
 // advance ratios, so the checks are the paper's qualitative findings: the rear
 // propeller loses thrust and power with overlap, and by dy/R = 2 the effect is gone.
-// Reached (printed; the same at both J):
-//   dx/R 0.6: CT ratio 0.40 in line, 0.59 / 0.83 / 0.96 at dy/R 0.5 / 1 / 1.5, 1.00 at 2;
-//             CP ratio 0.58-0.59 in line, 1.00 at 2;
-//   dx/R 5.5: CT ratio 0.71 in line, 0.94-0.95 at dy/R 2 (CP 0.83-0.84 and 0.97).
-// Differences from the paper, not tuned away: the paper finds the far propeller
-// (dx/R 5.5) slightly MORE affected than the near one and no effect left at dy/R 2 for
-// both; ours is less affected far away and keeps 5 % of loss at dy/R 2, because with
-// the default contraction length x0 = 2 R (slipstream.h) the slipstream at 5.5 R is in
-// the zone of established flow, spreading (b = 0.2241 x) and slowing, while the
-// paper's contraction zone evidently reaches beyond 5.5 R. The slipstream parameters
-// are config; a VPM correction (paper 4.4) is the intended way to close such gaps.
+// Reached (printed; nothing tuned):
+//   dx/R 0.6: CT ratio 0.39-0.40 in line, 0.58-0.59 / 0.83 / 0.96 at dy/R 0.5 / 1 / 1.5,
+//             1.00 at 2; CP ratio 0.58-0.59 in line, 1.00 at 2;
+//   dx/R 5.5: CT ratio 0.40-0.43 in line, 0.54-0.55 / 0.76 / 0.92 at dy/R 0.5 / 1 / 1.5,
+//             0.987-0.988 at 2 (CP 0.59-0.62 in line, 0.993-0.995 at 2).
+// As in the paper, the far propeller is the more affected one where the discs overlap
+// partly (dy/R 0.5-1.5) and the effect is gone by dy/R 2 at both spacings. What makes
+// the far wake stay narrow is the co-flow spread (slipstream.h): with eq. 8's still-air
+// rate at every speed (coflow_spread: none) the wake at 5.5 R has spread over two radii
+// and the far pair keeps 5-6 % of loss at dy/R 2 (CT 0.94-0.95) while losing less in
+// line (0.71) than the near pair.
 
 #include <cmath>
 #include <cstdio>
@@ -79,6 +79,7 @@ class PropellerPair {
 TEST(PropellerPropeller, RearPropellerLosesThrustWithOverlapAndRecoversByTwoRadii) {
   for (double J : {0.49, 0.57}) {
     const PropellerPair pair(J);
+    Ratio near[5] = {};
     for (double dx : {0.6, 5.5}) {
       std::printf("  J %.2f dx/R %.1f:", J, dx);
       Ratio prev{0.0, 0.0};
@@ -92,10 +93,14 @@ TEST(PropellerPropeller, RearPropellerLosesThrustWithOverlapAndRecoversByTwoRadi
         if (dy > 0.0) {
           EXPECT_GE(r.ct, prev.ct - 0.02) << "less overlap, less loss";
         }
-        if (dy == 2.0) {  // no overlap: the near pair recovers fully, the far one nearly
-          EXPECT_NEAR(r.ct, 1.0, dx < 1.0 ? 0.01 : 0.07);
-          EXPECT_NEAR(r.cp, 1.0, dx < 1.0 ? 0.01 : 0.04);
+        if (dy == 2.0) {  // no overlap: both pairs recover (the far wake has spread a little)
+          EXPECT_NEAR(r.ct, 1.0, dx < 1.0 ? 0.01 : 0.02);
+          EXPECT_NEAR(r.cp, 1.0, dx < 1.0 ? 0.01 : 0.01);
         }
+        if (dx > 1.0 && dy > 0.0 && dy < 2.0) {
+          EXPECT_LT(r.ct, near[static_cast<std::size_t>(2.0 * dy)].ct) << "the far propeller is the more affected";
+        }
+        if (dx < 1.0) near[static_cast<std::size_t>(2.0 * dy)] = r;
         prev = r;
       }
       std::printf("\n");

@@ -5,13 +5,15 @@
 // The propeller geometry is PROWIM's (config/rotors/prowim_propeller.yaml), its section
 // a stand-in, so its thrust and swirl are indicative (CT = T/(rho n^2 D^4) 0.121 here).
 // Reached, nothing tuned:
-//   CL props on within 4 % of the measurement at 2-10 deg (-3.8 % at 2 deg, -0.4 % at
-//   10); but the lattice's props-off CL is 4-7 % high (prowim_wing_test), so the lift
-//   gain from the slipstream is under-predicted: +8 to +11 % against the measured
+//   CL props on within 3 % of the measurement at 2-10 deg (-3.0 % at 2 deg, -0.2 % at
+//   10); but the lattice's props-off CL is 4-11 % high (prowim_wing_test), so the lift
+//   gain from the slipstream is under-predicted: +8 to +12 % against the measured
 //   +15 to +21 % (the paper's model: +15 %);
-//   spanwise cl at 0 deg: bump +0.064 inboard of the propeller (measured +0.08 to
-//   +0.10), dip -0.056 outboard (measured -0.03 to -0.08);
-//   at 10 deg inboard-up +8.0 % against outboard-up +7.1 % (paper: +15 % and +11 %).
+//   spanwise cl at 0 deg: bump +0.139 inboard of the propeller (measured +0.08 to
+//   +0.10), dip -0.125 outboard (measured -0.03 to -0.08), both too strong: the
+//   co-flow spread (slipstream.h) keeps the swirl in a narrow tube over the chord
+//   (with coflow_spread: none +0.064 / -0.056, too weak);
+//   at 10 deg inboard-up +8.3 % against outboard-up +7.4 % (paper: +15 % and +11 %).
 
 #include <cmath>
 #include <cstdio>
