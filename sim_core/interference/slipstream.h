@@ -14,11 +14,14 @@
 //    axial   u = (1 - c1 xi) u0 [exp(-(r-r_u)^2/b^2) + exp(-(r+r_u)^2/b^2)],
 //    swirl   w = w0 exp(-c2 xi) [(r/kb) exp(1-(r/kb)^2) + exp(-((r-r_w)/kb)^2) - exp(-((r+r_w)/kb)^2)],
 //            xi = (x - x0)/(x_d - x0), b = b0 + beta (x - x0).
-//  established flow (ZEF), x >= x_d (eqs. 5-8): b = b_d + beta (x - x_d) (eq. 8,
-//    beta = 0.2241), the eq.-3 profile, amplitude from axial momentum conservation.
+//  established flow (ZEF), x >= x_d (eqs. 5-8): b = b_d + beta (x - x_d) (eq. 8 with
+//    beta = 0.2241 in still air; in a moving stream below), the eq.-3 profile, amplitude
+//    from axial momentum conservation.
 //
 // The spread rate in a moving stream. Eq. 8's 0.2241 is a jet's into still fluid (the
-// ship-propeller jet the profiles come from). A slipstream that convects with the free
+// ship-propeller jet the profiles come from), and the paper's own eq. 7 (b ~ x) is
+// derived from eq. 6 for a strong jet, u_m / u_inf >> 1; a cruise propeller's wake is a
+// weak one (u_m / u_inf ~ 0.2). A slipstream that convects with the free
 // stream is a co-flowing jet, whose shear layer grows more slowly, in proportion to the
 // velocity difference across it over the sum of the velocities (Abramovich's mixing
 // layer: db/dx ~ (1 - m) / (1 + m), m = u_outer / u_inner), here
@@ -29,8 +32,11 @@
 // cross-flow, which mixes at least as fast as a free jet. With `coflow_spread:
 // velocity_ratio` the two are weighted by the excess's share along the axis,
 //    beta = spread_rate * (c^2 r + 1 - c^2),   c = n . axis,
-// so eq. 8's rate in hover and edgewise flight, a tenth of it for a cruise propeller at
-// u_s0 / u_inf = 0.2. `none` keeps eq. 8's rate everywhere (the paper as printed). The
+// so eq. 8's rate in hover and edgewise flight, a tenth of it for PROWIM's propeller
+// (u_s0 / u_inf = 0.18), and 1/200-1/300 of it for the paper aircraft's lightly loaded
+// rotors in cruise (v_i 0.3 m/s at 55 m/s): their wakes stay tubes in the ZFE over the
+// whole airframe (x_d 100-230 R). Nothing here adds the spreading of the rotor's own
+// wake turbulence (tip-vortex wandering), which would set a floor under the rate. `none` keeps eq. 8's rate everywhere (the paper as printed). The
 // weighting is a modelling choice, not a fit; the propeller-pair validation shows what
 // it changes.
 // Where the paper leaves numbers open we derive them instead of fitting them:
@@ -42,8 +48,8 @@
 //    F0 = 1, F1 = 1/2 for these profiles); in the ZEF the momentum balance gives the
 //    axial amplitude point by point; the swirl keeps decaying as exp(-c2 xi).
 // What stays a parameter (SlipstreamParams, config `interference.slipstream`): x0/R, the
-// peak offset r_u = r_w and the initial spread b0 as fractions of r0, k, beta, d, and the
-// profile-drag coefficient of the swirl estimate. Every one has its default documented in
+// peak offset r_u = r_w and the initial spread b0 as fractions of r0, k, beta, d, the
+// profile-drag coefficient of the swirl estimate and the co-flow spread (below). Every one has its default documented in
 // config/aircraft/*.yaml and here.
 //
 // Geometry: positions are measured along the skewed wake axis (the direction of the air

@@ -135,9 +135,11 @@ TEST(Aircraft, UnknownComponentTypeIsNamed) {
 
 // The loader's error for the paper aircraft's file with `key` replaced by `bad`; the
 // file sits in a copy of config/aircraft so its relative paths still resolve.
+// One folder per test (ctest runs them in parallel processes).
 std::string error_with_replaced(const std::string& key, const std::string& bad) {
   const std::filesystem::path src = std::filesystem::path(EVTOL_SOURCE_DIR) / "config";
-  const auto root = std::filesystem::temp_directory_path() / "evtol_bad_aircraft_test";
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("evtol_bad_aircraft_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root / "aircraft");
   for (const char* d : {"rotors", "wings", "fuselages", "airfoils", "interference"}) {

@@ -62,7 +62,8 @@ TEST(ControllerConfig, TheFeedforwardIsTheAircraftsTrim) {
   // The shipped feedforward table is data derived from the aircraft model (its comment
   // says how: evtol_analyze trim at sea level, 150 m/s tip speed, scheduled tilt, with
   // interference). A change to the model must come with a new table: each entry equals
-  // the trim to the table's printed precision (and the trim's own tolerance).
+  // the trim within 0.005 deg (the table prints 0.001 deg; the trim converges to a
+  // residual, not exactly).
   const ControllerConfig cfg = paper_config();
   const Aircraft a(load_aircraft_file(cfg.aircraft_file));
   const Feedforward& ff = cfg.feedforward;

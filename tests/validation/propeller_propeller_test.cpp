@@ -95,7 +95,7 @@ TEST(PropellerPropeller, RearPropellerLosesThrustWithOverlapAndRecoversByTwoRadi
         }
         if (dy == 2.0) {  // no overlap: both pairs recover (the far wake has spread a little)
           EXPECT_NEAR(r.ct, 1.0, dx < 1.0 ? 0.01 : 0.02);
-          EXPECT_NEAR(r.cp, 1.0, dx < 1.0 ? 0.01 : 0.01);
+          EXPECT_NEAR(r.cp, 1.0, 0.01);
         }
         if (dx > 1.0 && dy > 0.0 && dy < 2.0) {
           EXPECT_LT(r.ct, near[static_cast<std::size_t>(2.0 * dy)].ct) << "the far propeller is the more affected";

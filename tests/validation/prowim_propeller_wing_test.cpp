@@ -110,6 +110,9 @@ TEST(ProwimPropellerWing, LiftBumpBehindTheUpGoingBladeDipBehindTheDownGoing) {
   }
   EXPECT_GT(inboard, 0.02);
   EXPECT_LT(outboard, -0.02);
+  // And not beyond twice the measured extremes (0.139 / -0.125 here, see the top).
+  EXPECT_LT(inboard, 2.0 * 0.10);
+  EXPECT_GT(outboard, 2.0 * -0.08);
 }
 
 TEST(ProwimPropellerWing, InboardUpRaisesLiftMoreThanOutboardUp) {
