@@ -2,7 +2,7 @@
 # The paper's rotor's VPM correction table (paper 4.4), computed from our own
 # vortex-particle runs: evtol_vpm over the tilt-transition states of
 # config/vpm/paper_rotor_transition.yaml, then evtol_fit_correction on the reference it
-# writes. About 10 minutes on 2 cores. Writes
+# writes. About 3 minutes on 2 cores. Writes
 #   config/interference/paper_rotor_vpm_correction.yaml   (the table)
 #   out/vpm_transition/                                   (the runs: summary.csv, ...)
 # Usage: deploy/make_vpm_correction.sh [BUILD_DIR]   (default build; built if absent)

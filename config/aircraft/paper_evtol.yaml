@@ -32,8 +32,10 @@ aircraft:
   # slipstream constants are the documented defaults of slipstream.h (nothing fitted).
   # The VPM correction (paper 4.4): the paper's rotor's table from our vortex-particle runs
   # (../interference/paper_rotor_vpm_correction.yaml, deploy/make_vpm_correction.sh) is not
-  # switched on: its factors jump between neighbouring states (0.56-1.23) and with them
-  # the whole flight's transition pitch rate rises from 2.6 to 6.4 deg/s. To fly with it:
+  # switched on: the vortex-particle rotor it comes from gives 24-78 % more thrust than
+  # this model's rotor near edgewise flight, its factors jump between neighbouring states
+  # (0.45-1.33), and with it (feedforward re-trimmed) the back transition's pitch rate
+  # reaches 5.8 deg/s (README, "VPM correction"). To fly with it:
   #   correction: {file: ../interference/paper_rotor_vpm_correction.yaml,
   #                outside: {fade_mu: 0.05, fade_alpha_s_deg: 15}}
   interference:

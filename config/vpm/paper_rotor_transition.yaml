@@ -1,5 +1,5 @@
 # Vortex-particle runs of the paper's rotor over tilt-transition states (paper 4.4):
-# the wing row of Fig. 18 in hub axes, velocities averaged over two revolutions, for
+# the wing row of Fig. 18 in hub axes, velocities averaged over four revolutions, for
 # evtol_fit_correction. deploy/make_vpm_correction.sh runs this file and the fit and
 # writes config/interference/paper_rotor_vpm_correction.yaml.
 #
@@ -10,7 +10,13 @@
 # at large |alpha_s| it meets the free stream at that angle, the rotor's share of its lift
 # shrinks to a few per cent and the VPM's and the model's induced lift differ in sign (no
 # positive factor fits at mu 0.25 and alpha_s -45 or -60 deg); the aircraft fades the
-# factors back to 1 beyond the grid. tilt_deg is only the table's label: the
+# factors back to 1 beyond the grid. Nor towards edgewise flight (alpha_s -5 to +5 deg,
+# run once on a 3 x 6 grid): there the vortex-particle rotor and the blade-element model
+# part ways further at the same collective: VPM thrust above the blade-element model's
+# by 24-43 % at -10 deg (mu 0.15-0.25, inside this grid), 26-56 % at -5 deg, 48-78 % at
+# 0 deg, and at +5 deg a windmilling VPM rotor (negative torque, -3 to -12 kW) where the
+# blade-element model needs 24-33 kW; a reference whose rotor is not the simulation's
+# rotor cannot correct it. tilt_deg is only the table's label: the
 # control points are fixed in hub axes, so an isolated rotor's flow depends on the tilt
 # only through alpha_s, and one tilt entry carries the table (the lookup holds it for
 # every tilt). Thrust falls along the transition as the wing takes the weight: 3000 N
@@ -23,8 +29,8 @@ vpm_run:
   rotor_file: ../rotors/paper_rotor.yaml
   numerics:
     azimuth_step_deg: 15
-    revolutions: 6
-    average_revolutions: 2
+    revolutions: 10
+    average_revolutions: 4
     core_overlap: 1.0
     viscosity_m2ps: 1.5e-5
     wake_length_over_r: 4

@@ -124,7 +124,7 @@ TEST(EvtolVpmCli, BadRunFilesNameFileAndKey) {
 
 TEST(EvtolVpmCli, TheShippedTableIsTheToolsFitOverTheShippedRunFile) {
   // config/interference/paper_rotor_vpm_correction.yaml is what deploy/make_vpm_correction.sh
-  // writes (3.5 minutes, not run here): its grid is the run file's cases, its source says so.
+  // writes (3 minutes, not run here): its grid is the run file's cases, its source says so.
   const std::string dir = std::string(EVTOL_SOURCE_DIR) + "/config/";
   const evtol::SlipstreamCorrection t = evtol::load_slipstream_correction(dir + "interference/paper_rotor_vpm_correction.yaml");
   const evtol::vpm::VpmRun run = evtol::vpm::load_vpm_run(dir + "vpm/paper_rotor_transition.yaml");
