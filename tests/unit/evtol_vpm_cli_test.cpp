@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/analysis/trim.h"
 #include "sim_core/interference/interference.h"
 #include "sim_core/math/units.h"
 #include "sim_core/vpm/vpm_config.h"
@@ -168,6 +169,41 @@ TEST(EvtolVpmCli, TheShippedTableIsTheToolsFitOverTheShippedRunFile) {
   double ka, kt;
   p.interference.correction.lookup(0.0, 0.2, evtol::deg_to_rad(-90.0), ka, kt);  // cruise: the plain model
   EXPECT_EQ(ka, 1.0);
+
+  // In the simulation each rotor's wake carries the table's factors at that rotor's own
+  // state (tilt, mu, alpha_s), and the wing feels them: the trimmed plain aircraft at
+  // 40 m/s (15 deg of tilt, inside the fade band of the grid) evaluated with the table.
+  const evtol::Aircraft with(p);
+  const evtol::Aircraft plain(evtol::load_aircraft_file(dir + "aircraft/paper_evtol.yaml"));
+  evtol::TrimRequest r;
+  r.airspeed_mps = 40.0;
+  r.tilt_rad = plain.params().scheduled_tilt_rad(40.0);
+  r.rotor_speed_radps = 100.0;
+  const evtol::TrimResult trim = evtol::trim_level_flight(plain, r);
+  ASSERT_TRUE(trim.converged);
+  auto ws_with = with.make_workspace(), ws_plain = plain.make_workspace();
+  with.wakes(trim.controls, {}, trim.state, ws_with);
+  plain.wakes(trim.controls, {}, trim.state, ws_plain);
+  int corrected = 0;
+  for (std::size_t i = 0; i < ws_with.slipstreams.size(); ++i) {
+    const evtol::SlipstreamInput& in = ws_with.slipstreams[i].input();
+    double mu, alpha_s;
+    evtol::rotor_flow_angles(in.vel_air_hub_body_mps, in.normal_body, 100.0 * with.rotor(static_cast<int>(i)).params().radius_m, mu,
+                             alpha_s);
+    double ka_i, kt_i;
+    p.interference.correction.lookup(r.tilt_rad, mu, alpha_s, ka_i, kt_i);
+    EXPECT_DOUBLE_EQ(in.axial_scale, ka_i) << "rotor " << i;
+    EXPECT_DOUBLE_EQ(in.tangential_scale, kt_i) << "rotor " << i;
+    EXPECT_EQ(ws_plain.slipstreams[i].input().axial_scale, 1.0);
+    if (std::abs(ka_i - 1.0) > 0.02) ++corrected;
+  }
+  EXPECT_GT(corrected, 0) << "some rotor is inside the table's reach at 40 m/s";
+  evtol::StateVector xd(plain.state_size());
+  plain.derivative(trim.controls, {}, trim.state, xd, ws_plain);
+  with.derivative(trim.controls, {}, trim.state, xd, ws_with);
+  const double fz_plain = ws_plain.lattice_out.force_body_n.z(), fz_with = ws_with.lattice_out.force_body_n.z();
+  std::printf("  40 m/s: lifting-surface Fz %.1f N plain, %.1f N with the table\n", fz_plain, fz_with);
+  EXPECT_GT(std::abs(fz_with - fz_plain), 10.0) << "the factors reach the wing";
 }
 
 }  // namespace
