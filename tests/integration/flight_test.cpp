@@ -183,6 +183,20 @@ Flight fly(const std::string& tag, bool interference, const std::string& mode = 
   return f;
 }
 
+// The warning and error lines of a process log (what to see when a flight ends wrong,
+// e.g. a controller that started over on what it took for a sim reset).
+std::string warnings_of(const std::string& log) {
+  std::istringstream in(log);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.find("warn") != std::string::npos || line.find("error") != std::string::npos ||
+        line.find("reset") != std::string::npos) {
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
 // The acceptance on the paper profile (paper 5.2, Fig. 21).
 void check_paper_profile(const Flight& f) {
   ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
@@ -238,14 +252,14 @@ void check_paper_profile(const Flight& f) {
   EXPECT_TRUE(touched);
   EXPECT_EQ(r.wow.back(), 1);
   EXPECT_LT(r.speed.back(), 0.05) << "at rest on the gear";
-  EXPECT_EQ(r.mode.back(), "on_ground");
+  EXPECT_EQ(r.mode.back(), "on_ground") << warnings_of(f.stub_log) << warnings_of(f.adapter_log);
 }
 
 // config/missions/hover_hop.yaml: up to 20 m and back onto the gear.
 void check_hop(const Flight& f) {
   ASSERT_EQ(f.stub_rc, 0) << f.stub_log;
   EXPECT_EQ(f.rec.wow.back(), 1);
-  EXPECT_EQ(f.rec.mode.back(), "on_ground");
+  EXPECT_EQ(f.rec.mode.back(), "on_ground") << warnings_of(f.stub_log) << warnings_of(f.adapter_log);
   double hmax = 0.0;
   for (double h : f.rec.h) hmax = std::max(hmax, h);
   EXPECT_NEAR(hmax, 20.0, 2.0);
