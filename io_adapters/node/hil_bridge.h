@@ -177,6 +177,11 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
   }
 
   void on_sample(const evtol_msgs::msg::SensorSample& s) {
+    // The decision what to send and the write stay together: DDS may deliver samples on
+    // more than one receive thread (one per transport), and a resend of frame N decided
+    // before frame N+1 but written after it would reach the controller as a sample from
+    // the past (which it takes for a sim reset).
+    std::lock_guard<std::mutex> send_order(send_mutex_);
     std::shared_ptr<Link> link;
     typename Wire::Payload payload;
     {
@@ -230,6 +235,7 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
   BridgeOptions o_;
   Wire& wire_;
   eprosima::fastdds::dds::DataWriter* w_;
+  std::mutex send_mutex_;  // taken before mutex_, never the other way round
   std::mutex mutex_;
   std::shared_ptr<Link> link_;
   typename Wire::Payload resend_;
