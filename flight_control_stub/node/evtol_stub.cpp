@@ -76,11 +76,14 @@ class Stub : public DataReaderListener {
   }
 
   void on_data_available(DataReader* reader) override {
+    // Take and answer under one lock: DDS delivers on one receive thread per transport
+    // (shared memory and UDP), and a sample taken first but handled second would look
+    // like a frame from the past, which restarts the controller (a sim reset).
+    std::lock_guard<std::mutex> lock(mutex_);
     msg::SensorSample s;
     SampleInfo info;
     while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.vehicle_id() != o_.vehicle) continue;
-      std::lock_guard<std::mutex> lock(mutex_);
       if (have_last_ && s.frame() == last_frame_) {  // republished: the same answer
         w_->write(&last_);
         continue;

@@ -114,6 +114,12 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
       }
       return;
     }
+    // Taking a sample, deciding what to send and the write stay together: DDS delivers
+    // on more than one receive thread (one per transport, shared memory and UDP), and a
+    // sample taken first but written second (frame N after N+1, or a resend of N after
+    // N+1) would reach the controller as a sample from the past, which it takes for a
+    // sim reset.
+    std::lock_guard<std::mutex> send_order(send_mutex_);
     evtol_msgs::msg::SensorSample s;
     while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.vehicle_id() != o_.vehicle) continue;
@@ -176,12 +182,8 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
     link_.reset();
   }
 
+  // Under send_mutex_ (on_data_available).
   void on_sample(const evtol_msgs::msg::SensorSample& s) {
-    // The decision what to send and the write stay together: DDS may deliver samples on
-    // more than one receive thread (one per transport), and a resend of frame N decided
-    // before frame N+1 but written after it would reach the controller as a sample from
-    // the past (which it takes for a sim reset).
-    std::lock_guard<std::mutex> send_order(send_mutex_);
     std::shared_ptr<Link> link;
     typename Wire::Payload payload;
     {
