@@ -143,14 +143,8 @@ AircraftParams load_aircraft_file(const std::string& path) {
     ip.propeller_wing = ir.required("propeller_wing").as_bool();
     ip.propeller_tail = ir.required("propeller_tail").as_bool();
     ip.propeller_propeller = ir.required("propeller_propeller").as_bool();
-    const ConfigNode update = ir.required("field_update");
-    if (update.as_string() == "step") {
-      ip.field_update = InterferenceParams::FieldUpdate::kStep;
-    } else if (update.as_string() == "frame") {
-      ip.field_update = InterferenceParams::FieldUpdate::kFrame;
-    } else {
-      update.fail("unknown field_update '" + update.as_string() + "', expected step or frame");
-    }
+    ip.field_update = ir.choice("field_update", {"step", "frame"}) == "step" ? InterferenceParams::FieldUpdate::kStep
+                                                                             : InterferenceParams::FieldUpdate::kFrame;
     const ConfigNode tails = ir.required("tail_surfaces");
     for (const ConfigNode& t : tails.elements()) {
       ip.tail_surfaces.push_back(t.as_string());

@@ -20,15 +20,9 @@ SlipstreamParams read_slipstream_params(const ConfigNode& node) {
   sp.spread_rate = sr.positive("spread_rate");
   sp.swirl_width_over_rs = sr.positive("swirl_width_over_rs");
   sp.profile_drag_coefficient = sr.non_negative("profile_drag_coefficient");
-  const ConfigNode cs = sr.required("coflow_spread");
-  const std::string spread = cs.as_string();
-  if (spread == "velocity_ratio") {
-    sp.coflow_spread = SlipstreamParams::CoflowSpread::kVelocityRatio;
-  } else if (spread == "none") {
-    sp.coflow_spread = SlipstreamParams::CoflowSpread::kNone;
-  } else {
-    cs.fail("expected velocity_ratio or none, got '" + spread + "'");
-  }
+  sp.coflow_spread = sr.choice("coflow_spread", {"velocity_ratio", "none"}) == "velocity_ratio"
+                         ? SlipstreamParams::CoflowSpread::kVelocityRatio
+                         : SlipstreamParams::CoflowSpread::kNone;
   sr.finish();
   return sp;
 }

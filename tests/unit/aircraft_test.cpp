@@ -160,14 +160,14 @@ std::string error_with_replaced(const std::string& key, const std::string& bad) 
 
 TEST(Aircraft, UnknownFieldUpdateIsNamed) {
   const std::string err = error_with_replaced("field_update: frame", "field_update: hourly");
-  EXPECT_NE(err.find("aircraft.interference.field_update: unknown field_update 'hourly', expected step or frame"),
+  EXPECT_NE(err.find("aircraft.interference.field_update: must be one of {step, frame}, got 'hourly'"),
             std::string::npos)
       << err;
 }
 
 TEST(Aircraft, UnknownCoflowSpreadIsNamed) {
   const std::string err = error_with_replaced("coflow_spread: velocity_ratio", "coflow_spread: fast");
-  EXPECT_NE(err.find("aircraft.interference.slipstream.coflow_spread: expected velocity_ratio or none, got 'fast'"),
+  EXPECT_NE(err.find("aircraft.interference.slipstream.coflow_spread: must be one of {velocity_ratio, none}, got 'fast'"),
             std::string::npos)
       << err;
 }
