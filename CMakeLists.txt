@@ -1,10 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
 project(evtol_hil VERSION 0.1.0 LANGUAGES CXX)
 
-# Release with debug info unless the user asks otherwise: optimised physics that
-# still gives usable stack traces and callgrind annotations.
+# Release unless the user asks otherwise: what a user builds with `cmake -S . -B build` is
+# what CI tests. (RelWithDebInfo gives callgrind annotations: tools/bench.)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 set(CMAKE_CXX_STANDARD 20)
@@ -12,7 +12,15 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(EVTOL_WERROR "Treat warnings in project code as errors" ON)
+# Warnings are errors for developers and CI (the CI environment variable, set by .ci/run and
+# by most CI services, or -DEVTOL_WERROR=ON), never in a user's build: a new compiler's
+# false positive must not stop someone building a release.
+if(DEFINED ENV{CI})
+  set(evtol_werror_default ON)
+else()
+  set(evtol_werror_default OFF)
+endif()
+option(EVTOL_WERROR "Treat warnings in project code as errors" ${evtol_werror_default})
 
 # Warnings apply to our targets only (through this interface library), never to
 # third-party headers, which are included as system headers.
@@ -30,8 +38,11 @@ enable_testing()
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(sim_core)
 add_subdirectory(flight_control_stub)
 add_subdirectory(io_adapters)
 add_subdirectory(tests)
+
+include(cmake/install.cmake)

@@ -2,10 +2,12 @@
 # Installs everything the project needs on Debian 12, as root. Idempotent and
 # non-interactive: packages already present are skipped, so a second run is quick.
 # This is the only install step of the project; README and .ci/run call it.
+# usage: deploy/bootstrap.sh        (as root; deploy/run_main.sh and run_tests.sh run it first)
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;; esac
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git file
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools

@@ -3,6 +3,7 @@
 # config/dds/evtol_loopback.xml (one source for them) with UDPv4 on this host's bench
 # address only (no shared memory, no multicast) and unicast discovery through the bench
 # hosts' addresses as initial peers.
+# Usage:
 #   deploy/dds_bench_profile.sh HOST_ADDRESS PEER_ADDRESS... > host.xml
 #   deploy/dds_bench_profile.sh --server HOST_ADDRESS SERVER_ADDRESS[:PORT]... > host.xml
 #   EVTOL_DDS_PROFILES=host.xml build/sim_core/evtol_sim ...   (or --dds-profiles host.xml)
@@ -13,6 +14,7 @@
 # same host (the server beside the sim) through loopback, and without it they never match.
 # Tested across network namespaces by tests/integration/flight_test.cpp
 # (WholeFlight.AcrossNetworkNamespaces, ...WithADiscoveryServer).
+for a in "$@"; do if [[ "$a" == --help || "$a" == -h ]]; then sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0; fi; done
 set -euo pipefail
 mode=peers
 if [[ "${1:-}" == --server ]]; then

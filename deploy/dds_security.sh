@@ -2,6 +2,7 @@
 # DDS Security for a bench (Fast DDS's built-in plugins: PKI-DH authentication,
 # Access-Permissions, AES-GCM-GMAC encryption): a CA, an identity per node, a signed
 # governance and a signed permissions document per node, and a secure profiles file per node.
+# Usage:
 #   deploy/dds_security.sh DIR [--base PROFILES.xml] NODE:ROLE...
 #   build/sim_core/evtol_sim ... --dds-profiles DIR/NODE.xml
 # ROLE says what a node may do on the contract's topics (idl/dds_context.h):
@@ -16,6 +17,7 @@
 # 0-232, no unauthenticated participants, discovery, liveliness, RTPS messages and data
 # encrypted, read and write access controlled on every topic.
 # Keys are unencrypted files (mode 0600): protect DIR as you would the bench's SSH keys.
+for a in "$@"; do if [[ "$a" == --help || "$a" == -h ]]; then sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0; fi; done
 set -euo pipefail
 usage() { echo "usage: deploy/dds_security.sh DIR [--base PROFILES.xml] NODE:ROLE... (ROLE: sim|controller|client)" >&2; exit 2; }
 [[ $# -ge 2 ]] || usage

@@ -1,38 +1,71 @@
 #!/usr/bin/env bash
 # Fly a mission over DDS: evtol_sim (lockstep by default) and the flight-control stub
 # as two processes on a private DDS domain on loopback, then the Fig. 21-style plots.
-#
-#   deploy/fly.sh [--realtime] [--interference off] [--mission FILE] [--scenario FILE]
-#                 [--controller FILE] [--out DIR] [--chain dds|mavlink|can]
+# Usage: usage() below (deploy/fly.sh --help).
 # --chain mavlink / can: the stub flies as a flight controller behind the HIL chain
 # (mavlink_serial_adapter or can_adapter on a pseudo-terminal; README "The HIL chain").
 # Needs a build (deploy/run_main.sh builds first). Writes DIR/state.csv (the sim's
 # state log), DIR/controller.csv (the stub's log), DIR/flight.png and DIR/summary.txt.
-# Exit 0 when the mission finished; 1 when it aborted, the sim failed or it ran over.
+# Exit 0 when the mission finished (or --help); 1 when it aborted, the sim failed or it
+# ran over; 2 on bad arguments.
 set -euo pipefail
+usage() {
+  cat <<'EOF'
+usage: deploy/fly.sh [--realtime] [--domain N] [--interference on|off] [--mission FILE] [--scenario FILE]
+                     [--controller FILE] [--out DIR] [--chain dds|mavlink|can]
+       deploy/fly.sh --help
+Flies a mission: evtol_sim and the flight-control stub on one DDS domain on loopback, then plots it.
+  --realtime       the sim runs against the wall clock (default: lockstep with the stub)
+  --domain N       DDS domain 0..232 (default: one of 150..199 picked by the process id); printed
+                   at start ("fly.sh: DDS domain N") so a client can join the flight, e.g.
+                   flightgear_bridge --domain N
+  --interference   rotor/wing interference on or off (default on)
+  --mission FILE   default config/missions/paper_profile.yaml
+  --scenario FILE  default config/scenarios/paper_ground.yaml
+  --controller FILE
+                   default config/controllers/paper_evtol_stub.yaml
+  --out DIR        the logs and plots (default out/flight)
+  --chain          dds (default): the stub on DDS; mavlink / can: the stub as a flight controller
+                   behind the HIL chain on a pseudo-terminal
+EOF
+}
+fail() { echo "fly.sh: $1" >&2; usage >&2; exit 2; }
 cd "$(dirname "$0")/.."
-mode=lockstep interference=on out=out/flight chain=dds
+mode=lockstep interference=on out=out/flight chain=dds domain=
 mission=config/missions/paper_profile.yaml
 scenario=config/scenarios/paper_ground.yaml
 controller=config/controllers/paper_evtol_stub.yaml
 while [ $# -gt 0 ]; do
   case "$1" in
-    --realtime) mode=realtime ;;
-    --interference) interference="$2"; shift ;;
-    --mission) mission="$2"; shift ;;
-    --scenario) scenario="$2"; shift ;;
-    --controller) controller="$2"; shift ;;
-    --out) out="$2"; shift ;;
-    --chain) chain="$2"; shift ;;
-    *) echo "fly.sh: unknown argument '$1'" >&2; exit 2 ;;
+    --help|-h) usage; exit 0 ;;
+    --realtime) mode=realtime; shift; continue ;;
+    --domain|--interference|--mission|--scenario|--controller|--out|--chain)
+      [ $# -ge 2 ] || fail "$1 needs a value" ;;
+    *) fail "unknown argument '$1'" ;;
   esac
-  shift
+  case "$1" in
+    --domain) domain="$2" ;;
+    --interference) interference="$2" ;;
+    --mission) mission="$2" ;;
+    --scenario) scenario="$2" ;;
+    --controller) controller="$2" ;;
+    --out) out="$2" ;;
+    --chain) chain="$2" ;;
+  esac
+  shift 2
 done
-case "$interference" in on|off) ;; *) echo "fly.sh: --interference: expected on or off" >&2; exit 2 ;; esac
-case "$chain" in dds|mavlink|can) ;; *) echo "fly.sh: --chain: expected dds, mavlink or can" >&2; exit 2 ;; esac
+case "$interference" in on|off) ;; *) fail "--interference: expected on or off, got '$interference'" ;; esac
+case "$chain" in dds|mavlink|can) ;; *) fail "--chain: expected dds, mavlink or can, got '$chain'" ;; esac
+# A DDS domain of our own (loopback-only profiles, config/dds/evtol_loopback.xml). The RTPS
+# port mapping (7400 + 250 * domain + ...) stays below 65536 up to domain 232.
+if [ -z "$domain" ]; then
+  domain=$((150 + $$ % 50))
+elif ! [[ "$domain" =~ ^[0-9]{1,3}$ ]] || [ "$((10#$domain))" -gt 232 ]; then
+  fail "--domain: expected a DDS domain id 0..232, got '$domain'"
+fi
+domain=$((10#$domain))
+echo "fly.sh: DDS domain $domain"
 mkdir -p "$out"
-# A DDS domain of our own (loopback-only profiles, config/dds/evtol_loopback.xml).
-domain=$((150 + $$ % 50))
 # At most 20 minutes of simulated flight; the stub ends the run when it has landed.
 build/sim_core/evtol_sim --scenario "$scenario" --mode "$mode" --domain "$domain" --interference "$interference" \
   --state-log "$out/state.csv" --frames 60000 --name evtol_sim > "$out/sim.log" 2>&1 &

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the bench services (deploy/systemd/) for a built checkout:
+# Installs the bench services (deploy/systemd/) for a built checkout.
+# Usage:
 #   deploy/install_services.sh [--root CHECKOUT] [--build DIR] [--dest UNIT_DIR] [--env-dir DIR]
 # defaults: this checkout, its build/, /etc/systemd/system, /etc/evtol (an existing
 # evtol.env is kept).
@@ -9,6 +10,7 @@
 #   systemctl start evtol-bench.target                 # start them (stop: systemctl stop ...)
 #   journalctl -u evtol-sim -f                         # read a service's log
 # Settings (scenario, links, DDS profiles and domain) live in /etc/evtol/evtol.env.
+for a in "$@"; do if [[ "$a" == --help || "$a" == -h ]]; then sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0; fi; done
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)

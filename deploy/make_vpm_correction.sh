@@ -6,6 +6,7 @@
 #   config/interference/paper_rotor_vpm_correction.yaml   (the table)
 #   out/vpm_transition/                                   (the runs: summary.csv, ...)
 # Usage: deploy/make_vpm_correction.sh [BUILD_DIR]   (default build; built if absent)
+for a in "$@"; do if [[ "$a" == --help || "$a" == -h ]]; then sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0; fi; done
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}

@@ -7,6 +7,7 @@
 #   2. lockstep, 3000 frames: round trip p50/p99 and frames per second.
 # Usage: deploy/measure_timing.sh [SECONDS] [RT_PRIORITY]   (after a build in build/)
 #   RT_PRIORITY (1-99): run the realtime part with --rt-priority (SCHED_FIFO, as root).
+for a in "$@"; do if [[ "$a" == --help || "$a" == -h ]]; then sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0; fi; done
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"

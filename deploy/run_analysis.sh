@@ -4,6 +4,8 @@
 # and the paper aircraft's level-flight trim along its tilt schedule, printed as
 # tables and written as CSV files under out/.
 # (Before the flight-control stub this was the main job; deploy/run_main.sh now flies.)
+# Usage: deploy/run_analysis.sh   (no arguments; runs deploy/bootstrap.sh and builds build/ first)
+for a in "$@"; do if [[ "$a" == --help || "$a" == -h ]]; then sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0; fi; done
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./deploy/bootstrap.sh

@@ -9,26 +9,36 @@ set(EVTOL_IDL common sensor_sample actuator_command vehicle_state sim_control si
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${gen_dir}/evtol_msgs)
 
+# One fastddsgen call per IDL file, each with a scratch folder of its own, each output
+# checked for every type its IDL declares (generate_types.cmake says why).
 set(idl_files)
 set(gen_sources)
 foreach(name IN LISTS EVTOL_IDL)
-  list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+  set(idl ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+  list(APPEND idl_files ${idl})
+  set(outputs)
   foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
-    list(APPEND gen_sources ${gen_dir}/evtol_msgs/${name}${suffix})
+    list(APPEND outputs ${gen_dir}/evtol_msgs/${name}${suffix})
   endforeach()
+  list(APPEND gen_sources ${outputs})
+  # An IDL's generated code depends on the files it includes (all include common.idl).
+  set(deps ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/generate_types.cmake)
+  if(NOT name STREQUAL "common")
+    list(APPEND deps ${CMAKE_CURRENT_SOURCE_DIR}/common.idl)
+  endif()
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${CMAKE_COMMAND} -DFASTDDSGEN=${FASTDDSGEN} -DIDL=${idl} -DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+            -DOUT_DIR=${gen_dir}/evtol_msgs -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/fastddsgen/${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_types.cmake
+    DEPENDS ${deps}
+    COMMENT "fastddsgen: ${name}.idl"
+    VERBATIM)
 endforeach()
-
-add_custom_command(
-  OUTPUT ${gen_sources}
-  COMMAND ${FASTDDSGEN} -typeros2 -replace -d ${gen_dir}/evtol_msgs -I ${CMAKE_CURRENT_SOURCE_DIR}
-          ${idl_files}
-  DEPENDS ${idl_files}
-  COMMENT "fastddsgen: generating the evtol_msgs types"
-  VERBATIM)
 
 # Generated code: no project warnings, included as system headers.
 add_library(evtol_msgs ${gen_sources})
-target_include_directories(evtol_msgs SYSTEM PUBLIC ${gen_dir})
+target_include_directories(evtol_msgs SYSTEM PUBLIC $<BUILD_INTERFACE:${gen_dir}>)
 target_link_libraries(evtol_msgs PUBLIC fastrtps fastcdr)
 set_target_properties(evtol_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -46,5 +56,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_files})
 # Participant, topic and QoS helper (our code, warnings on).
 add_library(evtol_dds dds_context.cpp)
 target_include_directories(evtol_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_warnings)
-target_compile_definitions(evtol_dds PRIVATE EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_common evtol_warnings)

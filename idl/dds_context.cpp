@@ -8,13 +8,15 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include "common/program_info.h"
+
 namespace evtol::dds {
 
 using namespace eprosima::fastdds::dds;
 
 std::string default_profiles_file() {
   if (const char* env = std::getenv("EVTOL_DDS_PROFILES"); env && *env) return env;
-  return std::string(EVTOL_SOURCE_DIR) + "/config/dds/evtol_loopback.xml";
+  return (evtol::program::data_dir() / "config" / "dds" / "evtol_loopback.xml").string();
 }
 
 namespace {

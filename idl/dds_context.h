@@ -39,8 +39,8 @@ inline constexpr const char* kControlReader = "control_reader";
 inline constexpr const char* kStatusWriter = "status_writer";
 inline constexpr const char* kStatusReader = "status_reader";
 
-// $EVTOL_DDS_PROFILES if set, else the loopback-only profile of this source tree
-// (config/dds/evtol_loopback.xml).
+// $EVTOL_DDS_PROFILES if set, else the loopback-only profile in the data folder
+// (config/dds/evtol_loopback.xml under evtol::program::data_dir(): installed or source tree).
 std::string default_profiles_file();
 
 // Whether the profiles file's participant profile turns on DDS Security (an

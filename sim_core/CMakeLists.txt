@@ -33,19 +33,19 @@ add_library(sim_core
   interference/correction_fit.cpp
   interference/propeller_wing.cpp
 )
-target_include_directories(sim_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(sim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(sim_core
   PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog
   PRIVATE evtol_warnings)
 
 add_executable(evtol_analyze apps/evtol_analyze.cpp apps/analysis_table.cpp apps/rotor_analysis.cpp
   apps/wing_analysis.cpp apps/slipstream_analysis.cpp apps/pulse_analysis.cpp apps/plot_python.cpp)
-target_link_libraries(evtol_analyze PRIVATE sim_core evtol_warnings)
-# `slipstream --png` runs tools/plots/plot_slipstream.py from the source tree.
-target_compile_definitions(evtol_analyze PRIVATE EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(evtol_analyze PRIVATE evtol_common sim_core evtol_warnings)
+# `slipstream --png` and `pulse --png` run tools/plots/*.py from the data folder
+# (evtol::program::data_dir(): the installed share/evtol or the source tree).
 
 add_executable(evtol_fit_correction apps/evtol_fit_correction.cpp)
-target_link_libraries(evtol_fit_correction PRIVATE sim_core evtol_warnings)
+target_link_libraries(evtol_fit_correction PRIVATE evtol_common sim_core evtol_warnings)
 
 # The vortex-particle wake tool (offline, paper 3.1 and 4.4): threads through OpenMP,
 # kept out of the real-time library.
@@ -59,12 +59,11 @@ set_source_files_properties(vpm/particle_field.cpp PROPERTIES COMPILE_OPTIONS "-
 
 add_executable(evtol_vpm_tool apps/evtol_vpm.cpp apps/plot_python.cpp)
 set_target_properties(evtol_vpm_tool PROPERTIES OUTPUT_NAME evtol_vpm)
-target_link_libraries(evtol_vpm_tool PRIVATE evtol_vpm evtol_warnings)
-target_compile_definitions(evtol_vpm_tool PRIVATE EVTOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(evtol_vpm_tool PRIVATE evtol_common evtol_vpm evtol_warnings)
 
 # The simulation node (DDS side). Only this layer links Fast DDS.
 add_library(evtol_node node/conversions.cpp node/sim_node.cpp)
 target_link_libraries(evtol_node PUBLIC sim_core evtol_dds PRIVATE evtol_warnings)
 
 add_executable(evtol_sim node/evtol_sim.cpp)
-target_link_libraries(evtol_sim PRIVATE evtol_node evtol_warnings)
+target_link_libraries(evtol_sim PRIVATE evtol_common evtol_node evtol_warnings)

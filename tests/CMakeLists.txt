@@ -84,7 +84,7 @@ gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 # Tools the integration tests start as processes.
 add_executable(evtol_echo_controller tools/evtol_echo_controller.cpp)
-target_link_libraries(evtol_echo_controller PRIVATE evtol_node evtol_warnings)
+target_link_libraries(evtol_echo_controller PRIVATE evtol_common evtol_node evtol_warnings)
 
 # Conversions and DDS profiles (link the DDS layer).
 function(evtol_node_gtest name)
@@ -146,3 +146,24 @@ evtol_node_gtest(monitor_tests integration/monitor_test.cpp)
 target_compile_definitions(monitor_tests PRIVATE EVTOL_MONITOR_EXE="$<TARGET_FILE:evtol_monitor>"
     EVTOL_NODE_EXE="${EVTOL_NODE}")
 add_dependencies(monitor_tests evtol_sim evtol_echo_controller evtol_monitor)
+
+# The front door, as a user meets it (tests/integration/*.sh): deterministic type
+# generation, the run bit on every script a user is told to run, the installed package and
+# a project built against it, the Debian package flying the hover hop, --help/--version.
+set(front_door ${CMAKE_CURRENT_SOURCE_DIR}/integration)
+add_test(NAME FrontDoor.IdlGenerationIsDeterministic
+         COMMAND ${front_door}/idl_generation_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME FrontDoor.ScriptsCarryTheRunBit COMMAND ${front_door}/run_bits_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME FrontDoor.InstallAndBuildAConsumer
+         COMMAND ${front_door}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME FrontDoor.DebianPackageFliesTheHop
+         COMMAND ${front_door}/deb_hop_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME FrontDoor.EveryProgramAnswersHelpAndVersion
+         COMMAND ${front_door}/program_flags_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(FrontDoor.ScriptsCarryTheRunBit PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(FrontDoor.IdlGenerationIsDeterministic FrontDoor.ScriptsCarryTheRunBit
+                     FrontDoor.InstallAndBuildAConsumer FrontDoor.DebianPackageFliesTheHop
+                     FrontDoor.EveryProgramAnswersHelpAndVersion PROPERTIES TIMEOUT 600)
+# Both install the same build (cmake --install, cpack): one at a time.
+set_tests_properties(FrontDoor.InstallAndBuildAConsumer FrontDoor.DebianPackageFliesTheHop
+                     PROPERTIES RESOURCE_LOCK evtol_install)

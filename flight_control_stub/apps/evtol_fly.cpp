@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/program_info.h"
 #include "flight_control_stub/controller_log.h"
 #include "flight_control_stub/flight_controller.h"
 #include "sim_core/config/config_node.h"
@@ -27,7 +28,8 @@ constexpr const char* kUsage =
     "usage: evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV] [--controller-log CSV]\n"
     "                 [--max-s S] [--interference on|off]\n"
     "                 [--pulse-at S --elevator-deg D]  (paper 5.3: controller off for 1 s from S,\n"
-    "                                                   ruddervators D deg down for the first 0.5 s)\n";
+    "                                                   ruddervators D deg down for the first 0.5 s)\n"
+    "       evtol_fly --help | --version\n";
 
 struct Options {
   std::string scenario, controller, mission, state_log, controller_log;
@@ -56,6 +58,7 @@ std::FILE* open_csv(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_fly", kUsage);
   Options o;
   try {
     std::vector<std::string> args(argv + 1, argv + argc);

@@ -36,6 +36,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "flight_control_stub/controller_log.h"
 #include "io_adapters/can/can_hil.h"
 #include "io_adapters/can/can_port.h"
@@ -65,12 +66,15 @@ struct Options {
   bool exit_when_done = false;
 };
 
+constexpr const char* kUsage =
+    "usage: evtol_stub_fc --controller FILE --mission FILE --link SPEC\n"
+    "           (--channel-map FILE | --protocol can --dbc FILE [--bitrate BPS] [--slcan-role host|device])\n"
+    "           [--frame-s S] [--log CSV] [--exit-when-done] [--wall-s S] [--connect-s S] [--log-level LEVEL]\n"
+    "       evtol_stub_fc --help | --version\n"
+    "  SPEC: pty:PATH | serial:DEVICE[:BAUD] | tcp:HOST:PORT (MAVLink) | socketcan:IFNAME (CAN)\n";
+
 [[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_stub_fc: " << e << "\n"
-            << "usage: evtol_stub_fc --controller FILE --mission FILE --link SPEC\n"
-            << "           (--channel-map FILE | --protocol can --dbc FILE [--bitrate BPS] [--slcan-role host|device])\n"
-            << "           [--frame-s S] [--log CSV] [--exit-when-done] [--wall-s S] [--connect-s S] [--log-level LEVEL]\n"
-            << "  SPEC: pty:PATH | serial:DEVICE[:BAUD] | tcp:HOST:PORT\n";
+  std::cerr << "evtol_stub_fc: " << e << "\n" << kUsage;
   std::exit(2);
 }
 
@@ -214,6 +218,7 @@ class WireController {
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_stub_fc", kUsage);
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -26,6 +26,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "flight_control_stub/controller_log.h"
@@ -132,16 +133,20 @@ class Stub : public DataReaderListener {
   fcs::ProgressLog progress_;
 };
 
+constexpr const char* kUsage =
+    "usage: evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
+    "                  [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S] [--log-level LEVEL]\n"
+    "       evtol_stub --help | --version\n";
+
 [[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_stub: " << e << "\n"
-            << "usage: evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
-            << "                  [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S] [--log-level LEVEL]\n";
+  std::cerr << "evtol_stub: " << e << "\n" << kUsage;
   std::exit(2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_stub", kUsage);
   Options o;
   if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
   for (int i = 1; i < argc; ++i) {

@@ -84,7 +84,9 @@ std::string slcan_encode(const CanFrame& f) {
 std::string slcan_bitrate_command(int bitrate) {
   const int rates[] = {10000, 20000, 50000, 100000, 125000, 250000, 500000, 800000, 1000000};
   for (int i = 0; i < 9; ++i) {
-    if (rates[i] == bitrate) return "S" + std::to_string(i);
+    // 'S' and one digit (SLCAN's S0..S8), built directly: GCC 12 at -O3 reports a
+    // false -Wrestrict on "S" + std::to_string(i) (GCC bug 105329).
+    if (rates[i] == bitrate) return std::string{'S', static_cast<char>('0' + i)};
   }
   throw std::invalid_argument("SLCAN: no bit-rate code for " + std::to_string(bitrate) +
                               " bit/s (10k, 20k, 50k, 100k, 125k, 250k, 500k, 800k, 1M)");

@@ -23,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "common/program_info.h"
 #include "io_adapters/can/can_hil.h"
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
@@ -82,18 +83,22 @@ struct CanWire {
   std::atomic<std::uint64_t> current_bad_{0}, current_errors_{0};
 };
 
+constexpr const char* kUsage =
+    "usage: can_adapter --link SPEC --dbc FILE --aircraft FILE [--slcan-role host|device] [--bitrate BPS]\n"
+    "         [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--resend-ms MS]\n"
+    "         [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]\n"
+    "       can_adapter --help | --version\n"
+    "  SPEC: serial:DEVICE[:BAUD] | pty:PATH | socketcan:IFNAME\n";
+
 [[noreturn]] void usage(const std::string& e) {
-  std::cerr << "can_adapter: " << e << "\n"
-            << "usage: can_adapter --link SPEC --dbc FILE --aircraft FILE [--slcan-role host|device] [--bitrate BPS]\n"
-            << "         [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--resend-ms MS]\n"
-            << "         [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]\n"
-            << "  SPEC: serial:DEVICE[:BAUD] | pty:PATH | socketcan:IFNAME\n";
+  std::cerr << "can_adapter: " << e << "\n" << kUsage;
   std::exit(2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "can_adapter", kUsage);
   evtol::adapters::BridgeOptions o;
   o.name = "can_adapter";
   std::string dbc, role;

@@ -1,18 +1,22 @@
 #pragma once
 // What every client process (flightgear_bridge, evtol_record, evtol_replay, evtol_monitor)
 // shares: the DDS options (--domain, default $EVTOL_DDS_DOMAIN or 0; --dds-profiles;
-// --name; --log-level; --wall-s), a command-line reader whose errors end in the program's
-// usage (exit 2), stop on SIGINT/SIGTERM, and the wait loop.
+// --name; --log-level; --wall-s), a command-line reader that answers --help and --version
+// and whose errors end in the program's usage (exit 2), stop on SIGINT/SIGTERM, and the
+// wait loop.
 
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 
+#include "common/program_info.h"
 #include "idl/dds_context.h"
 
 namespace evtol::node {
@@ -26,7 +30,16 @@ struct ClientOptions {
 
 class ArgReader {
  public:
-  // `usage` prints the error and the usage and exits 2.
+  // Answers --help and --version before anything else is read (common/program_info.h:
+  // `usage` to stdout, exit 0); an error prints "<program>: <error>" and `usage` to stderr
+  // and exits 2.
+  ArgReader(int argc, char** argv, std::string_view program, std::string_view usage)
+      : ArgReader(argc, argv, [p = std::string(program), u = std::string(usage)](const std::string& e) {
+          std::cerr << p << ": " << e << "\n" << u;
+        }) {
+    evtol::program::handle_standard_flags(argc, argv, program, usage);
+  }
+  // `usage` prints the error and the usage; fail() then exits 2.
   ArgReader(int argc, char** argv, std::function<void(const std::string&)> usage)
       : argc_(argc), argv_(argv), usage_(std::move(usage)) {}
   bool next() {

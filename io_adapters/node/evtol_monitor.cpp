@@ -65,8 +65,14 @@ std::string vec(const evtol_msgs::msg::Vector3& v, double scale = 1.0) {
 }
 std::string list(const std::vector<double>& v, double scale = 1.0) {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + json_number(v[i] * scale);
-  return s + "]";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    // Appended piecewise: GCC 12 -O3 reports a false -Wrestrict on const char* + string&&
+    // (GCC bug 105329).
+    if (i) s += ',';
+    s += json_number(v[i] * scale);
+  }
+  s += ']';
+  return s;
 }
 
 const char* flight_mode(evtol_msgs::msg::FlightMode m) {
@@ -108,7 +114,10 @@ std::string command_json(const evtol_msgs::msg::ActuatorCommand& c) {
 
 std::string status_json(const evtol_msgs::msg::SimStatus& s) {
   std::string peers = "[";
-  for (std::size_t i = 0; i < s.peers().size(); ++i) peers += (i ? "," : "") + json_string(s.peers()[i]);
+  for (std::size_t i = 0; i < s.peers().size(); ++i) {
+    if (i) peers += ',';  // not (i ? "," : "") + ...: GCC bug 105329, as in list()
+    peers += json_string(s.peers()[i]);
+  }
   peers += "]";
   return "{\"frame\":" + std::to_string(s.frame()) + ",\"sim_time_s\":" + json_number(static_cast<double>(s.sim_time_ns()) * 1e-9) +
          ",\"run_state\":" + json_string(run_state(s.run_state())) + ",\"mode\":" +
@@ -135,7 +144,10 @@ const std::string kNum = "{\"type\":\"number\"}", kInt = "{\"type\":\"integer\"}
 std::vector<evtol::monitor::FoxgloveChannel> channels() {
   auto props = [](std::initializer_list<std::pair<const char*, const std::string*>> p) {
     std::string s;
-    for (const auto& [k, t] : p) s += (s.empty() ? "" : ",") + json_string(k) + ":" + *t;
+    for (const auto& [k, t] : p) {
+      if (!s.empty()) s += ',';  // GCC bug 105329, as in list()
+      s += json_string(k) + ":" + *t;
+    }
     return object_schema(s);
   };
   return {
@@ -205,18 +217,16 @@ class Feed : public DataReaderListener {
   std::uint64_t last_state_ns_ = 0, last_command_ns_ = 0;
 };
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_monitor: " << e << "\n"
-            << "usage: evtol_monitor [--address IPV4] [--port N] [--rate-hz HZ] [--domain N] [--dds-profiles FILE]\n"
-            << "                     [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]\n";
-  std::exit(2);
-}
+constexpr const char* kUsage =
+    "usage: evtol_monitor [--address IPV4] [--port N] [--rate-hz HZ] [--domain N] [--dds-profiles FILE]\n"
+    "                     [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]\n"
+    "       evtol_monitor --help | --version\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  evtol::node::ArgReader args(argc, argv, usage);
+  evtol::node::ArgReader args(argc, argv, "evtol_monitor", kUsage);
   while (args.next()) {
     if (args.common(o.c)) continue;
     if (args.arg() == "--address") o.address = args.value();
@@ -225,8 +235,8 @@ int main(int argc, char** argv) {
     else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
     else args.unknown();
   }
-  if (o.port < 0 || o.port > 65535) usage("--port must be 0-65535");
-  if (o.rate_hz < 0) usage("--rate-hz must be >= 0 (0: every sample)");
+  if (o.port < 0 || o.port > 65535) args.fail("--port must be 0-65535");
+  if (o.rate_hz < 0) args.fail("--rate-hz must be >= 0 (0: every sample)");
   spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_monitor] [%l] %v");
   std::unique_ptr<evtol::monitor::FoxgloveServer> server;

@@ -136,25 +136,23 @@ class TopicRecorder : public TopicRecorderBase {
   std::uint64_t unserializable_ = 0;
 };
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_record: " << e << "\n"
-            << "usage: evtol_record --out FILE.mcap [--domain N] [--dds-profiles FILE] [--name NAME]\n"
-            << "                    [--wall-s S] [--until-stopped] [--log-level LEVEL]\n";
-  std::exit(2);
-}
+constexpr const char* kUsage =
+    "usage: evtol_record --out FILE.mcap [--domain N] [--dds-profiles FILE] [--name NAME]\n"
+    "                    [--wall-s S] [--until-stopped] [--log-level LEVEL]\n"
+    "       evtol_record --help | --version\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  evtol::node::ArgReader args(argc, argv, usage);
+  evtol::node::ArgReader args(argc, argv, "evtol_record", kUsage);
   while (args.next()) {
     if (args.common(o.c)) continue;
     if (args.arg() == "--out") o.out = args.value();
     else if (args.arg() == "--until-stopped") o.until_stopped = true;
     else args.unknown();
   }
-  if (o.out.empty()) usage("--out FILE.mcap is required");
+  if (o.out.empty()) args.fail("--out FILE.mcap is required");
   spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_record] [%l] %v");
   evtol::node::stop_on_signals(g_stop);

@@ -188,25 +188,23 @@ class Replayer : public DataReaderListener {
   std::string first_difference_;
 };
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_replay: " << e << "\n"
-            << "usage: evtol_replay --in FILE.mcap [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
-            << "                    [--name NAME] [--wall-s S] [--log-level LEVEL]\n";
-  std::exit(2);
-}
+constexpr const char* kUsage =
+    "usage: evtol_replay --in FILE.mcap [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
+    "                    [--name NAME] [--wall-s S] [--log-level LEVEL]\n"
+    "       evtol_replay --help | --version\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  evtol::node::ArgReader args(argc, argv, usage);
+  evtol::node::ArgReader args(argc, argv, "evtol_replay", kUsage);
   while (args.next()) {
     if (args.common(o.c)) continue;
     if (args.arg() == "--in") o.in = args.value();
     else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
     else args.unknown();
   }
-  if (o.in.empty()) usage("--in FILE.mcap is required");
+  if (o.in.empty()) args.fail("--in FILE.mcap is required");
   spdlog::set_level(spdlog::level::from_str(o.c.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_replay] [%l] %v");
   Recording rec;

@@ -1,13 +1,13 @@
 // flightgear_bridge: VehicleState -> FlightGear's native FDM packet (version 24, 408 bytes,
 // network byte order; io_adapters/flightgear/net_fdm.h) over UDP, so a FlightGear on this
 // or another machine draws the flight:
-//   fgfs --fdm=null --native-fdm=socket,in,50,,5502,udp
+//   fgfs --fdm=null --native-fdm=socket,in,50,127.0.0.1,5502,udp
 // One packet per --every frames of sim time (default 1: 50 Hz at the paper's 20 ms frame).
+// --origin LAT_DEG,LON_DEG,ALT_M draws the sim's NED origin at that point instead of the
+// scenario's origin (which the samples carry), e.g. on the scenery FlightGear has.
 // A pluggable client: start and stop it at any time; it never writes to the sim.
-//
-//   flightgear_bridge [--host IPV4] [--port N] [--every N] [--domain N] [--dds-profiles FILE]
-//                     [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]
-// Exit 0: stopped by a signal or --wall-s; 1: DDS failure; 2: bad input.
+// Usage: kUsage below (also `flightgear_bridge --help`).
+// Exit 0: stopped by a signal or --wall-s, or --help / --version; 1: DDS failure; 2: bad input.
 
 #include <atomic>
 #include <chrono>
@@ -16,16 +16,20 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
-#include "io_adapters/node/client_args.h"
 #include "io_adapters/flightgear/net_fdm.h"
+#include "io_adapters/flightgear/origin_option.h"
+#include "io_adapters/node/client_args.h"
 #include "io_adapters/link/udp_link.h"
 #include "sim_core/node/conversions.h"
 
@@ -39,7 +43,27 @@ struct Options {
   std::string host = "127.0.0.1";
   int port = 5502, every = 1;
   std::uint32_t vehicle = 1;
+  std::optional<evtol::GeodeticOrigin> origin;  // --origin; none: the scenario's
 };
+
+const std::string kUsage =
+    "usage: flightgear_bridge [--host IPV4] [--port N] [--every N] [--origin LAT_DEG,LON_DEG,ALT_M]\n"
+    "                         [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--wall-s S]\n"
+    "                         [--log-level LEVEL]\n"
+    "       flightgear_bridge --help | --version\n"
+    "Sends the VehicleState of one vehicle as FlightGear's FGNetFDM v24 over UDP, for\n"
+    "  fgfs --fdm=null --native-fdm=socket,in,50,127.0.0.1,5502,udp\n"
+    "  --host IPV4, --port N  where fgfs listens (default 127.0.0.1, 5502)\n"
+    "  --every N              one packet every N sim frames (default 1)\n"
+    "  --origin LAT_DEG,LON_DEG,ALT_M\n"
+    "                         draw the sim's NED origin at this point (degrees, degrees, metres MSL) instead\n"
+    "                         of the scenario's origin, e.g. on scenery FlightGear has: --origin\n"
+    "                         37.6189,-122.3750,4 is KSFO, the area Debian's flightgear-data-base ships\n"
+    "  --domain N             DDS domain (default $EVTOL_DDS_DOMAIN, else 0)\n"
+    "  --vehicle ID           vehicle_id to draw (default 1)\n"
+    "  --wall-s S             stop after S seconds of wall time (default: at SIGINT/SIGTERM)\n"
+    "  --dds-profiles FILE, --name NAME, --log-level LEVEL\n"
+    "                         Fast DDS profiles, participant name, spdlog level (default info)\n";
 
 class Bridge : public DataReaderListener {
  public:
@@ -53,6 +77,7 @@ class Bridge : public DataReaderListener {
       evtol::flightgear::NetFdmExtras x;
       x.weight_on_wheels = v.weight_on_wheels();
       x.agl_m = -v.position_ned_m().z();  // above the origin's ground (flat field)
+      x.render_origin = o_.origin;
       const auto packet = evtol::flightgear::encode_net_fdm(evtol::from_msg(v), x);
       try {
         link_->write(packet);
@@ -77,15 +102,14 @@ class Bridge : public DataReaderListener {
 };
 
 [[noreturn]] void usage(const std::string& e) {
-  std::cerr << "flightgear_bridge: " << e << "\n"
-            << "usage: flightgear_bridge [--host IPV4] [--port N] [--every N] [--domain N] [--dds-profiles FILE]\n"
-            << "                         [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]\n";
+  std::cerr << "flightgear_bridge: " << e << "\n" << kUsage;
   std::exit(2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "flightgear_bridge", kUsage);
   Options o;
   evtol::node::ArgReader args(argc, argv, usage);
   while (args.next()) {
@@ -94,7 +118,13 @@ int main(int argc, char** argv) {
     else if (args.arg() == "--port") o.port = args.int_value();
     else if (args.arg() == "--every") o.every = args.int_value();
     else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
-    else args.unknown();
+    else if (args.arg() == "--origin") {
+      try {
+        o.origin = evtol::flightgear::parse_origin(args.value());
+      } catch (const std::invalid_argument& e) {
+        usage(std::string("--origin: ") + e.what());
+      }
+    } else args.unknown();
   }
   if (o.every < 1) usage("--every must be >= 1");
   spdlog::set_level(spdlog::level::from_str(o.c.level));
@@ -114,8 +144,11 @@ int main(int argc, char** argv) {
       bridge = std::make_unique<Bridge>(o, std::move(link));
       p.reader(p.topic<evtol_msgs::msg::VehicleStatePubSubType>(evtol::dds::kStateTopic), evtol::dds::kStateReader,
                bridge.get());
-      spdlog::info("VehicleState of vehicle {} on domain {} -> FGNetFDM v24 to {}:{} every {} frames", o.vehicle,
-                   o.c.domain, o.host, o.port, o.every);
+      spdlog::info("VehicleState of vehicle {} on domain {} -> FGNetFDM v24 to {}:{} every {} frames, drawn at {}",
+                   o.vehicle, o.c.domain, o.host, o.port, o.every,
+                   o.origin ? fmt::format("--origin {},{},{}", o.origin->latitude_deg, o.origin->longitude_deg,
+                                          o.origin->altitude_msl_m)
+                            : std::string("the scenario's origin"));
       evtol::node::wait_for_stop(g_stop, o.c.wall_s);
     }
     spdlog::info("done: {} packets sent, {} failed", bridge->sent(), bridge->failed());

@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "common/program_info.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
 #include "io_adapters/node/hil_bridge.h"
@@ -70,18 +71,22 @@ struct MavlinkWire {
   std::optional<evtol::VehicleTruth> truth_;
 };
 
+constexpr const char* kUsage =
+    "usage: mavlink_serial_adapter --link SPEC --channel-map FILE --aircraft FILE [--domain N]\n"
+    "         [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--state-every N] [--resend-ms MS]\n"
+    "         [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]\n"
+    "       mavlink_serial_adapter --help | --version\n"
+    "  SPEC: serial:DEVICE[:BAUD] | pty:PATH | tcp-listen:HOST:PORT | tcp:HOST:PORT\n";
+
 [[noreturn]] void usage(const std::string& e) {
-  std::cerr << "mavlink_serial_adapter: " << e << "\n"
-            << "usage: mavlink_serial_adapter --link SPEC --channel-map FILE --aircraft FILE [--domain N]\n"
-            << "         [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--state-every N] [--resend-ms MS]\n"
-            << "         [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]\n"
-            << "  SPEC: serial:DEVICE[:BAUD] | pty:PATH | tcp-listen:HOST:PORT | tcp:HOST:PORT\n";
+  std::cerr << "mavlink_serial_adapter: " << e << "\n" << kUsage;
   std::exit(2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "mavlink_serial_adapter", kUsage);
   evtol::adapters::BridgeOptions o;
   o.name = "mavlink_adapter";
   std::string channel_map;

@@ -4,9 +4,10 @@
 //        --mu-sweep A:B:N [--shaft-deg S] | --thrust-n T --tip-speed-sweep A:B:N]
 //       [--altitude-m H] [--csv OUT]
 //   evtol_analyze wing --config FILE --alpha-sweep A:B:N [--beta-deg B] [--speed-mps V]
-//       [--altitude-m H] [--csv OUT]
+//       [--propeller on|off] [--altitude-m H] [--csv OUT]
 //   evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]
 //       [--tip-speed-mps VT] [--plane xz|xy] [--extent-r E] [--points N] [--csv OUT] [--png OUT]
+//   (and trim, modes, pulse: kUsage below, or evtol_analyze --help)
 // Exit codes: 0 ok, 1 bad config or failed solution, 2 bad command line.
 
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "common/program_info.h"
 #include "sim_core/apps/rotor_analysis.h"
 #include "sim_core/apps/pulse_analysis.h"
 #include "sim_core/apps/slipstream_analysis.h"
@@ -28,18 +30,21 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: evtol_analyze rotor --config FILE [--rpm R | --tip-speed-mps V] [--collective-deg C] [--propeller on|off]\n"
+    "usage: evtol_analyze rotor --config FILE [--rpm R | --tip-speed-mps V] [--collective-deg C]\n"
     "         [--j-sweep A:B:N | --ct-sweep A:B:N | --collective-sweep A:B:N |\n"
     "          --mu-sweep A:B:N [--shaft-deg S] | --thrust-n T --tip-speed-sweep A:B:N]\n"
     "         [--altitude-m H] [--csv OUT]\n"
     "       evtol_analyze wing --config FILE --alpha-sweep A:B:N [--beta-deg B] [--speed-mps V]\n"
-    "         [--altitude-m H] [--csv OUT]   (spanwise cl also to OUT with _spanwise before .csv)\n"
+    "         [--propeller on|off] [--altitude-m H] [--csv OUT]\n"
+    "         (spanwise cl also to OUT with _spanwise before .csv)\n"
     "       evtol_analyze trim|modes --aircraft FILE --speed V --tip-speed-mps VT [--tilt-deg T]\n"
     "         [--altitude-m H] [--collective-guess-deg C] [--csv OUT]\n"
     "       evtol_analyze pulse --aircraft FILE --speed V [--tilt-deg T] [--elevator-deg 3] [--pulse-s 0.5]\n"
     "                 [--duration-s 5] [--csv FILE] [--png FILE]\n"
     "       evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]\n"
-    "         [--tip-speed-mps 150] [--plane xz|xy] [--extent-r 6] [--points 121] [--csv OUT] [--png OUT]\n";
+    "         [--tip-speed-mps 150] [--plane xz|xy] [--extent-r 6] [--points 121] [--csv OUT] [--png OUT]\n"
+    "       evtol_analyze --help | --version\n"
+    "Exit codes: 0 ok, 1 bad config or failed solution, 2 bad command line.\n";
 
 struct UsageError {
   std::string message;
@@ -351,14 +356,20 @@ int run_pulse(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --help anywhere (also after a command) gives this usage, which covers every command.
+  evtol::program::handle_standard_flags(argc, argv, "evtol_analyze", kUsage);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0] == "wing") return run_wing({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "trim") return run_trim({args.begin() + 1, args.end()}, false);
   if (!args.empty() && args[0] == "modes") return run_trim({args.begin() + 1, args.end()}, true);
   if (!args.empty() && args[0] == "slipstream") return run_slipstream({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "pulse") return run_pulse({args.begin() + 1, args.end()});
-  if (args.empty() || args[0] != "rotor") {
-    std::cerr << kUsage;
+  if (args.empty()) {
+    std::cerr << "evtol_analyze: give a command\n" << kUsage;
+    return 2;
+  }
+  if (args[0] != "rotor") {
+    std::cerr << "evtol_analyze: unknown command '" << args[0] << "'\n" << kUsage;
     return 2;
   }
   evtol::app::RotorAnalysisOptions opts;

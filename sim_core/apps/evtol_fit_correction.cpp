@@ -21,32 +21,45 @@
 #include <iostream>
 #include <string>
 
+#include "common/program_info.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/config/config_node.h"
 #include "sim_core/interference/correction_fit.h"
 #include "sim_core/math/units.h"
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml\n"
+    "                            [--targets lift|lift+roll]\n"
+    "       evtol_fit_correction --help | --version\n";
+
+int usage_error(const std::string& e) {
+  std::cerr << "evtol_fit_correction: " << e << "\n" << kUsage;
+  return 2;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_fit_correction", kUsage);
   std::string reference, aircraft, out, targets = "lift";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (i + 1 >= argc) {
-      std::cerr << "evtol_fit_correction: " << a << " needs a value\n";
-      return 2;
-    }
-    if (a == "--reference") reference = argv[++i];
-    else if (a == "--aircraft") aircraft = argv[++i];
-    else if (a == "--out") out = argv[++i];
-    else if (a == "--targets") targets = argv[++i];
-    else {
-      std::cerr << "evtol_fit_correction: unknown argument '" << a << "'\n";
-      return 2;
-    }
+    std::string* target = nullptr;
+    if (a == "--reference") target = &reference;
+    else if (a == "--aircraft") target = &aircraft;
+    else if (a == "--out") target = &out;
+    else if (a == "--targets") target = &targets;
+    else return usage_error("unknown argument '" + a + "'");
+    if (i + 1 >= argc) return usage_error(a + " needs a value");
+    *target = argv[++i];
   }
-  if (reference.empty() || aircraft.empty() || out.empty() || (targets != "lift" && targets != "lift+roll")) {
-    std::cerr << "usage: evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml"
-                 " [--targets lift|lift+roll]\n";
-    return 2;
+  if (reference.empty() || aircraft.empty() || out.empty()) {
+    return usage_error("--reference, --aircraft and --out are required");
+  }
+  if (targets != "lift" && targets != "lift+roll") {
+    return usage_error("--targets: expected lift or lift+roll, got '" + targets + "'");
   }
   try {
     const evtol::AircraftParams p = evtol::load_aircraft_file(aircraft);

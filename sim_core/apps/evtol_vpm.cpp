@@ -23,6 +23,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/program_info.h"
 #include "sim_core/analysis/rotor_steady.h"
 #include "sim_core/apps/plot_python.h"
 #include "sim_core/config/config_node.h"
@@ -34,6 +35,15 @@ namespace {
 
 using evtol::Vec3;
 namespace vpm = evtol::vpm;
+
+constexpr const char* kUsage =
+    "usage: evtol_vpm --config RUN.yaml --out DIR [--case K] [--threads N] [--png]\n"
+    "       evtol_vpm --help | --version\n";
+
+int usage_error(const std::string& e) {
+  std::cerr << "evtol_vpm: " << e << "\n" << kUsage;
+  return 2;
+}
 
 void write_points(const std::string& path, const std::vector<Vec3>& pts, const std::vector<Vec3>& vel,
                   std::size_t from) {
@@ -65,6 +75,7 @@ std::string vec(const Vec3& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_vpm", kUsage);
   std::string config, out;
   int only_case = -1, threads = 0;
   bool png = false;
@@ -74,29 +85,21 @@ int main(int argc, char** argv) {
       png = true;
       continue;
     }
-    if (i + 1 >= argc) {
-      std::cerr << "evtol_vpm: " << a << " needs a value\n";
-      return 2;
+    if (a != "--config" && a != "--out" && a != "--case" && a != "--threads") {
+      return usage_error("unknown argument '" + a + "'");
     }
+    if (i + 1 >= argc) return usage_error(a + " needs a value");
     const std::string v = argv[++i];
     try {
       if (a == "--config") config = v;
       else if (a == "--out") out = v;
       else if (a == "--case") only_case = std::stoi(v);
-      else if (a == "--threads") threads = std::stoi(v);
-      else {
-        std::cerr << "evtol_vpm: unknown argument '" << a << "'\n";
-        return 2;
-      }
+      else threads = std::stoi(v);
     } catch (const std::exception&) {
-      std::cerr << "evtol_vpm: " << a << " expects an integer, got '" << v << "'\n";
-      return 2;
+      return usage_error(a + " expects an integer, got '" + v + "'");
     }
   }
-  if (config.empty() || out.empty()) {
-    std::cerr << "usage: evtol_vpm --config RUN.yaml --out DIR [--case K] [--threads N] [--png]\n";
-    return 2;
-  }
+  if (config.empty() || out.empty()) return usage_error("--config and --out are required");
   try {
     vpm::VpmRun run = vpm::load_vpm_run(config);
     if (only_case >= static_cast<int>(run.cases.size())) {
@@ -193,7 +196,7 @@ int main(int argc, char** argv) {
         const std::string plane_csv = out + "/plane_" + tag + ".csv";
         write_points(plane_csv, plane, r.probe_induced_mps, n_cp);
         if (png) {
-          const std::string script = std::string(EVTOL_SOURCE_DIR) + "/tools/plots/plot_vpm.py";
+          const std::string script = (evtol::program::data_dir() / "tools/plots/plot_vpm.py").string();
           std::ostringstream cmd;
           cmd << evtol::app::plot_python() << ' ' << evtol::app::shell_quote(script) << ' '
               << evtol::app::shell_quote(out + "/particles_" + tag + ".csv") << ' '

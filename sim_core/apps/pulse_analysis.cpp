@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/program_info.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/trim.h"
 #include "sim_core/dynamics/rk4.h"
@@ -102,7 +103,7 @@ void write_pulse_csv(const std::string& path, const PulseAnalysis& a) {
 }
 
 void plot_pulse_png(const std::string& csv_path, const std::string& png_path, const std::string& title) {
-  const std::string cmd = plot_python() + " " + shell_quote(std::string(EVTOL_SOURCE_DIR) + "/tools/plots/plot_pulse.py") +
+  const std::string cmd = plot_python() + " " + shell_quote((program::data_dir() / "tools/plots/plot_pulse.py").string()) +
                           " " + shell_quote(csv_path) + " " + shell_quote(png_path) + " " + shell_quote(title);
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("tools/plots/plot_pulse.py failed writing " + png_path);
 }

@@ -10,14 +10,11 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/program_info.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/trim.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
-
-#ifndef EVTOL_SOURCE_DIR
-#error "EVTOL_SOURCE_DIR must name the source tree (sim_core/CMakeLists.txt sets it)"
-#endif
 
 namespace evtol::app {
 
@@ -194,7 +191,7 @@ void write_slipstream_csv(const std::string& path, const std::vector<SlipstreamS
 
 void plot_slipstream_png(const std::string& csv_path, const std::string& png_path, const SlipstreamAnalysis& a) {
   const std::string python = plot_python();
-  const std::string script = std::string(EVTOL_SOURCE_DIR) + "/tools/plots/plot_slipstream.py";
+  const std::string script = (program::data_dir() / "tools/plots/plot_slipstream.py").string();
   std::ostringstream cmd;
   cmd << std::setprecision(10) << python << ' ' << shell_quote(script) << ' ' << shell_quote(csv_path) << ' '
       << shell_quote(png_path) << " --title " << shell_quote(a.title) << " --radius " << a.radius_m;

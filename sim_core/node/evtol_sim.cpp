@@ -23,6 +23,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "sim_core/node/sim_node.h"
 
 namespace {
@@ -31,17 +32,21 @@ std::atomic<bool> g_stop{false};
 
 void on_signal(int) { g_stop.store(true); }
 
+constexpr const char* kUsage =
+    "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
+    "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n"
+    "                 [--rt-priority 1-99] [--interference on|off] [--wait-state-readers N]\n"
+    "       evtol_sim --help | --version\n";
+
 [[noreturn]] void usage(const std::string& error) {
-  std::cerr << "evtol_sim: " << error << "\n"
-            << "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
-            << "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n"
-            << "                 [--rt-priority 1-99] [--interference on|off] [--wait-state-readers N]\n";
+  std::cerr << "evtol_sim: " << error << "\n" << kUsage;
   std::exit(2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_sim", kUsage);
   evtol::SimNodeOptions o;
   if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain_id = std::atoi(d);
   std::string level = "info";
@@ -89,8 +94,6 @@ int main(int argc, char** argv) {
       rt_priority = static_cast<int>(number(value(), 1, 99));
     } else if (a == "--log-level") {
       level = value();
-    } else if (a == "--help" || a == "-h") {
-      usage("help");
     } else {
       usage("unknown argument '" + a + "'");
     }

@@ -2,9 +2,10 @@
 """Plays FlightGear's side of --native-fdm=socket,in,...,udp for the tests.
 
 Binds 127.0.0.1:PORT, receives COUNT datagrams and unpacks each with Python's struct from
-the field list of FlightGear's FGNetFDM version 24 (src/Network/net_fdm.hxx), network byte
-order, so the offsets come from the field types, not from our encoder. Writes the last
-packet's fields and every packet's size to OUT.json.
+the field list of FlightGear's FGNetFDM version 24 as FlightGear 2020.3 declares it
+(src/Network/net_fdm.hxx, branch release/2020.3), network byte order, so the offsets come
+from the field types, not from our encoder. Writes the last packet's fields and every
+packet's size to OUT.json.
 
     fgnetfdm_listen.py PORT COUNT OUT.json
 """
@@ -16,8 +17,8 @@ import sys
 FIELDS = (
     [("version", "I"), ("padding", "I"), ("longitude", "d"), ("latitude", "d"), ("altitude", "d")]
     + [(n, "f") for n in ("agl", "phi", "theta", "psi", "alpha", "beta", "phidot", "thetadot", "psidot", "vcas",
-                          "climb_rate", "v_north", "v_east", "v_down", "v_wind_body_north", "v_wind_body_east",
-                          "v_wind_body_down", "A_X_pilot", "A_Y_pilot", "A_Z_pilot", "stall_warning", "slip_deg")]
+                          "climb_rate", "v_north", "v_east", "v_down", "v_body_u", "v_body_v", "v_body_w",
+                          "A_X_pilot", "A_Y_pilot", "A_Z_pilot", "stall_warning", "slip_deg")]
     + [("num_engines", "I")] + [("eng_state%d" % i, "I") for i in range(4)]
     + [("%s%d" % (n, i), "f") for n in ("rpm", "fuel_flow", "fuel_px", "egt", "cht", "mp_osi", "tit", "oil_temp",
                                          "oil_px") for i in range(4)]

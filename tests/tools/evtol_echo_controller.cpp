@@ -19,11 +19,13 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "common/program_info.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "idl/dds_context.h"
@@ -91,14 +93,21 @@ class Echo : public DataReaderListener {
   double h_ref_ = 0.0;
 };
 
+constexpr const char* kUsage =
+    "usage: evtol_echo_controller --aircraft FILE [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME]\n"
+    "           [--rotor-speed RADPS] [--collective-deg DEG] [--climb-to M] [--exit-after N] [--silent-after N]\n"
+    "           [--wall-s S]\n"
+    "       evtol_echo_controller --help | --version\n";
+
 [[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_echo_controller: " << e << "\n";
+  std::cerr << "evtol_echo_controller: " << e << "\n" << kUsage;
   std::exit(2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  evtol::program::handle_standard_flags(argc, argv, "evtol_echo_controller", kUsage);
   Options o;
   if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
   for (int i = 1; i < argc; ++i) {
@@ -107,18 +116,22 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) usage(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--aircraft") o.aircraft = value();
-    else if (a == "--domain") o.domain = std::stoi(value());
-    else if (a == "--dds-profiles") o.profiles = value();
-    else if (a == "--name") o.name = value();
-    else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-    else if (a == "--rotor-speed") o.rotor_speed = std::stod(value());
-    else if (a == "--collective-deg") o.collective_deg = std::stod(value());
-    else if (a == "--climb-to") o.climb_to = std::stod(value());
-    else if (a == "--exit-after") o.exit_after = std::stol(value());
-    else if (a == "--silent-after") o.silent_after = std::stol(value());
-    else if (a == "--wall-s") o.wall_s = std::stod(value());
-    else usage("unknown argument '" + a + "'");
+    try {
+      if (a == "--aircraft") o.aircraft = value();
+      else if (a == "--domain") o.domain = std::stoi(value());
+      else if (a == "--dds-profiles") o.profiles = value();
+      else if (a == "--name") o.name = value();
+      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
+      else if (a == "--rotor-speed") o.rotor_speed = std::stod(value());
+      else if (a == "--collective-deg") o.collective_deg = std::stod(value());
+      else if (a == "--climb-to") o.climb_to = std::stod(value());
+      else if (a == "--exit-after") o.exit_after = std::stol(value());
+      else if (a == "--silent-after") o.silent_after = std::stol(value());
+      else if (a == "--wall-s") o.wall_s = std::stod(value());
+      else usage("unknown argument '" + a + "'");
+    } catch (const std::logic_error&) {  // std::sto* on a value that is not a number
+      usage(a + ": expected a number");
+    }
   }
   if (o.aircraft.empty()) usage("--aircraft is required (it sizes the commands)");
   struct sigaction sa {};

@@ -1,0 +1,51 @@
+#include "common/program_info.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <system_error>
+
+#include "evtol/build_info.h"  // generated: kVersion, kGitCommit, kSourceDir
+
+namespace evtol::program {
+
+std::string version() { return build_info::kVersion; }
+
+std::string git_commit() { return build_info::kGitCommit; }
+
+std::string version_line(std::string_view program) {
+  std::string line = std::string(program) + " " + version();
+  if (!git_commit().empty()) line += " (git " + git_commit() + ")";
+  return line;
+}
+
+std::filesystem::path data_dir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("EVTOL_DATA_DIR"); env && *env) return fs::path(env);
+  std::error_code ec;
+  // Linux: the running executable, whatever the working directory or argv[0].
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "evtol";
+    if (fs::is_directory(installed / "config", ec)) return installed;
+  }
+  return fs::path(build_info::kSourceDir);
+}
+
+void handle_standard_flags(int argc, char** argv, std::string_view program, std::string_view usage) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << usage;
+      if (!usage.empty() && usage.back() != '\n') std::cout << '\n';
+      std::cout.flush();
+      std::exit(0);
+    }
+    if (a == "--version") {
+      std::cout << version_line(program) << '\n';
+      std::cout.flush();
+      std::exit(0);
+    }
+  }
+}
+
+}  // namespace evtol::program

@@ -1,0 +1,31 @@
+#pragma once
+// What every program of the project says about itself, and where it finds its data.
+// A leaf library (no DDS, sockets or clocks): physics apps, nodes and the DDS contract
+// library all use it.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace evtol::program {
+
+// The project's version (CMakeLists.txt `project(... VERSION)`, the one place it is set).
+std::string version();
+
+// The git commit the build came from (short hash, "-dirty" when the tree had changes), or
+// empty when built outside a git checkout (a source tarball, a .deb build).
+std::string git_commit();
+
+// "<program> <version> (git <commit>)", or without the parenthesis when the commit is unknown.
+std::string version_line(std::string_view program);
+
+// The folder that holds the shipped data (config/, tools/plots/): $EVTOL_DATA_DIR when set;
+// else <folder of the executable>/../share/evtol when it holds config/ (an installed
+// package); else the source tree the program was built from (a build tree).
+std::filesystem::path data_dir();
+
+// Answers the two flags every program has, wherever they stand on the command line:
+// `--help` prints `usage` to stdout and exits 0; `--version` prints version_line(program)
+// and exits 0. Call it first in main, before any other argument is read.
+void handle_standard_flags(int argc, char** argv, std::string_view program, std::string_view usage);
+
+}  // namespace evtol::program
