@@ -39,6 +39,7 @@ evtol_gtest(unit_tests
   unit/simulation_test.cpp
   unit/slipstream_test.cpp
   unit/correction_fit_test.cpp
+  unit/lockstep_responder_test.cpp
 )
 
 evtol_gtest(validation_tests
@@ -167,3 +168,8 @@ set_tests_properties(FrontDoor.IdlGenerationIsDeterministic FrontDoor.ScriptsCar
 # Both install the same build (cmake --install, cpack): one at a time.
 set_tests_properties(FrontDoor.InstallAndBuildAConsumer FrontDoor.DebianPackageFliesTheHop
                      PROPERTIES RESOURCE_LOCK evtol_install)
+
+# The layering rules on CMake's own link graph (tools/layering/deps_graph.py): no new
+# forbidden edge, and a removed one leaves the script's list of known ones.
+add_test(NAME Layering.NoNewForbiddenLinkEdge
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/layering/deps_graph.py --check --source ${PROJECT_SOURCE_DIR})

@@ -38,6 +38,7 @@
 
 #include "common/program_info.h"
 #include "flight_control_stub/controller_log.h"
+#include "idl/lockstep_responder.h"
 #include "io_adapters/can/can_hil.h"
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
@@ -97,17 +98,10 @@ class WireController {
         rx_->on_hil_gps(f.message);
       } else if (id == mav::hil_sensor().id) {
         const std::uint64_t t = f.message.get_u64("time_usec");
-        if (have_last_ && t == last_time_usec_) {  // the sample again: the same answer
-          out.insert(out.end(), last_.begin(), last_.end());
-          continue;
-        }
-        if (have_last_ && t < last_time_usec_) {
-          spdlog::warn("sample time {} us after {} us: the sim was reset; the controller starts over", t,
-                       last_time_usec_);
-          restart();
-        }
-        cycle(f.message, t);
-        out.insert(out.end(), last_.begin(), last_.end());
+        const std::vector<std::uint8_t>& answer =
+            mavlink_answers_.respond(t, [&](std::uint64_t last) { reset_by_sim(t, last); },
+                                     [&] { return cycle(f.message, t); });
+        out.insert(out.end(), answer.begin(), answer.end());
       }
     }
     return out;
@@ -122,36 +116,38 @@ class WireController {
     const std::optional<evtol::SensorFrame> got = session.receive(f);
     if (!got) return {};
     const std::uint64_t t = static_cast<std::uint64_t>(got->time_ns / 1000);
-    if (have_last_ && t == last_time_usec_) return last_can_;  // the sample again: the same answer
-    if (have_last_ && t < last_time_usec_) {
-      spdlog::warn("sample time {} us after {} us: the sim was reset; the controller starts over", t, last_time_usec_);
-      restart();
-    }
-    evtol::SensorFrame s = *got;
-    s.frame = static_cast<std::uint64_t>(std::llround(static_cast<double>(s.time_ns) * 1e-9 / o_.frame_s));
-    const fcs::ControllerOutput& out = fc_->step(s);
-    last_can_ = session.encode_command(out.controls, out.armed, t);
-    last_time_usec_ = t;
-    have_last_ = true;
-    if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
-    progress_.report(*fc_, out, mission_.name);
-    return last_can_;
+    return can_answers_.respond(t, [&](std::uint64_t last) { reset_by_sim(t, last); }, [&] {
+      evtol::SensorFrame s = *got;
+      s.frame = static_cast<std::uint64_t>(std::llround(static_cast<double>(s.time_ns) * 1e-9 / o_.frame_s));
+      const fcs::ControllerOutput& out = fc_->step(s);
+      if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
+      progress_.report(*fc_, out, mission_.name);
+      return session.encode_command(out.controls, out.armed, t);
+    });
   }
 
  private:
   void restart() {
     fc_ = std::make_unique<fcs::FlightController>(config_, mission_);
     rx_ = std::make_unique<mav::HilReceiver>();
-    have_last_ = false;
+    mavlink_answers_.forget();
+    can_answers_.forget();
     progress_.reset();
     next_heartbeat_ns_ = 0;
   }
 
-  void cycle(const mav::Message& hil_sensor, std::uint64_t t_usec) {
+  void reset_by_sim(std::uint64_t t_usec, std::uint64_t last_usec) {
+    spdlog::warn("sample time {} us after {} us: the sim was reset; the controller starts over", t_usec, last_usec);
+    restart();
+  }
+
+  // One control cycle for a HIL_SENSOR: the frames to send (a HEARTBEAT once per sim
+  // second, HIL_ACTUATOR_CONTROLS).
+  std::vector<std::uint8_t> cycle(const mav::Message& hil_sensor, std::uint64_t t_usec) {
     evtol::SensorFrame s = rx_->on_hil_sensor(hil_sensor);
     s.frame = static_cast<std::uint64_t>(std::llround(static_cast<double>(s.time_ns) * 1e-9 / o_.frame_s));
     const fcs::ControllerOutput& out = fc_->step(s);
-    last_.clear();
+    std::vector<std::uint8_t> bytes;
     if (s.time_ns >= next_heartbeat_ns_) {
       mav::Message h(mav::heartbeat());
       h.set("type", 21);       // MAV_TYPE_VTOL_TILTROTOR
@@ -159,21 +155,20 @@ class WireController {
       h.set("base_mode", 1 + 32 + (out.armed ? 128 : 0));  // custom mode, HIL, armed
       h.set("system_status", out.armed ? 4 : 3);           // active / standby
       h.set("mavlink_version", 3);
-      append(h);
+      append(bytes, h);
       next_heartbeat_ns_ = s.time_ns + 1000000000;
     }
     const mav::Message cmd = mav::encode_actuator_controls(map_, out.controls, out.armed, t_usec);
-    append(cmd);
+    append(bytes, cmd);
     check_carried(cmd, out);
-    last_time_usec_ = t_usec;
-    have_last_ = true;
     if (log_) fcs::write_controller_log_row(log_, s.frame, *fc_);
     progress_.report(*fc_, out, mission_.name);
+    return bytes;
   }
 
-  void append(const mav::Message& m) {
+  void append(std::vector<std::uint8_t>& bytes, const mav::Message& m) {
     const std::vector<std::uint8_t> f = mav::encode_v2(m, seq_.next(), 1, 1);
-    last_.insert(last_.end(), f.begin(), f.end());
+    bytes.insert(bytes.end(), f.begin(), f.end());
   }
 
   // A channel map that cannot carry what the controller commands is said once, loudly.
@@ -207,11 +202,11 @@ class WireController {
   std::unique_ptr<mav::HilReceiver> rx_;
   mav::Parser parser_;
   mav::SequenceCounter seq_;
-  std::vector<std::uint8_t> last_;
-  std::vector<evtol::can::CanFrame> last_can_;
-  std::uint64_t last_time_usec_ = 0;
+  // The answer rule (idl/lockstep_responder.h), keyed by the sample time in us.
+  evtol::lockstep::Responder<std::vector<std::uint8_t>> mavlink_answers_;
+  evtol::lockstep::Responder<std::vector<evtol::can::CanFrame>> can_answers_;
   std::int64_t next_heartbeat_ns_ = 0;
-  bool have_last_ = false, warned_map_ = false;
+  bool warned_map_ = false;
   fcs::ProgressLog progress_;
 };
 

@@ -33,6 +33,7 @@
 #include "flight_control_stub/flight_controller.h"
 #include "flight_control_stub/progress_log.h"
 #include "idl/dds_context.h"
+#include "idl/lockstep_responder.h"
 #include "sim_core/math/units.h"
 #include "sim_core/node/conversions.h"
 
@@ -85,22 +86,22 @@ class Stub : public DataReaderListener {
     SampleInfo info;
     while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.vehicle_id() != o_.vehicle) continue;
-      if (have_last_ && s.frame() == last_frame_) {  // republished: the same answer
-        w_->write(&last_);
-        continue;
-      }
-      if (have_last_ && s.frame() < last_frame_) {
-        spdlog::warn("frame {} after {}: the sim was reset; the controller starts over", s.frame(), last_frame_);
-        restart();
-      }
-      const fcs::ControllerOutput& out = fc_->step(evtol::from_msg(s));
-      last_ = evtol::to_msg(out.controls, o_.vehicle, s.frame(), s.sim_time_ns(), out.armed, o_.name);
-      last_.flight_mode(to_msg(out.mode));
-      last_frame_ = s.frame();
-      have_last_ = true;
-      w_->write(&last_);
-      if (log_) fcs::write_controller_log_row(log_, s.frame(), *fc_);
-      progress_.report(*fc_, out, mission_.name);
+      msg::ActuatorCommand& answer = responder_.respond(
+          s.frame(),
+          [&](std::uint64_t last) {
+            spdlog::warn("frame {} after {}: the sim was reset; the controller starts over", s.frame(), last);
+            restart();
+          },
+          [&] {
+            const fcs::ControllerOutput& out = fc_->step(evtol::from_msg(s));
+            msg::ActuatorCommand c =
+                evtol::to_msg(out.controls, o_.vehicle, s.frame(), s.sim_time_ns(), out.armed, o_.name);
+            c.flight_mode(to_msg(out.mode));
+            if (log_) fcs::write_controller_log_row(log_, s.frame(), *fc_);
+            progress_.report(*fc_, out, mission_.name);
+            return c;
+          });
+      w_->write(&answer);
     }
   }
 
@@ -116,7 +117,7 @@ class Stub : public DataReaderListener {
  private:
   void restart() {
     fc_ = std::make_unique<fcs::FlightController>(config_, mission_);
-    have_last_ = false;
+    responder_.forget();
     progress_.reset();
   }
 
@@ -127,9 +128,7 @@ class Stub : public DataReaderListener {
   std::FILE* log_;
   std::mutex mutex_;
   std::unique_ptr<fcs::FlightController> fc_;
-  msg::ActuatorCommand last_;
-  std::uint64_t last_frame_ = 0;
-  bool have_last_ = false;
+  evtol::lockstep::Responder<msg::ActuatorCommand> responder_;  // the answer rule (idl/lockstep_responder.h)
   fcs::ProgressLog progress_;
 };
 
