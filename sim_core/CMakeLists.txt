@@ -14,6 +14,7 @@ add_library(sim_core
   components/fuselage.cpp
   aircraft/aircraft.cpp
   aircraft/aircraft_config.cpp
+  aircraft/actuator_layout.cpp
   config/config_node.cpp
   config/rotor_config.cpp
   config/lifting_surface_config.cpp

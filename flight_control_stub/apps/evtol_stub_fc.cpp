@@ -48,7 +48,7 @@
 #include "io_adapters/mavlink/channel_map.h"
 #include "io_adapters/mavlink/frame.h"
 #include "io_adapters/mavlink/hil_receiver.h"
-#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/math/units.h"
 
 namespace {
@@ -83,9 +83,9 @@ constexpr const char* kUsage =
 class WireController {
  public:
   WireController(const Options& o, fcs::ControllerConfig config, fcs::Mission mission, mav::ChannelMap map,
-                 const evtol::Aircraft& aircraft, std::FILE* log)
-      : o_(o), config_(std::move(config)), mission_(std::move(mission)), map_(std::move(map)), aircraft_(aircraft),
-        log_(log) {
+                 evtol::ActuatorLayout actuators, std::FILE* log)
+      : o_(o), config_(std::move(config)), mission_(std::move(mission)), map_(std::move(map)),
+        actuators_(std::move(actuators)), log_(log) {
     restart();
   }
 
@@ -174,7 +174,7 @@ class WireController {
   // A channel map that cannot carry what the controller commands is said once, loudly.
   void check_carried(const mav::Message& cmd, const fcs::ControllerOutput& out) {
     if (warned_map_ || !out.armed) return;
-    const mav::MappedCommand back = mav::map_actuator_controls(map_, cmd, aircraft_);
+    const mav::MappedCommand back = mav::map_actuator_controls(map_, cmd, actuators_);
     const auto& u = out.controls;
     for (std::size_t i = 0; i < u.rotor_collective_rad.size(); ++i) {
       const double dc = std::abs(back.controls.rotor_collective_rad[i] - u.rotor_collective_rad[i]);
@@ -196,7 +196,7 @@ class WireController {
   fcs::ControllerConfig config_;
   fcs::Mission mission_;
   mav::ChannelMap map_;
-  const evtol::Aircraft& aircraft_;
+  evtol::ActuatorLayout actuators_;
   std::FILE* log_;
   std::unique_ptr<fcs::FlightController> fc_;
   std::unique_ptr<mav::HilReceiver> rx_;
@@ -252,25 +252,25 @@ int main(int argc, char** argv) {
   fcs::ControllerConfig config;
   fcs::Mission mission;
   mav::ChannelMap map;
-  std::unique_ptr<evtol::Aircraft> aircraft;
+  evtol::ActuatorLayout actuators;
   std::unique_ptr<evtol::can::CanHilLayout> layout;
   try {
     config = fcs::load_controller_config(o.controller);
     mission = fcs::load_mission_file(o.mission);
     fcs::validate_mission(mission, config);
-    aircraft = std::make_unique<evtol::Aircraft>(evtol::load_aircraft_file(config.aircraft_file));
+    actuators = evtol::load_actuator_layout(config.aircraft_file);  // not the physics: its actuators
     if (o.protocol == "can") {
-      layout = std::make_unique<evtol::can::CanHilLayout>(evtol::can::load_dbc(o.dbc), aircraft->rotor_count(),
-                                                           aircraft->control_surface_count());
+      layout = std::make_unique<evtol::can::CanHilLayout>(evtol::can::load_dbc(o.dbc), actuators.rotor_count(),
+                                                           actuators.control_surface_count());
       evtol::can::slcan_bitrate_command(o.bitrate);
     } else {
       map = mav::load_channel_map(o.channel_map);
     }
-    if (!layout && (map.rotors != aircraft->rotor_count() || map.surfaces != aircraft->control_surface_count())) {
+    if (!layout && (map.rotors != actuators.rotor_count() || map.surfaces != actuators.control_surface_count())) {
       throw std::invalid_argument(o.channel_map + ": a map for " + std::to_string(map.rotors) + " rotors and " +
                                   std::to_string(map.surfaces) + " surfaces; the aircraft has " +
-                                  std::to_string(aircraft->rotor_count()) + " and " +
-                                  std::to_string(aircraft->control_surface_count()));
+                                  std::to_string(actuators.rotor_count()) + " and " +
+                                  std::to_string(actuators.control_surface_count()));
     }
   } catch (const std::exception& e) {
     std::cerr << "evtol_stub_fc: mission refused before take-off: " << e.what() << "\n";
@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   int rc = 0;
   try {
-    WireController wc(o, config, mission, map, *aircraft, log);
+    WireController wc(o, config, mission, map, actuators, log);
     std::unique_ptr<evtol::io::ByteLink> link;
     std::unique_ptr<evtol::can::CanPort> can_port;
     std::unique_ptr<evtol::can::CanFcSession> can_session;

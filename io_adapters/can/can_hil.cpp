@@ -148,12 +148,13 @@ CanHilLayout::CanHilLayout(Dbc dbc, int r, int s, std::string sim_node, std::str
   need("armed");
 }
 
-CanSimSession::CanSimSession(const CanHilLayout& layout, const Aircraft& aircraft)
-    : layout_(layout), aircraft_(aircraft) {
-  if (layout.rotors != aircraft.rotor_count() || layout.surfaces != aircraft.control_surface_count()) {
+CanSimSession::CanSimSession(const CanHilLayout& layout, ActuatorLayout actuators)
+    : layout_(layout), actuators_(std::move(actuators)) {
+  if (layout.rotors != actuators_.rotor_count() || layout.surfaces != actuators_.control_surface_count()) {
     throw DbcError(layout.dbc().file + ": a layout for " + std::to_string(layout.rotors) + " rotors and " +
                    std::to_string(layout.surfaces) + " surfaces; the aircraft has " +
-                   std::to_string(aircraft.rotor_count()) + " and " + std::to_string(aircraft.control_surface_count()));
+                   std::to_string(actuators_.rotor_count()) + " and " +
+                   std::to_string(actuators_.control_surface_count()));
   }
 }
 
@@ -211,7 +212,7 @@ std::vector<CanAnswer> CanSimSession::receive(const std::vector<CanFrame>& frame
     CanAnswer a;
     a.frame = match->first;
     a.sim_time_ns = match->second;
-    a.controls = aircraft_.make_controls();
+    a.controls = actuators_.make_controls();
     bool complete = true;
     auto value = [&](const std::string& n) {
       const auto it = values_.find(n);

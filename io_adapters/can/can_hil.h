@@ -26,7 +26,7 @@
 
 #include "io_adapters/can/can_frame.h"
 #include "io_adapters/can/dbc.h"
-#include "sim_core/aircraft/aircraft.h"
+#include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/sensors/sensor_suite.h"
 
 namespace evtol::can {
@@ -60,7 +60,7 @@ class CanHilLayout {
 
 class CanSimSession {
  public:
-  CanSimSession(const CanHilLayout& layout, const Aircraft& aircraft);
+  CanSimSession(const CanHilLayout& layout, ActuatorLayout actuators);
   std::vector<CanFrame> encode_sample(const SensorFrame& s);
   std::vector<CanAnswer> receive(const std::vector<CanFrame>& frames);
   void reset() { sent_.clear(); }
@@ -68,7 +68,7 @@ class CanSimSession {
 
  private:
   const CanHilLayout& layout_;
-  const Aircraft& aircraft_;
+  ActuatorLayout actuators_;
   std::map<std::string, double> values_;  // the latest command signal values
   std::deque<std::pair<std::uint64_t, std::pair<std::uint64_t, std::int64_t>>> sent_;  // time_us -> frame, ns
   CanHilStats stats_;

@@ -73,7 +73,7 @@ ChannelMap load_channel_map(const std::string& path) {
   return map;
 }
 
-MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, const Aircraft& a) {
+MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, const ActuatorLayout& a) {
   if (msg.def().id != hil_actuator_controls().id) throw std::invalid_argument("not a HIL_ACTUATOR_CONTROLS message");
   if (map.rotors != a.rotor_count() || map.surfaces != a.control_surface_count()) {
     throw std::invalid_argument("channel map for " + std::to_string(map.rotors) + " rotors and " +

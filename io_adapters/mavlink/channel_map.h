@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "io_adapters/mavlink/message.h"
-#include "sim_core/aircraft/aircraft.h"
+#include "sim_core/aircraft/actuator_layout.h"
 
 namespace evtol::mavlink {
 
@@ -51,7 +51,7 @@ struct MappedCommand {
 
 // Throws std::invalid_argument if the map was made for another rotor/surface count.
 MappedCommand map_actuator_controls(const ChannelMap& map, const Message& hil_actuator_controls,
-                                    const Aircraft& aircraft);
+                                    const ActuatorLayout& layout);
 
 // The inverse, for a controller that sends HIL_ACTUATOR_CONTROLS (the stub as a flight
 // controller behind a wire): control = (value - offset) / scale, clamped to -1..1, from

@@ -12,13 +12,13 @@ constexpr std::size_t kRemembered = 64;  // samples an answer may still refer to
 
 }  // namespace
 
-HilSimSession::HilSimSession(ChannelMap map, const Aircraft& aircraft, HilSessionConfig config)
-    : map_(std::move(map)), aircraft_(aircraft), config_(config) {
-  if (map_.rotors != aircraft.rotor_count() || map_.surfaces != aircraft.control_surface_count()) {
+HilSimSession::HilSimSession(ChannelMap map, ActuatorLayout layout, HilSessionConfig config)
+    : map_(std::move(map)), layout_(std::move(layout)), config_(config) {
+  if (map_.rotors != layout_.rotor_count() || map_.surfaces != layout_.control_surface_count()) {
     throw std::invalid_argument("channel map for " + std::to_string(map_.rotors) + " rotors and " +
                                 std::to_string(map_.surfaces) + " surfaces, the aircraft has " +
-                                std::to_string(aircraft.rotor_count()) + " and " +
-                                std::to_string(aircraft.control_surface_count()));
+                                std::to_string(layout_.rotor_count()) + " and " +
+                                std::to_string(layout_.control_surface_count()));
   }
 }
 
@@ -85,7 +85,7 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
     a.frame = match->frame;
     a.sim_time_ns = match->time_ns;
     try {
-      a.command = map_actuator_controls(map_, f.message, aircraft_);
+      a.command = map_actuator_controls(map_, f.message, layout_);
     } catch (const std::invalid_argument&) {
       ++stats_.bad_answers;
       continue;

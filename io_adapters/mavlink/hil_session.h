@@ -42,8 +42,9 @@ struct HilSessionStats {
 
 class HilSimSession {
  public:
-  // The map is checked against the aircraft here (std::invalid_argument on a mismatch).
-  HilSimSession(ChannelMap map, const Aircraft& aircraft, HilSessionConfig config = {});
+  // The map is checked against the aircraft's actuators here (std::invalid_argument on a
+  // mismatch).
+  HilSimSession(ChannelMap map, ActuatorLayout layout, HilSessionConfig config = {});
 
   std::vector<std::uint8_t> encode_sample(const SensorFrame& s, const VehicleTruth* truth);
   std::vector<HilAnswer> receive(std::span<const std::uint8_t> bytes);
@@ -62,7 +63,7 @@ class HilSimSession {
   };
   void append(std::vector<std::uint8_t>& out, const Message& m);
   ChannelMap map_;
-  const Aircraft& aircraft_;
+  ActuatorLayout layout_;
   HilSessionConfig config_;
   Parser parser_;
   SequenceCounter seq_;

@@ -28,7 +28,7 @@
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
 #include "io_adapters/node/hil_bridge.h"
-#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/actuator_layout.h"
 
 namespace {
 
@@ -40,8 +40,8 @@ struct CanWire {
   using Received = std::vector<evtol::can::CanFrame>;
 
   CanWire(std::string spec, std::string role, int bitrate, const evtol::can::CanHilLayout& layout,
-          const evtol::Aircraft& aircraft)
-      : spec_(std::move(spec)), role_(std::move(role)), bitrate_(bitrate), session_(layout, aircraft) {}
+          evtol::ActuatorLayout actuators)
+      : spec_(std::move(spec)), role_(std::move(role)), bitrate_(bitrate), session_(layout, std::move(actuators)) {}
 
   std::shared_ptr<Link> open(int timeout_ms) { return evtol::can::open_can_port(spec_, role_, bitrate_, timeout_ms); }
   Payload encode(const evtol::SensorFrame& s) { return session_.encode_sample(s); }
@@ -120,15 +120,15 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(o.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [can] [%l] %v");
-  std::unique_ptr<evtol::Aircraft> aircraft;
   std::unique_ptr<evtol::can::CanHilLayout> layout;
   std::unique_ptr<CanWire> wire;
   try {
-    aircraft = std::make_unique<evtol::Aircraft>(evtol::load_aircraft_file(o.aircraft));
-    layout = std::make_unique<evtol::can::CanHilLayout>(evtol::can::load_dbc(dbc), aircraft->rotor_count(),
-                                                         aircraft->control_surface_count());
+    // The aircraft's actuators only: the adapter never builds the physics.
+    evtol::ActuatorLayout actuators = evtol::load_actuator_layout(o.aircraft);
+    layout = std::make_unique<evtol::can::CanHilLayout>(evtol::can::load_dbc(dbc), actuators.rotor_count(),
+                                                         actuators.control_surface_count());
     evtol::can::slcan_bitrate_command(bitrate);
-    wire = std::make_unique<CanWire>(o.link, role, bitrate, *layout, *aircraft);
+    wire = std::make_unique<CanWire>(o.link, role, bitrate, *layout, std::move(actuators));
   } catch (const std::exception& e) {
     std::cerr << "can_adapter: " << e.what() << "\n";
     return 2;

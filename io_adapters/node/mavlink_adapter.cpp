@@ -23,7 +23,7 @@
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
 #include "io_adapters/node/hil_bridge.h"
-#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/actuator_layout.h"
 
 namespace {
 
@@ -34,8 +34,8 @@ struct MavlinkWire {
   using Payload = std::vector<std::uint8_t>;
   using Received = std::vector<std::uint8_t>;
 
-  MavlinkWire(std::string spec, evtol::mavlink::ChannelMap map, const evtol::Aircraft& aircraft, int state_every)
-      : spec_(std::move(spec)), session_(std::move(map), aircraft, {state_every, 1.0, 1, 51}) {}
+  MavlinkWire(std::string spec, evtol::mavlink::ChannelMap map, evtol::ActuatorLayout actuators, int state_every)
+      : spec_(std::move(spec)), session_(std::move(map), std::move(actuators), {state_every, 1.0, 1, 51}) {}
 
   std::shared_ptr<Link> open(int timeout_ms) { return evtol::io::open_link(spec_, timeout_ms); }
   Payload encode(const evtol::SensorFrame& s) { return session_.encode_sample(s, truth_ ? &*truth_ : nullptr); }
@@ -106,11 +106,11 @@ int main(int argc, char** argv) {
   if (state_every < 0) usage("--state-every must be >= 0");
   spdlog::set_level(spdlog::level::from_str(o.level));
   spdlog::set_pattern("[%H:%M:%S.%e] [mavlink] [%l] %v");
-  std::unique_ptr<evtol::Aircraft> aircraft;
   std::unique_ptr<MavlinkWire> wire;
   try {
-    aircraft = std::make_unique<evtol::Aircraft>(evtol::load_aircraft_file(o.aircraft));
-    wire = std::make_unique<MavlinkWire>(o.link, evtol::mavlink::load_channel_map(channel_map), *aircraft, state_every);
+    // The aircraft's actuators only: the adapter never builds the physics.
+    wire = std::make_unique<MavlinkWire>(o.link, evtol::mavlink::load_channel_map(channel_map),
+                                         evtol::load_actuator_layout(o.aircraft), state_every);
   } catch (const std::exception& e) {
     std::cerr << "mavlink_serial_adapter: " << e.what() << "\n";
     return 2;

@@ -29,7 +29,7 @@
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "idl/dds_context.h"
-#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/math/units.h"
 #include "sim_core/node/conversions.h"
 
@@ -52,7 +52,7 @@ struct Options {
 
 class Echo : public DataReaderListener {
  public:
-  Echo(const Options& o, const evtol::Aircraft& a, DataWriter* w) : o_(o), controls_(a.make_controls()), w_(w) {}
+  Echo(const Options& o, const evtol::ActuatorLayout& a, DataWriter* w) : o_(o), controls_(a.make_controls()), w_(w) {}
 
   void on_data_available(DataReader* reader) override {
     msg::SensorSample s;
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   try {
-    const evtol::Aircraft aircraft(evtol::load_aircraft_file(o.aircraft));
+    const evtol::ActuatorLayout aircraft = evtol::load_actuator_layout(o.aircraft);
     std::unique_ptr<Echo> echo;  // outlives the participant that calls it
     evtol::dds::Participant p(o.profiles.empty() ? evtol::dds::default_profiles_file() : o.profiles, o.domain, o.name);
     DataWriter* w = p.writer(p.topic<msg::ActuatorCommandPubSubType>(evtol::dds::kActuatorsTopic),

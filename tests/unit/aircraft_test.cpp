@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/rotor_steady.h"
 #include "sim_core/dynamics/rk4.h"
@@ -252,6 +253,36 @@ TEST(Aircraft, NoLiftingSurfaceCutsARotorDisc) {
   EXPECT_GT(points_in_discs(paper, 0.0), 0);
   const Aircraft quad(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/quad_tiltrotor.yaml"));
   for (double tilt = 0.0; tilt <= 95.0; tilt += 5.0) EXPECT_EQ(points_in_discs(quad, deg_to_rad(tilt)), 0) << tilt;
+}
+
+
+// The actuator layout read from the file (what adapters and controllers take) is the built
+// aircraft's: the same rotor and surface counts, the same command sizes, names in file order.
+TEST(ActuatorLayout, IsTheBuiltAircraftsForEveryShippedAircraft) {
+  for (const char* file : {"paper_evtol.yaml", "quad_tiltrotor.yaml"}) {
+    const std::string path = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/" + file;
+    const ActuatorLayout layout = load_actuator_layout(path);
+    const Aircraft aircraft(load_aircraft_file(path));
+    EXPECT_EQ(layout.rotor_count(), aircraft.rotor_count()) << file;
+    EXPECT_EQ(layout.control_surface_count(), aircraft.control_surface_count()) << file;
+    const AircraftControls a = layout.make_controls(), b = aircraft.make_controls();
+    EXPECT_EQ(a.rotor_speed_radps.size(), b.rotor_speed_radps.size()) << file;
+    EXPECT_EQ(a.rotor_collective_rad.size(), b.rotor_collective_rad.size()) << file;
+    EXPECT_EQ(a.tilt_cmd_rad.size(), b.tilt_cmd_rad.size()) << file;
+    EXPECT_EQ(a.deflection_rad.size(), b.deflection_rad.size()) << file;
+    EXPECT_EQ(layout, actuator_layout(aircraft.params())) << file;
+  }
+  const ActuatorLayout paper = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
+  EXPECT_EQ(paper.rotor_names.front(), "outer_front_right");
+  EXPECT_EQ(paper.rotor_names.back(), "rear_left");
+  EXPECT_EQ(paper.surface_names,
+            (std::vector<std::string>{"aileron_right", "aileron_left", "ruddervator_right", "ruddervator_left"}));
+}
+
+TEST(ActuatorLayout, ABadAircraftFileIsRefusedNamingIt) {
+  const std::string e = test::config_error_of(
+      [] { load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/no_such_aircraft.yaml"); });
+  EXPECT_NE(e.find("no_such_aircraft.yaml"), std::string::npos) << e;
 }
 
 }  // namespace

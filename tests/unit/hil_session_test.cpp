@@ -11,14 +11,15 @@
 
 #include "io_adapters/mavlink/crc.h"
 #include "io_adapters/mavlink/hil_messages.h"
-#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/math/units.h"
 
 namespace evtol::mavlink {
 namespace {
 
-const Aircraft& paper() {
-  static const Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml"));
+// The paper aircraft's actuators (what the wire codecs take; the physics is not built).
+const ActuatorLayout& paper() {
+  static const ActuatorLayout a = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
   return a;
 }
 

@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/math/units.h"
 #include "support/config_error.h"
 
@@ -22,8 +22,9 @@ namespace {
 
 const std::string kMap = std::string(EVTOL_SOURCE_DIR) + "/config/mavlink/paper_evtol_channels.yaml";
 
-const Aircraft& paper() {
-  static const Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml"));
+// The paper aircraft's actuators (what the wire codecs take; the physics is not built).
+const ActuatorLayout& paper() {
+  static const ActuatorLayout a = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
   return a;
 }
 
