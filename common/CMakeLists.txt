@@ -12,5 +12,5 @@ add_library(evtol_common program_info.cpp)
 add_dependencies(evtol_common evtol_build_info)
 target_include_directories(evtol_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(evtol_common PRIVATE evtol_warnings)
+target_link_libraries(evtol_common PRIVATE spdlog::spdlog evtol_warnings)
 set_target_properties(evtol_common PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,6 +4,8 @@
 #include <iostream>
 #include <system_error>
 
+#include <spdlog/spdlog.h>
+
 #include "evtol/build_info.h"  // generated: kVersion, kGitCommit, kSourceDir
 
 namespace evtol::program {
@@ -46,6 +48,16 @@ void handle_standard_flags(int argc, char** argv, std::string_view program, std:
       std::exit(0);
     }
   }
+}
+
+std::string set_log_level(const std::string& name) {
+  for (const char* known : {"trace", "debug", "info", "warn", "error", "critical", "off"}) {
+    if (name == known) {
+      spdlog::set_level(spdlog::level::from_str(name));
+      return "";
+    }
+  }
+  return "--log-level: expected trace, debug, info, warn, error, critical or off, got '" + name + "'";
 }
 
 }  // namespace evtol::program

@@ -28,4 +28,10 @@ std::filesystem::path data_dir();
 // and exits 0. Call it first in main, before any other argument is read.
 void handle_standard_flags(int argc, char** argv, std::string_view program, std::string_view usage);
 
+// Sets spdlog's level from a --log-level value (trace, debug, info, warn, error, critical,
+// off). Returns the error for a bad name ("--log-level: expected ..., got 'x'"), empty when
+// set: spdlog's own from_str answers "off" to any name it does not know, so a typo would
+// silence the program.
+std::string set_log_level(const std::string& name);
+
 }  // namespace evtol::program

@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
   if (o.protocol == "can" && o.dbc.empty()) usage("--dbc is required with --protocol can");
   if (!o.role.empty() && o.role != "host" && o.role != "device") usage("--slcan-role: expected host or device");
   if (!(o.frame_s > 0.0)) usage("--frame-s must be > 0");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [stub-fc] [%l] %v");
   fcs::ControllerConfig config;
   fcs::Mission mission;

@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     }
   }
   if (o.controller.empty() || o.mission.empty()) usage("--controller and --mission are required");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [stub] [%l] %v");
   fcs::ControllerConfig config;
   fcs::Mission mission;

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   if (o.link.rfind("serial:", 0) != 0 && o.link.rfind("pty:", 0) != 0 && o.link.rfind("socketcan:", 0) != 0) {
     usage("--link: expected serial:DEVICE[:BAUD], pty:PATH or socketcan:IFNAME");
   }
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [can] [%l] %v");
   std::unique_ptr<evtol::can::CanHilLayout> layout;
   std::unique_ptr<CanWire> wire;

@@ -26,6 +26,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
   }
   if (o.port < 0 || o.port > 65535) args.fail("--port must be 0-65535");
   if (o.rate_hz < 0) args.fail("--rate-hz must be >= 0 (0: every sample)");
-  spdlog::set_level(spdlog::level::from_str(o.c.level));
+  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_monitor] [%l] %v");
   std::unique_ptr<evtol::monitor::FoxgloveServer> server;
   try {

@@ -24,6 +24,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "evtol_msgs/sim_controlPubSubTypes.h"
@@ -153,7 +154,7 @@ int main(int argc, char** argv) {
     else args.unknown();
   }
   if (o.out.empty()) args.fail("--out FILE.mcap is required");
-  spdlog::set_level(spdlog::level::from_str(o.c.level));
+  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_record] [%l] %v");
   evtol::node::stop_on_signals(g_stop);
 

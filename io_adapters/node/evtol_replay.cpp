@@ -28,6 +28,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
+#include "common/program_info.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "evtol_msgs/sim_statusPubSubTypes.h"
@@ -205,7 +206,7 @@ int main(int argc, char** argv) {
     else args.unknown();
   }
   if (o.in.empty()) args.fail("--in FILE.mcap is required");
-  spdlog::set_level(spdlog::level::from_str(o.c.level));
+  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_replay] [%l] %v");
   Recording rec;
   try {

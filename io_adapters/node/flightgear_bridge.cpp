@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     } else args.unknown();
   }
   if (o.every < 1) usage("--every must be >= 1");
-  spdlog::set_level(spdlog::level::from_str(o.c.level));
+  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [flightgear] [%l] %v");
   std::unique_ptr<evtol::io::UdpLink> link;
   try {

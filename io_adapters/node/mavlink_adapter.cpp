@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
     usage("--link, --channel-map and --aircraft are required");
   }
   if (state_every < 0) usage("--state-every must be >= 0");
-  spdlog::set_level(spdlog::level::from_str(o.level));
+  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [mavlink] [%l] %v");
   std::unique_ptr<MavlinkWire> wire;
   try {

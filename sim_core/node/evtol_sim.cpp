@@ -99,9 +99,7 @@ int main(int argc, char** argv) {
     }
   }
   if (o.scenario_file.empty()) usage("--scenario is required");
-  const auto lvl = spdlog::level::from_str(level);
-  if (lvl == spdlog::level::off && level != "off") usage("--log-level: unknown level '" + level + "'");
-  spdlog::set_level(lvl);
+  if (const std::string e = evtol::program::set_log_level(level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_sim] [%l] %v");
 
   if (rt_priority > 0) {

@@ -92,6 +92,31 @@ for p in "${programs[@]}"; do
   [[ $failures -eq $before ]] && echo "ok   $name: --help, --version $version, a bogus option exits 2"
 done
 
+# A log level spdlog does not know is a bad command line (exit 2, naming the option), not a
+# silent "off": each program with --log-level, given everything else it requires.
+cfg=$src/config
+declare -A needs=(
+  [sim_core/evtol_sim]="--scenario $cfg/scenarios/paper_ground.yaml"
+  [flight_control_stub/evtol_stub]="--controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml"
+  [flight_control_stub/evtol_stub_fc]="--controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml --channel-map $cfg/mavlink/paper_evtol_channels.yaml --link pty:$tmp/tty"
+  [io_adapters/mavlink_serial_adapter]="--link pty:$tmp/tty --channel-map $cfg/mavlink/paper_evtol_channels.yaml --aircraft $cfg/aircraft/paper_evtol.yaml"
+  [io_adapters/can_adapter]="--link pty:$tmp/tty --dbc $cfg/can/paper_evtol.dbc --aircraft $cfg/aircraft/paper_evtol.yaml"
+  [io_adapters/flightgear_bridge]=""
+  [io_adapters/evtol_record]="--out $tmp/r.mcap"
+  [io_adapters/evtol_replay]="--in $tmp/r.mcap"
+  [io_adapters/evtol_monitor]=""
+)
+for p in "${!needs[@]}"; do
+  name=$(basename "$p")
+  # shellcheck disable=SC2086  # the required options are words
+  run "$build/$p" ${needs[$p]} --log-level bogus
+  if [[ $rc -ne 2 ]] || ! grep -q -- "--log-level" "$tmp/err"; then
+    fail "$name --log-level bogus: $(status_word $rc), want exit 2 naming --log-level ($(said))"
+  else
+    echo "ok   $name --log-level bogus: exit 2"
+  fi
+done
+
 for script in "$src"/deploy/*.sh; do
   name=deploy/$(basename "$script")
   if ! grep -q -- '--help' "$script"; then
