@@ -173,3 +173,6 @@ set_tests_properties(FrontDoor.InstallAndBuildAConsumer FrontDoor.DebianPackageF
 # forbidden edge, and a removed one leaves the script's list of known ones.
 add_test(NAME Layering.NoNewForbiddenLinkEdge
          COMMAND ${PROJECT_SOURCE_DIR}/tools/layering/deps_graph.py --check --source ${PROJECT_SOURCE_DIR})
+# The same for the folder-level include graph (tools/layering/include_graph.py).
+add_test(NAME Layering.NoNewForbiddenIncludeOrFolderLoop
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/layering/include_graph.py --check --source ${PROJECT_SOURCE_DIR})

@@ -5,7 +5,7 @@
 #include "io_adapters/link/pty_link.h"
 #include "io_adapters/link/tcp_link.h"
 #include "io_adapters/link/udp_link.h"
-#include "io_adapters/serial/serial_port.h"
+#include "io_adapters/link/serial_port.h"
 
 namespace evtol::io {
 namespace {

@@ -2,7 +2,7 @@
 // The board end of a pseudo-terminal pair, for a controller that plays the flight
 // controller on a serial wire (the stub as FC): it opens the master side, puts the
 // terminal in raw 8N1 mode and makes `link_path` a symbolic link to the slave device,
-// which the adapter opens as its serial port (io_adapters/serial/serial_port.h). While no
+// which the adapter opens as its serial port (io_adapters/link/serial_port.h). While no
 // adapter has the slave open, reads time out and writes are dropped (a board talking to
 // an unplugged cable); an adapter that closes and reopens the device reconnects.
 // Removes the symbolic link when destroyed.

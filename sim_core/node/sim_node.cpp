@@ -393,9 +393,8 @@ class SimNode {
     }
     if (state_ != RunState::kStopped) set_state(RunState::kStopped, "stopped");
     publish_status();
-    // Let the reliable final status reach the readers before the participant goes (it
-    // returns as soon as they have it; 0.5 s was too short on a loaded 2-core CI machine:
-    // a test's probe missed the final STOPPED status twice in four runs).
+    // Let the reliable final status reach the readers before the participant goes: it
+    // returns as soon as they have it, and 3 s leaves room for a loaded 2-core machine.
     status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(3, 0));
     report();
     if (log_) std::fflush(log_);

@@ -6,8 +6,7 @@
 #                                      the same tree gives the same run
 #   tests/fuzz/run_fuzz.sh SECONDS     exploring: random seed, SECONDS per target
 # Exit non-zero when a target finds a crash, a hang or a sanitizer error (its input is
-# kept in build-fuzz/artifacts/). The first CI run found one: std::stoi throwing on a
-# DBC number too large for an int (now a DbcError, tests/unit/can_codec_test.cpp).
+# kept in build-fuzz/artifacts/); turn each finding into a unit test of the parser.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-}

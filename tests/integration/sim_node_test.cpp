@@ -99,8 +99,7 @@ struct Probe {
     if (fill) fill(c);
     control->write(&c);
   }
-  // Waits until the latest status satisfies pred. On a time-out it says what it last saw
-  // (on a loaded machine a probe once saw no new status for 8 s; the reason is not known).
+  // Waits until the latest status satisfies pred. On a time-out it says what it last saw.
   bool wait_status(std::function<bool(const msg::SimStatus&)> pred, double timeout_s) {
     const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
     while (Clock::now() < end) {
@@ -294,8 +293,8 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
   o.timeout_s = 0.3;
   o.policy = "stop";
   auto sim = start_sim(write_scenario(o), {"--frames", "1000"});
-  // The probe first sees the sim (holding): the run then lasts about a second, and on a
-  // loaded machine discovery alone can take longer, so the probe missed the final status.
+  // The probe first sees the sim (holding): the run then lasts about a second, which on a
+  // loaded machine can be shorter than discovery.
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus&) { return true; }, 15.0)) << sim->log();
   auto echo = start_echo("silent", {"--silent-after", "50"});
   EXPECT_EQ(sim->wait(30.0), 3) << sim->log();
@@ -309,7 +308,7 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
 TEST_F(SimNodeTest, LockstepTimeoutPolicyHoldLastKeepsGoing) {
   Probe probe;
   ScenarioOptions o;
-  o.timeout_s = 0.25;  // long enough that an answer on a loaded machine is not late (0.1 s was not)
+  o.timeout_s = 0.25;  // long enough that an answer on a loaded 2-core machine is not late
   o.policy = "hold_last";
   auto echo = start_echo("silent", {"--silent-after", "20"});
   auto sim = start_sim(write_scenario(o), {"--frames", "40"});

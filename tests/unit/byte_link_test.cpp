@@ -14,7 +14,7 @@
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/link/pty_link.h"
 #include "io_adapters/link/tcp_link.h"
-#include "io_adapters/serial/serial_port.h"
+#include "io_adapters/link/serial_port.h"
 #include "support/test_domain.h"
 
 namespace evtol::io {

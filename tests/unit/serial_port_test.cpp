@@ -2,7 +2,7 @@
 // adapters' tests use ptys the same way): MAVLink frames cross byte-exact at 921600
 // baud, in both directions, and a silent wire times out instead of blocking.
 
-#include "io_adapters/serial/serial_port.h"
+#include "io_adapters/link/serial_port.h"
 
 #include <fcntl.h>
 #include <pty.h>

@@ -1,4 +1,4 @@
-#include "io_adapters/serial/serial_port.h"
+#include "io_adapters/link/serial_port.h"
 
 #include <fcntl.h>
 #include <poll.h>
