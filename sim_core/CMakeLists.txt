@@ -5,7 +5,7 @@ add_library(sim_core
   dynamics/rigid_body.cpp
   aero/airfoil_table.cpp
   aero/post_stall.cpp
-  aero/airfoil_loader.cpp
+  config/airfoil_loader.cpp
   components/pitt_peters_inflow.cpp
   components/rotor.cpp
   components/vortex_lattice.cpp
@@ -19,7 +19,7 @@ add_library(sim_core
   config/rotor_config.cpp
   config/lifting_surface_config.cpp
   config/fuselage_config.cpp
-  analysis/rotor_steady.cpp
+  components/rotor_steady.cpp
   analysis/trim.cpp
   analysis/averaged_dynamics.cpp
   analysis/modes.cpp

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
 

@@ -11,7 +11,7 @@
 // ruddervator/elevator deflection (-p, trailing edge up for nose up) on every
 // control surface whose name contains "ruddervator" or "elevator".
 // Rotor inflow states are at their steady values for the trim flow
-// (analysis/rotor_steady.h), and the accelerations are averaged over one blade
+// (components/rotor_steady.h), and the accelerations are averaged over one blade
 // passage of azimuth. Newton's method with a finite-difference Jacobian, started from
 // the request's collective guess and, if that does not converge, from a ladder of
 // others (5-40 deg); a trim that does not converge is reported with its residual,

@@ -24,7 +24,7 @@
 #include <string>
 
 #include "common/program_info.h"
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/apps/plot_python.h"
 #include "sim_core/config/config_node.h"
 #include "sim_core/interference/interference.h"

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/config/rotor_config.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "sim_core/aero/airfoil_loader.h"
+#include "sim_core/config/airfoil_loader.h"
 #include "sim_core/math/units.h"
 
 namespace evtol {

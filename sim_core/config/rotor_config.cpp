@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <map>
 
-#include "sim_core/aero/airfoil_loader.h"
+#include "sim_core/config/airfoil_loader.h"
 #include "sim_core/math/interpolation.h"
 #include "sim_core/math/units.h"
 

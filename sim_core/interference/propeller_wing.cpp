@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/config/rotor_config.h"
 
 namespace evtol {

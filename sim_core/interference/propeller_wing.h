@@ -12,7 +12,7 @@
 //       - {rotor: ../rotors/prowim_propeller.yaml, hub_position_body_m: [0.2618, 0.3, 0], direction: ccw}
 //
 // Each unit's orientation is its rotor file's hub orientation; `direction` overrides the
-// rotor file's. The rotor's steady state comes from analysis/rotor_steady.h in the free
+// rotor file's. The rotor's steady state comes from components/rotor_steady.h in the free
 // stream (the wing does not act back upstream, paper 4).
 
 #include <optional>

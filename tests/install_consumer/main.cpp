@@ -12,7 +12,7 @@
 #include "evtol_msgs/sensor_sample.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "flight_control_stub/controller_config.h"
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/config/rotor_config.h"
 
 int main() {

@@ -11,7 +11,7 @@
 
 #include "sim_core/aircraft/actuator_layout.h"
 #include "sim_core/aircraft/aircraft_config.h"
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/dynamics/rk4.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_core/aero/airfoil_loader.h"
+#include "sim_core/config/airfoil_loader.h"
 #include "sim_core/config/config_node.h"
 #include "sim_core/math/units.h"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/config/rotor_config.h"
 #include "sim_core/dynamics/rigid_body.h"
 #include "sim_core/dynamics/rk4.h"

@@ -149,7 +149,7 @@ TEST(VortexLattice, UniformExternalVelocityEqualsAChangedFreeStream) {
 }  // namespace
 }  // namespace evtol
 
-#include "sim_core/aero/airfoil_loader.h"
+#include "sim_core/config/airfoil_loader.h"
 
 namespace evtol {
 namespace {

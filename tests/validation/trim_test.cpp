@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_core/aircraft/aircraft_config.h"
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
 #include "support/data_file.h"

@@ -50,11 +50,8 @@ RULES = [
     (WIRE, DDS, "wire codecs include no DDS or node code"),
 ]
 
-# Today's findings: the folder loops the layering issue lists.
-KNOWN = {
-    "loop: sim_core/aero -> sim_core/components -> sim_core/config",
-    "loop: sim_core/aircraft -> sim_core/analysis -> sim_core/interference",
-}
+# Findings accepted for now (none: a new one fails the test).
+KNOWN = set()
 
 
 def read_edges(source):

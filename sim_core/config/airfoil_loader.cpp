@@ -1,4 +1,4 @@
-#include "sim_core/aero/airfoil_loader.h"
+#include "sim_core/config/airfoil_loader.h"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "sim_core/analysis/rotor_steady.h"
+#include "sim_core/components/rotor_steady.h"
 
 #include <span>
 #include <vector>
