@@ -47,8 +47,8 @@ std::map<std::string, std::string> read_env(const std::string& path) {
   return env;
 }
 
-// ExecStart of a unit, split on spaces, ${VAR} replaced from env (systemd's expansion of
-// whole-word variables).
+// ExecStart of a unit, split on spaces, ${VAR} replaced from env as one word and $VAR split
+// at spaces into zero or more words (systemd's two expansions of whole-word variables).
 std::vector<std::string> exec_start(const std::string& unit, const std::map<std::string, std::string>& env) {
   std::ifstream f(unit);
   for (std::string line; std::getline(f, line);) {
@@ -60,6 +60,12 @@ std::vector<std::string> exec_start(const std::string& unit, const std::map<std:
         const auto it = env.find(w.substr(2, w.size() - 3));
         EXPECT_NE(it, env.end()) << unit << ": " << w << " is not in evtol.env";
         w = it == env.end() ? "" : it->second;
+      } else if (w.size() > 1 && w[0] == '$') {
+        const auto it = env.find(w.substr(1));
+        EXPECT_NE(it, env.end()) << unit << ": " << w << " is not in evtol.env";
+        std::istringstream parts(it == env.end() ? "" : it->second);
+        for (std::string part; parts >> part;) argv.push_back(part);
+        continue;
       }
       argv.push_back(w);
     }
@@ -100,6 +106,15 @@ TEST(BenchServices, InstalledUnitsPassSystemdsCheckAndTheirCommandsFly) {
 
   // The sim and stub services' command lines, with the bench's settings edited for a test.
   auto env = read_env((d / "etc" / "evtol.env").string());
+  // The FlightGear bridge's extra options: none by default, any number when set.
+  const std::string bridge_unit = (d / "units" / "evtol-flightgear-bridge.service").string();
+  EXPECT_EQ(exec_start(bridge_unit, env).back(), env["EVTOL_DDS_PROFILES"]);
+  auto fg_env = env;
+  fg_env["EVTOL_FLIGHTGEAR_ARGS"] = "--origin 37.6189,-122.3750,4";
+  const std::vector<std::string> bridge_argv = exec_start(bridge_unit, fg_env);
+  ASSERT_GE(bridge_argv.size(), 2u);
+  EXPECT_EQ(bridge_argv[bridge_argv.size() - 2], "--origin");
+  EXPECT_EQ(bridge_argv.back(), "37.6189,-122.3750,4");
   EXPECT_EQ(env["EVTOL_SIM_MODE"], "realtime");
   env["EVTOL_SIM_MODE"] = "lockstep";
   env["EVTOL_DDS_DOMAIN"] = std::to_string(test::test_domain());
