@@ -10,7 +10,7 @@ target_link_libraries(evtol_fly PRIVATE evtol_common evtol_fcs evtol_warnings)
 
 # The DDS participant around the library (the only part of the stub that links Fast DDS).
 add_executable(evtol_stub node/evtol_stub.cpp)
-target_link_libraries(evtol_stub PRIVATE evtol_common evtol_fcs evtol_node evtol_warnings)
+target_link_libraries(evtol_stub PRIVATE evtol_common evtol_fcs evtol_conversions evtol_warnings)
 
 # The stub as a flight controller behind a wire (MAVLink HIL; io_adapters/): no DDS.
 add_executable(evtol_stub_fc apps/evtol_stub_fc.cpp)

@@ -27,20 +27,20 @@ target_link_libraries(evtol_flightgear PUBLIC sim_core PRIVATE evtol_warnings)
 
 # The adapter processes (the only part of io_adapters that links Fast DDS).
 add_executable(mavlink_serial_adapter node/mavlink_adapter.cpp)
-target_link_libraries(mavlink_serial_adapter PRIVATE evtol_common evtol_mavlink_hil evtol_serial evtol_node evtol_warnings)
+target_link_libraries(mavlink_serial_adapter PRIVATE evtol_common evtol_mavlink_hil evtol_serial evtol_conversions evtol_warnings)
 add_executable(can_adapter node/can_adapter.cpp)
-target_link_libraries(can_adapter PRIVATE evtol_common evtol_can evtol_serial evtol_node evtol_warnings)
+target_link_libraries(can_adapter PRIVATE evtol_common evtol_can evtol_serial evtol_conversions evtol_warnings)
 add_executable(flightgear_bridge node/flightgear_bridge.cpp)
-target_link_libraries(flightgear_bridge PRIVATE evtol_common evtol_flightgear evtol_serial evtol_node evtol_warnings)
+target_link_libraries(flightgear_bridge PRIVATE evtol_common evtol_flightgear evtol_serial evtol_conversions evtol_warnings)
 
 # Recording: MCAP files (our writer and reader, no DDS) and the DDS sample codec.
 add_library(evtol_recording recording/mcap_writer.cpp recording/mcap_reader.cpp)
 target_include_directories(evtol_recording PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_recording PRIVATE evtol_warnings)
 add_executable(evtol_record node/evtol_record.cpp)
-target_link_libraries(evtol_record PRIVATE evtol_common evtol_recording evtol_node evtol_warnings)
+target_link_libraries(evtol_record PRIVATE evtol_common evtol_recording evtol_conversions evtol_warnings)
 add_executable(evtol_replay node/evtol_replay.cpp)
-target_link_libraries(evtol_replay PRIVATE evtol_common evtol_recording evtol_node evtol_warnings)
+target_link_libraries(evtol_replay PRIVATE evtol_common evtol_recording evtol_conversions evtol_warnings)
 
 # The live monitor: HTTP/WebSocket (RFC 6455), JSON, the Foxglove WebSocket protocol server
 # (no DDS), and its page, embedded at configure time (monitor_page.h, not committed).
@@ -53,4 +53,4 @@ add_library(evtol_monitor_ws monitor/websocket.cpp monitor/json.cpp monitor/foxg
 target_include_directories(evtol_monitor_ws PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(evtol_monitor_ws PRIVATE evtol_warnings)
 add_executable(evtol_monitor node/evtol_monitor.cpp)
-target_link_libraries(evtol_monitor PRIVATE evtol_common evtol_monitor_ws evtol_node evtol_warnings)
+target_link_libraries(evtol_monitor PRIVATE evtol_common evtol_monitor_ws evtol_conversions evtol_warnings)

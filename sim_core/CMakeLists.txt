@@ -63,8 +63,12 @@ set_target_properties(evtol_vpm_tool PROPERTIES OUTPUT_NAME evtol_vpm)
 target_link_libraries(evtol_vpm_tool PRIVATE evtol_common evtol_vpm evtol_warnings)
 
 # The simulation node (DDS side). Only this layer links Fast DDS.
-add_library(evtol_node node/conversions.cpp node/sim_node.cpp)
-target_link_libraries(evtol_node PUBLIC sim_core evtol_dds PRIVATE evtol_warnings)
+# The library-struct <-> DDS-sample conversions, which every DDS program needs; the sim's
+# node itself (lockstep, realtime, SimControl, status) is linked by evtol_sim alone.
+add_library(evtol_conversions node/conversions.cpp)
+target_link_libraries(evtol_conversions PUBLIC sim_core evtol_dds PRIVATE evtol_warnings)
+add_library(evtol_node node/sim_node.cpp)
+target_link_libraries(evtol_node PUBLIC evtol_conversions PRIVATE evtol_warnings)
 
 add_executable(evtol_sim node/evtol_sim.cpp)
 target_link_libraries(evtol_sim PRIVATE evtol_common evtol_node evtol_warnings)

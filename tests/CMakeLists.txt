@@ -85,7 +85,7 @@ gtest_discover_tests(codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
 
 # Tools the integration tests start as processes.
 add_executable(evtol_echo_controller tools/evtol_echo_controller.cpp)
-target_link_libraries(evtol_echo_controller PRIVATE evtol_common evtol_node evtol_warnings)
+target_link_libraries(evtol_echo_controller PRIVATE evtol_common evtol_conversions evtol_warnings)
 
 # Conversions and DDS profiles (link the DDS layer).
 function(evtol_node_gtest name)

@@ -21,10 +21,10 @@ import tempfile
 # Targets by role (docs/design.md, "Layers").
 PHYSICS = {"sim_core", "evtol_vpm"}
 CONTROLLER = {"evtol_fcs"}
-DDS = {"evtol_msgs", "evtol_dds", "fastrtps", "fastcdr"}
+DDS = {"evtol_msgs", "evtol_dds", "evtol_conversions", "fastrtps", "fastcdr"}
 WIRE = {"evtol_mavlink", "evtol_mavlink_hil", "evtol_serial", "evtol_can", "evtol_flightgear",
         "evtol_recording", "evtol_monitor_ws"}
-NODE = {"evtol_node"}
+NODE = {"evtol_node"}  # the sim's node (lockstep, realtime, SimControl, status)
 ADAPTERS_AND_CLIENTS = {"mavlink_serial_adapter", "can_adapter", "flightgear_bridge", "evtol_record",
                         "evtol_replay", "evtol_monitor"}
 
@@ -34,12 +34,13 @@ RULES = [
     (CONTROLLER, DDS | WIRE | NODE, "the controller library has no DDS and no adapter or wire code"),
     (WIRE, DDS | NODE, "wire protocols are libraries without DDS"),
     (ADAPTERS_AND_CLIENTS, PHYSICS, "adapters and clients do not link the physics library"),
+    (ADAPTERS_AND_CLIENTS | {"evtol_stub", "evtol_stub_fc", "evtol_fly"}, NODE, "only evtol_sim links the sim's node"),
     (WIRE, PHYSICS, "wire codecs take the contract's plain types, not the physics library"),
     ({"evtol_common"}, PHYSICS | CONTROLLER | DDS | WIRE | NODE, "common is a leaf"),
 ]
 
-# Violations today (from, to): adapters and clients reach sim_core through the sim's node
-# library and through the HIL codecs that use the physics' sample structs.
+# Violations today (from, to): adapters and clients reach sim_core through the sample
+# conversions and through the HIL codecs that use the physics' sample structs.
 KNOWN = {
     ("mavlink_serial_adapter", "sim_core"), ("can_adapter", "sim_core"), ("flightgear_bridge", "sim_core"),
     ("evtol_record", "sim_core"), ("evtol_replay", "sim_core"), ("evtol_monitor", "sim_core"),
