@@ -36,7 +36,6 @@ install(CODE "
 
 # The libraries a consumer builds against: find_package(evtol) gives evtol::sim_core (the
 # physics), evtol::msgs (the DDS types) and evtol::fcs (the controller library).
-set_target_properties(sim_core PROPERTIES EXPORT_NAME sim_core)
 set_target_properties(evtol_msgs PROPERTIES EXPORT_NAME msgs)
 set_target_properties(evtol_fcs PROPERTIES EXPORT_NAME fcs)
 set_target_properties(evtol_warnings PROPERTIES EXPORT_NAME warnings)

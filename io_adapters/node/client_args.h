@@ -34,14 +34,9 @@ class ArgReader {
   // `usage` to stdout, exit 0); an error prints "<program>: <error>" and `usage` to stderr
   // and exits 2.
   ArgReader(int argc, char** argv, std::string_view program, std::string_view usage)
-      : ArgReader(argc, argv, [p = std::string(program), u = std::string(usage)](const std::string& e) {
-          std::cerr << p << ": " << e << "\n" << u;
-        }) {
+      : argc_(argc), argv_(argv), program_(program), usage_(usage) {
     evtol::program::handle_standard_flags(argc, argv, program, usage);
   }
-  // `usage` prints the error and the usage; fail() then exits 2.
-  ArgReader(int argc, char** argv, std::function<void(const std::string&)> usage)
-      : argc_(argc), argv_(argv), usage_(std::move(usage)) {}
   bool next() {
     if (++i_ >= argc_) return false;
     arg_ = argv_[i_];
@@ -72,7 +67,7 @@ class ArgReader {
     return true;
   }
   [[noreturn]] void fail(const std::string& e) {
-    usage_(e);
+    std::cerr << program_ << ": " << e << "\n" << usage_;
     std::exit(2);
   }
   [[noreturn]] void unknown() { fail("unknown argument '" + arg_ + "'"); }
@@ -92,7 +87,7 @@ class ArgReader {
   int argc_, i_ = 0;
   char** argv_;
   std::string arg_;
-  std::function<void(const std::string&)> usage_;
+  std::string program_, usage_;
 };
 
 inline ClientOptions client_defaults(const std::string& name) {

@@ -101,17 +101,11 @@ class Bridge : public DataReaderListener {
   bool have_ = false;
 };
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "flightgear_bridge: " << e << "\n" << kUsage;
-  std::exit(2);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "flightgear_bridge", kUsage);
   Options o;
-  evtol::node::ArgReader args(argc, argv, usage);
+  evtol::node::ArgReader args(argc, argv, "flightgear_bridge", kUsage);  // answers --help, --version
   while (args.next()) {
     if (args.common(o.c)) continue;
     if (args.arg() == "--host") o.host = args.value();
@@ -122,12 +116,12 @@ int main(int argc, char** argv) {
       try {
         o.origin = evtol::flightgear::parse_origin(args.value());
       } catch (const std::invalid_argument& e) {
-        usage(std::string("--origin: ") + e.what());
+        args.fail(std::string("--origin: ") + e.what());
       }
     } else args.unknown();
   }
-  if (o.every < 1) usage("--every must be >= 1");
-  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) usage(e);
+  if (o.every < 1) args.fail("--every must be >= 1");
+  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [flightgear] [%l] %v");
   std::unique_ptr<evtol::io::UdpLink> link;
   try {

@@ -56,4 +56,10 @@ top = max(h) - h[0]
 print(f"hop: {len(rows)} frames, {top:.1f} m up, weight on wheels at the end: {rows[-1]['wow']}")
 sys.exit(0 if 18.0 < top < 22.0 and rows[-1]["wow"] == "1" else 1)
 PY
+# The sim names the DDS profiles it loaded: the package's, found next to its binary.
+if ! grep -q "DDS $data/config/dds/evtol_loopback.xml" "$run/sim.log"; then
+  echo "FAIL: the installed evtol_sim did not load the package's DDS profiles:" >&2
+  grep -m1 "DDS " "$run/sim.log" >&2 || true
+  exit 1
+fi
 echo "ok: the .deb's programs flew the hover hop from $root alone"

@@ -9,7 +9,8 @@ build=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
 fastddsgen=$(command -v fastddsgen)
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/evtol_idlgen.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
-names=(common sensor_sample actuator_command vehicle_state sim_control sim_status)
+names=()
+for f in "$src"/idl/*.idl; do names+=("$(basename "$f" .idl)"); done
 pids=()
 for run in 1 2 3; do
   for name in "${names[@]}"; do
