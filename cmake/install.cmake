@@ -39,11 +39,18 @@ install(CODE "
 set_target_properties(evtol_msgs PROPERTIES EXPORT_NAME msgs)
 set_target_properties(evtol_fcs PROPERTIES EXPORT_NAME fcs)
 set_target_properties(evtol_warnings PROPERTIES EXPORT_NAME warnings)
-install(TARGETS sim_core evtol_msgs evtol_fcs evtol_warnings EXPORT evtolTargets
+set_target_properties(evtol_contract PROPERTIES EXPORT_NAME contract)
+set_target_properties(evtol_environment PROPERTIES EXPORT_NAME environment)
+set_target_properties(evtol_config PROPERTIES EXPORT_NAME config)
+install(TARGETS sim_core evtol_contract evtol_environment evtol_config evtol_msgs evtol_fcs evtol_warnings
+        EXPORT evtolTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evtol)
 install(DIRECTORY sim_core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evtol/sim_core COMPONENT development
         FILES_MATCHING PATTERN "*.h" PATTERN "apps" EXCLUDE PATTERN "node" EXCLUDE PATTERN "vpm" EXCLUDE)
+install(DIRECTORY idl/contract/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evtol/idl/contract COMPONENT development
+        FILES_MATCHING PATTERN "*.h")
+install(FILES common/config_node.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evtol/common COMPONENT development)
 install(DIRECTORY flight_control_stub/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evtol/flight_control_stub
         COMPONENT development FILES_MATCHING PATTERN "*.h" PATTERN "apps" EXCLUDE PATTERN "node" EXCLUDE)
 install(DIRECTORY ${PROJECT_BINARY_DIR}/idl/generated/evtol_msgs/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/evtol/evtol_msgs

@@ -14,3 +14,10 @@ target_include_directories(evtol_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(evtol_common PRIVATE spdlog::spdlog evtol_warnings)
 set_target_properties(evtol_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Strict YAML reading with errors naming file, key and expectation (config_node.h): the
+# physics' config readers, the contract's actuator layout and the controller's files use it.
+add_library(evtol_config config_node.cpp)
+target_include_directories(evtol_config PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(evtol_config PUBLIC yaml-cpp PRIVATE evtol_warnings)
+set_target_properties(evtol_config PROPERTIES POSITION_INDEPENDENT_CODE ON)

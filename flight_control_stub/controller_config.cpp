@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 
 #include "sim_core/aircraft/aircraft_config.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/interpolation.h"
 #include "sim_core/math/units.h"
 

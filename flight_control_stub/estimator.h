@@ -19,7 +19,7 @@
 #include <cstdint>
 
 #include "sim_core/math/frames.h"
-#include "sim_core/sensors/sensor_suite.h"
+#include "idl/contract/sensor_frame.h"
 
 namespace evtol::fcs {
 

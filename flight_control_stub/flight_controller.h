@@ -29,7 +29,7 @@
 #include "flight_control_stub/controller_config.h"
 #include "flight_control_stub/estimator.h"
 #include "flight_control_stub/mission.h"
-#include "sim_core/aircraft/aircraft.h"
+#include "idl/contract/aircraft_controls.h"
 
 namespace evtol::fcs {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/units.h"
 
 namespace evtol::fcs {

@@ -57,3 +57,14 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_files})
 add_library(evtol_dds dds_context.cpp)
 target_include_directories(evtol_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_common evtol_warnings)
+
+# The contract's plain types (contract/*.h: sensor frame, controls, vehicle truth, loads,
+# actuator layout), shared by the physics, the controller, the codecs and every node; no DDS.
+add_library(evtol_contract contract/actuator_layout.cpp)
+target_include_directories(evtol_contract PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(evtol_contract PUBLIC evtol_environment evtol_config PRIVATE evtol_warnings)
+set_target_properties(evtol_contract PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The contract types <-> DDS samples, which every DDS program needs.
+add_library(evtol_conversions conversions.cpp)
+target_link_libraries(evtol_conversions PUBLIC evtol_contract evtol_dds PRIVATE evtol_warnings)

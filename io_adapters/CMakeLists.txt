@@ -7,7 +7,7 @@ target_link_libraries(evtol_mavlink PRIVATE evtol_warnings)
 # Sim samples -> HIL messages (needs the library's sample structs, not DDS).
 add_library(evtol_mavlink_hil mavlink/hil_messages.cpp mavlink/hil_receiver.cpp mavlink/hil_session.cpp
             mavlink/channel_map.cpp)
-target_link_libraries(evtol_mavlink_hil PUBLIC evtol_mavlink sim_core PRIVATE evtol_warnings)
+target_link_libraries(evtol_mavlink_hil PUBLIC evtol_mavlink evtol_contract PRIVATE evtol_warnings)
 
 # Byte links to a flight controller: raw serial ports (termios), the board end of a
 # pseudo-terminal, TCP (PX4's simulator convention).
@@ -19,11 +19,11 @@ target_link_libraries(evtol_serial PRIVATE evtol_warnings)
 # CAN: SLCAN codec and port, DBC files, HIL over CAN by the DBC's layout (no DDS).
 add_library(evtol_can can/slcan.cpp can/slcan_port.cpp can/socketcan.cpp can/can_port.cpp can/dbc.cpp
             can/can_hil.cpp)
-target_link_libraries(evtol_can PUBLIC sim_core evtol_serial PRIVATE evtol_warnings)
+target_link_libraries(evtol_can PUBLIC evtol_contract evtol_serial PRIVATE evtol_warnings)
 
 # FlightGear's native FDM packet (a rendering client's wire format; no DDS).
 add_library(evtol_flightgear flightgear/net_fdm.cpp)
-target_link_libraries(evtol_flightgear PUBLIC sim_core PRIVATE evtol_warnings)
+target_link_libraries(evtol_flightgear PUBLIC evtol_contract PRIVATE evtol_warnings)
 
 # The adapter processes (the only part of io_adapters that links Fast DDS).
 add_executable(mavlink_serial_adapter node/mavlink_adapter.cpp)

@@ -1,7 +1,13 @@
 # The physics library: Eigen, yaml-cpp and spdlog only. Never Fast DDS, sockets or
 # clocks (DESIGN.md, layer 1).
+# The standard relations the physics and the wire codecs share: ISA, WGS-84 flat-Earth
+# geodesy, the pitot-static relations (and sim_core/math, header-only). No aircraft in it.
+add_library(evtol_environment environment/atmosphere.cpp environment/geodesy.cpp)
+target_include_directories(evtol_environment PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(evtol_environment PUBLIC Eigen3::Eigen PRIVATE evtol_warnings)
+set_target_properties(evtol_environment PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 add_library(sim_core
-  environment/atmosphere.cpp
   dynamics/rigid_body.cpp
   aero/airfoil_table.cpp
   aero/post_stall.cpp
@@ -14,8 +20,6 @@ add_library(sim_core
   components/fuselage.cpp
   aircraft/aircraft.cpp
   aircraft/aircraft_config.cpp
-  aircraft/actuator_layout.cpp
-  config/config_node.cpp
   config/rotor_config.cpp
   config/lifting_surface_config.cpp
   config/fuselage_config.cpp
@@ -36,7 +40,7 @@ add_library(sim_core
 )
 target_include_directories(sim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(sim_core
-  PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog
+  PUBLIC evtol_contract evtol_environment evtol_config Eigen3::Eigen yaml-cpp spdlog::spdlog
   PRIVATE evtol_warnings)
 
 add_executable(evtol_analyze apps/evtol_analyze.cpp apps/analysis_table.cpp apps/rotor_analysis.cpp
@@ -62,13 +66,10 @@ add_executable(evtol_vpm_tool apps/evtol_vpm.cpp apps/plot_python.cpp)
 set_target_properties(evtol_vpm_tool PROPERTIES OUTPUT_NAME evtol_vpm)
 target_link_libraries(evtol_vpm_tool PRIVATE evtol_common evtol_vpm evtol_warnings)
 
-# The simulation node (DDS side). Only this layer links Fast DDS.
-# The library-struct <-> DDS-sample conversions, which every DDS program needs; the sim's
-# node itself (lockstep, realtime, SimControl, status) is linked by evtol_sim alone.
-add_library(evtol_conversions node/conversions.cpp)
-target_link_libraries(evtol_conversions PUBLIC sim_core evtol_dds PRIVATE evtol_warnings)
+# The simulation node (DDS side): the sim's node (lockstep, realtime, SimControl, status),
+# linked by evtol_sim alone.
 add_library(evtol_node node/sim_node.cpp)
-target_link_libraries(evtol_node PUBLIC evtol_conversions PRIVATE evtol_warnings)
+target_link_libraries(evtol_node PUBLIC sim_core evtol_conversions PRIVATE evtol_warnings)
 
 add_executable(evtol_sim node/evtol_sim.cpp)
 target_link_libraries(evtol_sim PRIVATE evtol_common evtol_node evtol_warnings)

@@ -35,7 +35,9 @@ evtol_gtest(unit_tests
   unit/fuselage_test.cpp
   unit/aircraft_test.cpp
   unit/evtol_analyze_cli_test.cpp
-  unit/sensors_test.cpp
+  unit/sensor_models_test.cpp
+  unit/sensor_suite_test.cpp
+  unit/pressure_air_data_gnss_test.cpp
   unit/simulation_test.cpp
   unit/slipstream_test.cpp
   unit/correction_fit_test.cpp

@@ -18,7 +18,7 @@
 #include "common/program_info.h"
 #include "flight_control_stub/controller_log.h"
 #include "flight_control_stub/flight_controller.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/units.h"
 #include "sim_core/sim/state_log.h"
 

@@ -48,7 +48,7 @@
 #include "io_adapters/mavlink/channel_map.h"
 #include "io_adapters/mavlink/frame.h"
 #include "io_adapters/mavlink/hil_receiver.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 
 namespace {

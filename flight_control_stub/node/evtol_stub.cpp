@@ -35,7 +35,7 @@
 #include "idl/dds_context.h"
 #include "idl/lockstep_responder.h"
 #include "sim_core/math/units.h"
-#include "sim_core/node/conversions.h"
+#include "idl/conversions.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "sim_core/math/units.h"
-#include "sim_core/sensors/air_data.h"
+#include "sim_core/environment/air_data_relations.h"
 
 namespace evtol::can {
 namespace {

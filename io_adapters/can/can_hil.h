@@ -26,8 +26,8 @@
 
 #include "io_adapters/can/can_frame.h"
 #include "io_adapters/can/dbc.h"
-#include "sim_core/aircraft/actuator_layout.h"
-#include "sim_core/sensors/sensor_suite.h"
+#include "idl/contract/actuator_layout.h"
+#include "idl/contract/sensor_frame.h"
 
 namespace evtol::can {
 

@@ -6,7 +6,7 @@
 
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
-#include "sim_core/sensors/air_data.h"
+#include "sim_core/environment/air_data_relations.h"
 
 namespace evtol::flightgear {
 namespace {

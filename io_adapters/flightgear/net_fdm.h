@@ -58,7 +58,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim_core/sim/vehicle_truth.h"
+#include "idl/contract/vehicle_truth.h"
 
 namespace evtol::flightgear {
 
@@ -70,7 +70,7 @@ struct NetFdmExtras {
   double agl_m = 0.0;
   // Where FlightGear draws the vehicle: none, where the sim has it (the truth's geodetic
   // position, from the scenario origin); else the truth's NED position placed at this
-  // point by the sim's own flat-Earth relation (ned_to_geodetic, sim_core/sensors/gnss.h),
+  // point by the sim's own flat-Earth relation (ned_to_geodetic, sim_core/environment/geodesy.h),
   // e.g. on scenery FlightGear has. Only the drawing moves: air data stay the sim's.
   std::optional<GeodeticOrigin> render_origin;
 };

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim_core/sensors/gnss.h"
+#include "sim_core/environment/geodesy.h"
 
 namespace evtol::flightgear {
 

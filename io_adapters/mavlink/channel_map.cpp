@@ -5,7 +5,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/units.h"
 
 namespace evtol::mavlink {

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "io_adapters/mavlink/message.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 
 namespace evtol::mavlink {
 

@@ -13,8 +13,8 @@
 // deterministic.
 
 #include "io_adapters/mavlink/message.h"
-#include "sim_core/sensors/sensor_suite.h"
-#include "sim_core/sim/vehicle_truth.h"
+#include "idl/contract/sensor_frame.h"
+#include "idl/contract/vehicle_truth.h"
 
 namespace evtol::mavlink {
 

@@ -1,6 +1,6 @@
 #include "io_adapters/mavlink/hil_receiver.h"
 
-#include "sim_core/sensors/air_data.h"
+#include "sim_core/environment/air_data_relations.h"
 
 namespace evtol::mavlink {
 namespace {

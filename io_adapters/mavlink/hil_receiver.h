@@ -12,7 +12,7 @@
 #include <cstdint>
 
 #include "io_adapters/mavlink/hil_messages.h"
-#include "sim_core/sensors/sensor_suite.h"
+#include "idl/contract/sensor_frame.h"
 
 namespace evtol::mavlink {
 

@@ -18,8 +18,8 @@
 
 #include "io_adapters/mavlink/channel_map.h"
 #include "io_adapters/mavlink/frame.h"
-#include "sim_core/sensors/sensor_suite.h"
-#include "sim_core/sim/vehicle_truth.h"
+#include "idl/contract/sensor_frame.h"
+#include "idl/contract/vehicle_truth.h"
 
 namespace evtol::mavlink {
 

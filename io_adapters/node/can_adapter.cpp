@@ -28,7 +28,7 @@
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
 #include "io_adapters/node/hil_bridge.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 
 namespace {
 

@@ -31,7 +31,7 @@
 #include "io_adapters/flightgear/origin_option.h"
 #include "io_adapters/node/client_args.h"
 #include "io_adapters/link/udp_link.h"
-#include "sim_core/node/conversions.h"
+#include "idl/conversions.h"
 
 namespace {
 

@@ -42,8 +42,8 @@
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
 #include "io_adapters/link/byte_link.h"
-#include "sim_core/node/conversions.h"
-#include "sim_core/node/latency_stats.h"
+#include "idl/conversions.h"
+#include "common/latency_stats.h"
 
 namespace evtol::adapters {
 

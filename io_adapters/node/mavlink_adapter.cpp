@@ -23,7 +23,7 @@
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
 #include "io_adapters/node/hil_bridge.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 
 namespace {
 

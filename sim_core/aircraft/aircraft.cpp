@@ -353,4 +353,14 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   if (loads_out) *loads_out = loads;
 }
 
+ActuatorLayout actuator_layout(const AircraftParams& params) {
+  ActuatorLayout l;
+  l.aircraft_name = params.name;
+  for (const RotorMount& m : params.rotors) l.rotor_names.push_back(m.name);
+  for (const LiftingSurfaceParams& s : params.surfaces) {
+    for (const ControlSurfaceParams& c : s.controls) l.surface_names.push_back(c.name);
+  }
+  return l;
+}
+
 }  // namespace evtol

@@ -17,6 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "idl/contract/actuator_layout.h"
+#include "idl/contract/aircraft_controls.h"
+#include "idl/contract/loads.h"
 #include "sim_core/components/fuselage.h"
 #include "sim_core/components/landing_gear.h"
 #include "sim_core/components/rotor.h"
@@ -48,6 +51,9 @@ struct AircraftParams {
   InterferenceParams interference;  // all classes off unless the config says otherwise
 };
 
+// The built aircraft's actuators (the contract's ActuatorLayout), in the file's order.
+ActuatorLayout actuator_layout(const AircraftParams& params);
+
 // Optional timing hook for the per-part compute breakdown of the paper's Table 5.
 // The library has no clocks (DESIGN.md, layer 1): a node that wants the figures
 // implements this with its clock and sets Workspace::profiler.
@@ -58,29 +64,11 @@ class DerivativeProfiler {
   virtual void enter(ModelPart part) = 0;  // the time from here to the next enter() is `part`'s
 };
 
-struct AircraftControls {
-  std::vector<double> rotor_speed_radps, rotor_collective_rad, tilt_cmd_rad, deflection_rad;
-};
-
 struct Environment {
   Vec3 wind_ned_mps = Vec3::Zero();
   double ground_z_ned_m = 0.0;
   double temperature_offset_k = 0.0;
   double origin_altitude_m = 0.0;  // ISA altitude of the NED origin (the atmosphere uses origin - z)
-};
-
-// Loads by part, body axes, about the CG (the paper's Table 5 categories follow
-// this split).
-struct AircraftLoads {
-  RigidBodyLoads rotors, surfaces, fuselage, gear;
-  bool weight_on_wheels = false;
-  RigidBodyLoads total() const {
-    RigidBodyLoads t;
-    t.force_body_n = rotors.force_body_n + surfaces.force_body_n + fuselage.force_body_n + gear.force_body_n;
-    t.moment_body_nm = rotors.moment_body_nm + surfaces.moment_body_nm + fuselage.moment_body_nm +
-                       gear.moment_body_nm;
-    return t;
-  }
 };
 
 class Aircraft {

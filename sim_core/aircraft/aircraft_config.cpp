@@ -5,7 +5,7 @@
 #include <functional>
 #include <map>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/config/fuselage_config.h"
 #include "sim_core/config/lifting_surface_config.h"
 #include "sim_core/config/rotor_config.h"

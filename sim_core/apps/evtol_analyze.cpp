@@ -25,7 +25,7 @@
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/modes.h"
 #include "sim_core/math/units.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 
 namespace {
 

@@ -23,7 +23,7 @@
 
 #include "common/program_info.h"
 #include "sim_core/aircraft/aircraft_config.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/interference/correction_fit.h"
 #include "sim_core/math/units.h"
 

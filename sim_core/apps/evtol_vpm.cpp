@@ -26,7 +26,7 @@
 #include "common/program_info.h"
 #include "sim_core/components/rotor_steady.h"
 #include "sim_core/apps/plot_python.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/interference/interference.h"
 #include "sim_core/math/units.h"
 #include "sim_core/vpm/vpm_config.h"

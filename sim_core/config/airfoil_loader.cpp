@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/interpolation.h"
 #include "sim_core/math/units.h"
 

@@ -1,6 +1,6 @@
 #include "sim_core/config/fuselage_config.h"
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/interpolation.h"
 #include "sim_core/math/units.h"
 

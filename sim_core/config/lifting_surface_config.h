@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "sim_core/components/vortex_lattice.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 
 namespace evtol {
 

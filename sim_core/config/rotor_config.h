@@ -33,7 +33,7 @@
 #include <string>
 
 #include "sim_core/components/rotor.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 
 namespace evtol {
 

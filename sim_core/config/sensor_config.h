@@ -12,7 +12,7 @@
 
 #include <string>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/sensors/sensor_suite.h"
 
 namespace evtol {

@@ -13,6 +13,7 @@
 //   d/dt q        = 1/2 q (x) [0, omega]
 //   d/dt omega    = I^-1 (M_b - omega x I omega)
 
+#include "idl/contract/loads.h"
 #include "sim_core/dynamics/state_layout.h"
 #include "sim_core/math/frames.h"
 
@@ -28,11 +29,6 @@ struct RigidBodyState {
   Vec3 vel_body_mps = Vec3::Zero();
   Quat q_ned_body = Quat::Identity();
   Vec3 omega_body_radps = Vec3::Zero();
-};
-
-struct RigidBodyLoads {
-  Vec3 force_body_n = Vec3::Zero();
-  Vec3 moment_body_nm = Vec3::Zero();  // about the CG
 };
 
 class RigidBody {

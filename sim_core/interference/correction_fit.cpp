@@ -9,7 +9,7 @@
 
 #include <Eigen/LU>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/units.h"
 
 namespace evtol {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/interpolation.h"
 #include "sim_core/math/units.h"
 

@@ -21,7 +21,7 @@
 
 #include "sim_core/components/rotor.h"
 #include "sim_core/components/vortex_lattice.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/interference/slipstream.h"
 
 namespace evtol {

@@ -27,10 +27,10 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
-#include "sim_core/config/config_node.h"
-#include "sim_core/node/conversions.h"
+#include "common/config_node.h"
+#include "idl/conversions.h"
 #include "sim_core/node/frame_clock.h"
-#include "sim_core/node/latency_stats.h"
+#include "common/latency_stats.h"
 #include "sim_core/sim/simulation.h"
 
 namespace evtol {
@@ -311,6 +311,7 @@ class SimNode {
   SimNode(const SimNodeOptions& o, const Scenario& scenario)
       : opt_(o),
         sim_(scenario),
+        layout_(actuator_layout(sim_.aircraft().params())),
         mode_(o.mode.value_or(scenario.mode)),
         commands_(scenario.vehicle_id),
         controls_in_(scenario.vehicle_id, wall_ns()),
@@ -492,7 +493,7 @@ class SimNode {
           if (c->received_ns >= t_pub) round_trip_ms_.add(static_cast<double>(c->received_ns - t_pub) * 1e-6);
           AircraftControls u = last_good_;
           std::string error;
-          if (from_msg(c->command, sim_.aircraft(), u, &error)) {
+          if (from_msg(c->command, layout_, u, &error)) {
             last_good_ = u;
             last_controller_ = c->command.controller();
             on_fallback_ = false;
@@ -598,7 +599,7 @@ class SimNode {
     }
     AircraftControls u = last_good_;
     std::string error;
-    if (from_msg(c.command, sim_.aircraft(), u, &error)) {
+    if (from_msg(c.command, layout_, u, &error)) {
       last_good_ = u;
       last_controller_ = c.command.controller();
       if (on_fallback_) spdlog::info("commands again from '{}'", last_controller_);
@@ -812,6 +813,7 @@ class SimNode {
 
   SimNodeOptions opt_;
   Simulation sim_;
+  const ActuatorLayout layout_;  // the sim aircraft's actuators: what a command must match
   SimModeKind mode_;
   CommandInbox commands_;
   ControlInbox controls_in_;

@@ -4,6 +4,7 @@
 // the altitude it reports is the ISA pressure altitude of the measured pressure.
 
 #include "sim_core/environment/atmosphere.h"
+#include "idl/contract/sensor_frame.h"
 #include "sim_core/sensors/random.h"
 #include "sim_core/sensors/sensor_truth.h"
 
@@ -13,10 +14,6 @@ struct BarometerParams {
   double pressure_noise_pa = 0.0;
   double pressure_bias_pa = 0.0;  // 1-sigma, drawn at start
   double temperature_noise_k = 0.0;
-};
-
-struct BarometerMeasurement {
-  double pressure_pa = 0.0, temperature_k = 0.0, pressure_altitude_m = 0.0;
 };
 
 class Barometer {

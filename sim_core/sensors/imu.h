@@ -5,6 +5,7 @@
 // walk (sigma grows as walk * sqrt(t)). Noise sigmas are per sample at the frame rate.
 
 #include "sim_core/math/frames.h"
+#include "idl/contract/sensor_frame.h"
 #include "sim_core/sensors/random.h"
 #include "sim_core/sensors/sensor_truth.h"
 
@@ -17,11 +18,6 @@ struct ImuParams {
   double gyro_noise_radps = 0.0;
   double gyro_bias_radps = 0.0;
   double gyro_bias_walk_radps_per_sqrt_s = 0.0;
-};
-
-struct ImuMeasurement {
-  Vec3 specific_force_body_mps2 = Vec3::Zero();
-  Vec3 angular_rate_body_radps = Vec3::Zero();
 };
 
 class Imu {

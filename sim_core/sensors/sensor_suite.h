@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "idl/contract/sensor_frame.h"
 #include "sim_core/sensors/air_data.h"
 #include "sim_core/sensors/barometer.h"
 #include "sim_core/sensors/gnss.h"
@@ -14,10 +15,6 @@
 #include "sim_core/sensors/magnetometer.h"
 
 namespace evtol {
-
-// Bits of SensorFrame::new_mask (the same values as the IDL's SENSOR_*).
-inline constexpr std::uint32_t kSensorImu = 1, kSensorMag = 2, kSensorBaro = 4, kSensorAirData = 8,
-                               kSensorGnss = 16;
 
 struct SensorSuiteParams {
   ImuParams imu;  // every frame
@@ -28,18 +25,6 @@ struct SensorSuiteParams {
   AirDataParams air_data;
   double air_data_rate_hz = 0.0;
   GnssParams gnss;
-};
-
-struct SensorFrame {
-  std::uint64_t frame = 0;
-  std::int64_t time_ns = 0;
-  std::uint32_t new_mask = 0;
-  ImuMeasurement imu;
-  Vec3 magnetic_field_body_gauss = Vec3::Zero();
-  BarometerMeasurement baro;
-  AirDataMeasurement air;
-  bool vanes_present = false;
-  GnssMeasurement gnss;
 };
 
 struct SensorFaults {

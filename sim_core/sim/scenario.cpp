@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/config/sensor_config.h"
 #include "sim_core/math/units.h"
 

@@ -17,7 +17,7 @@
 #include "sim_core/dynamics/rk4.h"
 #include "sim_core/sensors/sensor_suite.h"
 #include "sim_core/sim/scenario.h"
-#include "sim_core/sim/vehicle_truth.h"
+#include "idl/contract/vehicle_truth.h"
 
 namespace evtol {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "sim_core/aircraft/aircraft_config.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/config/rotor_config.h"
 #include "sim_core/math/units.h"
 

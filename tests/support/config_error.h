@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 
 namespace evtol::test {
 

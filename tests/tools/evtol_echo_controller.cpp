@@ -29,9 +29,9 @@
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "idl/dds_context.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
-#include "sim_core/node/conversions.h"
+#include "idl/conversions.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/components/rotor_steady.h"
 #include "sim_core/dynamics/rk4.h"

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_core/config/airfoil_loader.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/units.h"
 
 namespace evtol {

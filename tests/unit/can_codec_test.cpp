@@ -8,7 +8,7 @@
 #include "io_adapters/can/can_hil.h"
 #include "io_adapters/can/dbc.h"
 #include "io_adapters/can/slcan.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 
 namespace evtol::can {

@@ -1,8 +1,8 @@
-// Library structs <-> DDS samples (sim_core/node/conversions.h), through the
+// Library structs <-> DDS samples (idl/conversions.h), through the
 // generated CDR serialisation, and the shipped DDS profiles (network rules of
 // DESIGN.md: loopback and shared memory only, no multicast).
 
-#include "sim_core/node/conversions.h"
+#include "idl/conversions.h"
 
 #include <cmath>
 #include <fstream>
@@ -21,7 +21,7 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
-#include "sim_core/aircraft/aircraft_config.h"
+#include "idl/contract/actuator_layout.h"
 
 namespace evtol {
 namespace {
@@ -130,7 +130,7 @@ TEST(Conversions, VehicleStateCarriesTruthAndPerPartLoads) {
 
 class CommandTest : public ::testing::Test {
  protected:
-  const Aircraft aircraft{load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml")};
+  const ActuatorLayout aircraft = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
   AircraftControls controls() const {
     AircraftControls c = aircraft.make_controls();
     for (std::size_t i = 0; i < c.rotor_speed_radps.size(); ++i) {

@@ -16,7 +16,7 @@
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/averaged_dynamics.h"
 #include "sim_core/analysis/trim.h"
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 #include "sim_core/math/units.h"
 #include "sim_core/sim/simulation.h"
 #include "support/config_error.h"

@@ -11,7 +11,7 @@
 
 #include "io_adapters/mavlink/crc.h"
 #include "io_adapters/mavlink/hil_messages.h"
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 
 namespace evtol::mavlink {

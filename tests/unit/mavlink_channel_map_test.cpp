@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_core/aircraft/actuator_layout.h"
+#include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 #include "support/config_error.h"
 

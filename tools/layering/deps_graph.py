@@ -21,6 +21,8 @@ import tempfile
 # Targets by role (docs/design.md, "Layers").
 PHYSICS = {"sim_core", "evtol_vpm"}
 CONTROLLER = {"evtol_fcs"}
+CONTRACT = {"evtol_contract"}  # the plain types every side shares (idl/contract)
+FOUNDATION = {"evtol_environment", "evtol_config", "evtol_common"}  # standard relations, YAML, program info
 DDS = {"evtol_msgs", "evtol_dds", "evtol_conversions", "fastrtps", "fastcdr"}
 WIRE = {"evtol_mavlink", "evtol_mavlink_hil", "evtol_serial", "evtol_can", "evtol_flightgear",
         "evtol_recording", "evtol_monitor_ws"}
@@ -36,16 +38,13 @@ RULES = [
     (ADAPTERS_AND_CLIENTS, PHYSICS, "adapters and clients do not link the physics library"),
     (ADAPTERS_AND_CLIENTS | {"evtol_stub", "evtol_stub_fc", "evtol_fly"}, NODE, "only evtol_sim links the sim's node"),
     (WIRE, PHYSICS, "wire codecs take the contract's plain types, not the physics library"),
-    ({"evtol_common"}, PHYSICS | CONTROLLER | DDS | WIRE | NODE, "common is a leaf"),
+    (CONTRACT, PHYSICS | CONTROLLER | DDS | WIRE | NODE, "the contract's types depend on the foundation only"),
+    ({"evtol_conversions"}, PHYSICS | CONTROLLER | WIRE | NODE, "the sample conversions need the contract and DDS only"),
+    (FOUNDATION, PHYSICS | CONTROLLER | DDS | WIRE | NODE | CONTRACT, "the foundation is a leaf"),
 ]
 
-# Violations today (from, to): adapters and clients reach sim_core through the sample
-# conversions and through the HIL codecs that use the physics' sample structs.
-KNOWN = {
-    ("mavlink_serial_adapter", "sim_core"), ("can_adapter", "sim_core"), ("flightgear_bridge", "sim_core"),
-    ("evtol_record", "sim_core"), ("evtol_replay", "sim_core"), ("evtol_monitor", "sim_core"),
-    ("evtol_mavlink_hil", "sim_core"), ("evtol_can", "sim_core"), ("evtol_flightgear", "sim_core"),
-}
+# Violations accepted for now (none: a new one fails the test).
+KNOWN = set()
 
 SKIP = re.compile(r"(_tests?|_benchmark|^evtol_echo_controller|^evtol_warnings|^evtol_build_info|^GTest|^benchmark)")
 

@@ -27,6 +27,8 @@ def folder_of(path):
     parts = path.split("/")
     if path == "evtol_msgs/idl_text.h":  # the IDL files' text (MCAP schemas): data, not DDS
         return "idl/text"
+    if path.startswith("idl/contract/"):  # the contract's plain types: no DDS
+        return "idl/contract"
     if parts[0] == "evtol_msgs" or parts[0] == "idl":
         return "idl"
     if parts[0] == "evtol":  # generated build info (common/)
@@ -44,7 +46,12 @@ WIRE = lambda f: f.startswith("io_adapters/") and f != "io_adapters/node"
 DDS = lambda f: f in ("idl", "sim_core/node", "io_adapters/node")
 ADAPTER_OR_WIRE = lambda f: f.startswith("io_adapters/")
 
+CONTRACT = lambda f: f == "idl/contract"
+FOUNDATION = lambda f: f in ("common", "sim_core/math", "sim_core/environment")
+
 RULES = [
+    (CONTRACT, lambda t: not FOUNDATION(t), "the contract's types include only math, the standard relations and common"),
+    (FOUNDATION, lambda t: not FOUNDATION(t), "math, the standard relations and common include nothing above them"),
     (PHYSICS, lambda t: DDS(t) or ADAPTER_OR_WIRE(t), "physics includes no DDS, node or wire code"),
     (CONTROLLER, lambda t: DDS(t) or ADAPTER_OR_WIRE(t), "the controller library includes no DDS, adapter or wire code"),
     (WIRE, DDS, "wire codecs include no DDS or node code"),

@@ -1,4 +1,4 @@
-#include "sim_core/node/conversions.h"
+#include "idl/conversions.h"
 
 #include <cmath>
 
@@ -168,7 +168,7 @@ ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std:
   return m;
 }
 
-bool from_msg(const ActuatorCommand& m, const Aircraft& a, AircraftControls& out, std::string* error) {
+bool from_msg(const ActuatorCommand& m, const ActuatorLayout& a, AircraftControls& out, std::string* error) {
   const std::size_t nr = static_cast<std::size_t>(a.rotor_count());
   const std::size_t ns = static_cast<std::size_t>(a.control_surface_count());
   struct Field {
@@ -184,7 +184,7 @@ bool from_msg(const ActuatorCommand& m, const Aircraft& a, AircraftControls& out
     if (f.v.size() != f.want) {
       if (error) {
         *error = std::string("ActuatorCommand.") + f.name + ": " + std::to_string(f.v.size()) +
-                 " entries, the aircraft '" + a.params().name + "' has " + std::to_string(f.want);
+                 " entries, the aircraft '" + a.aircraft_name + "' has " + std::to_string(f.want);
       }
       return false;
     }

@@ -3,16 +3,16 @@
 // actuators, in the aircraft file's order. Every rotor takes a speed, a collective and a
 // tilt command (each rotor has a tilt joint, fixed or not); every control surface of the
 // lifting surfaces takes a deflection, in the order the surfaces and their `controls`
-// lists give (the vortex lattice's order). Read from the aircraft file without building
-// the aircraft: no vortex lattice is assembled or factorised, no inflow evaluated.
+// lists give (the vortex lattice's order).
 #include <string>
 #include <vector>
 
-#include "sim_core/aircraft/aircraft.h"
+#include "idl/contract/aircraft_controls.h"
 
 namespace evtol {
 
 struct ActuatorLayout {
+  std::string aircraft_name;               // the aircraft file's `name`
   std::vector<std::string> rotor_names;    // aircraft file's rotor components
   std::vector<std::string> surface_names;  // control surfaces (ailerons, ruddervators...)
 
@@ -23,9 +23,11 @@ struct ActuatorLayout {
   bool operator==(const ActuatorLayout&) const = default;
 };
 
-ActuatorLayout actuator_layout(const AircraftParams& params);
-
-// The layout of an aircraft file (errors as load_aircraft_file's: file, key, expectation).
+// The layout of an aircraft file, read without the physics: the aircraft's name, its
+// `components` in order (a rotor's `name`; a `lifting_surfaces` file's surfaces and their
+// `controls` names), nothing else. Errors name the file, the key and what was expected.
+// The whole aircraft reader (sim_core's load_aircraft_file) checks the rest; a test holds
+// both readers to the same layout for every aircraft in config/.
 ActuatorLayout load_actuator_layout(const std::string& aircraft_file);
 
 }  // namespace evtol

@@ -1,4 +1,4 @@
-#include "sim_core/config/config_node.h"
+#include "common/config_node.h"
 
 #include <cmath>
 #include <fstream>

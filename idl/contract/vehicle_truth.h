@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim_core/aircraft/aircraft.h"
-#include "sim_core/sensors/gnss.h"
+#include "idl/contract/loads.h"
+#include "sim_core/environment/geodesy.h"
+#include "sim_core/math/frames.h"
 
 namespace evtol {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Pure conversions between the library's structs and the DDS samples (idl/*.idl).
+// Pure conversions between the contract's plain types and the DDS samples (idl/*.idl).
 // No DDS entities, no clocks: unit-tested on their own (tests/unit/conversions_test).
 
 #include <cstdint>
@@ -8,9 +8,10 @@
 #include "evtol_msgs/actuator_command.h"
 #include "evtol_msgs/sensor_sample.h"
 #include "evtol_msgs/vehicle_state.h"
-#include "sim_core/aircraft/aircraft.h"
-#include "sim_core/sensors/sensor_suite.h"
-#include "sim_core/sim/vehicle_truth.h"
+#include "idl/contract/actuator_layout.h"
+#include "idl/contract/aircraft_controls.h"
+#include "idl/contract/sensor_frame.h"
+#include "idl/contract/vehicle_truth.h"
 
 namespace evtol {
 
@@ -29,11 +30,11 @@ VehicleTruth from_msg(const evtol_msgs::msg::VehicleState& m);
 evtol_msgs::msg::ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std::uint64_t frame,
                                         std::int64_t sim_time_ns, bool armed, const std::string& controller);
 
-// Controls from a command, checked against the aircraft: each sequence must have
-// the aircraft's length and finite values, rotor speeds >= 0. On failure returns
+// Controls from a command, checked against the aircraft's actuators: each sequence must
+// have the layout's length and finite values, rotor speeds >= 0. On failure returns
 // false and says which field and why in *error; `out` is then unchanged.
 // Disarmed commands stop every rotor (speed 0) whatever they carry.
-bool from_msg(const evtol_msgs::msg::ActuatorCommand& m, const Aircraft& aircraft, AircraftControls& out,
+bool from_msg(const evtol_msgs::msg::ActuatorCommand& m, const ActuatorLayout& layout, AircraftControls& out,
               std::string* error);
 
 }  // namespace evtol

@@ -1,0 +1,50 @@
+#include "idl/contract/actuator_layout.h"
+
+#include <filesystem>
+
+#include "common/config_node.h"
+
+namespace evtol {
+
+AircraftControls ActuatorLayout::make_controls() const {
+  AircraftControls c;
+  const auto nr = rotor_names.size();
+  c.rotor_speed_radps.assign(nr, 0.0);
+  c.rotor_collective_rad.assign(nr, 0.0);
+  c.tilt_cmd_rad.assign(nr, 0.0);
+  c.deflection_rad.assign(surface_names.size(), 0.0);
+  return c;
+}
+
+ActuatorLayout load_actuator_layout(const std::string& aircraft_file) {
+  namespace fs = std::filesystem;
+  const ConfigNode root = ConfigNode::load_file(aircraft_file);
+  const ConfigNode aircraft = root.child("aircraft");
+  if (!aircraft.is_map()) root.fail("expected a map 'aircraft'");
+  ActuatorLayout l;
+  MapReader m(aircraft);
+  l.aircraft_name = m.required_string("name");
+  const std::string base = fs::path(aircraft_file).parent_path().string();
+  for (const ConfigNode& c : m.required("components").elements()) {
+    MapReader cm(c);
+    const std::string type = cm.required_string("type");
+    if (type == "rotor") {
+      l.rotor_names.push_back(cm.required_string("name"));
+    } else if (type == "lifting_surfaces") {
+      const ConfigNode f = cm.required("file");
+      const std::string file = (fs::path(base) / f.as_string()).string();
+      if (!fs::exists(file)) f.fail("file '" + file + "' does not exist");
+      const ConfigNode surfaces_root = ConfigNode::load_file(file);
+      MapReader top(surfaces_root);
+      for (const ConfigNode& s : top.required("surfaces").elements()) {
+        MapReader sm(s);
+        for (const ConfigNode& ctl : sm.required("controls").elements()) {
+          l.surface_names.push_back(MapReader(ctl).required_string("name"));
+        }
+      }
+    }
+  }
+  return l;
+}
+
+}  // namespace evtol
