@@ -100,7 +100,7 @@ function(evtol_node_gtest name)
 endfunction()
 
 # Processes on loopback DDS (each test in its own domain).
-evtol_node_gtest(node_tests unit/conversions_test.cpp)
+evtol_node_gtest(node_tests unit/conversions_test.cpp unit/frame_policy_test.cpp unit/sim_control_handler_test.cpp)
 evtol_node_gtest(integration_tests integration/sim_node_test.cpp integration/ros_discovery_server_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 

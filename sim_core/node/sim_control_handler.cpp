@@ -1,0 +1,77 @@
+#include "sim_core/node/sim_control_handler.h"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+namespace evtol {
+
+namespace msg = evtol_msgs::msg;
+
+ControlEffect apply_sim_control(const msg::SimControl& c, Simulation& sim, FramePolicy& policy) {
+  ControlEffect e;
+  switch (c.command()) {
+    case msg::SIM_COMMAND_RESET:
+      if (!std::isfinite(c.reset_trim_airspeed_mps()) ||
+          (c.reset_trim_airspeed_mps() >= 0.0 && !(c.reset_altitude_m() > 0.0 && c.reset_altitude_m() < 20000.0))) {
+        throw std::invalid_argument("RESET: trim airspeed must be finite and the altitude in (0, 20000) m");
+      }
+      if (c.reset_trim_airspeed_mps() < 0.0) {
+        sim.reset();
+      } else {
+        sim.reset_to_trim(c.reset_trim_airspeed_mps(), c.reset_altitude_m());
+      }
+      e.reset = e.clear_pacing = true;
+      e.message = "reset to frame 0";
+      spdlog::info("{}", e.message);
+      break;
+    case msg::SIM_COMMAND_PAUSE:
+      policy.pause();
+      break;
+    case msg::SIM_COMMAND_RESUME:
+      e.clear_pacing = e.restart_clock = true;
+      policy.resume();
+      break;
+    case msg::SIM_COMMAND_STEP:
+      if (!policy.step(c.step_frames())) {
+        e.message = "STEP ignored: the sim is not paused";
+        break;
+      }
+      e.clear_pacing = true;
+      e.message = "stepping " + std::to_string(c.step_frames()) + " frames";
+      break;
+    case msg::SIM_COMMAND_SET_MODE:
+      policy.set_mode(c.mode() == msg::SIM_MODE_LOCKSTEP ? SimModeKind::kLockstep : SimModeKind::kRealtime);
+      e.clear_pacing = e.restart_clock = true;
+      e.message = std::string("mode ") + to_string(policy.mode());
+      spdlog::info("{}", e.message);
+      break;
+    case msg::SIM_COMMAND_INJECT_FAULT: {
+      if (!std::isfinite(c.fault_value())) throw std::invalid_argument("INJECT_FAULT: fault_value is not finite");
+      switch (c.fault()) {
+        case msg::FAULT_ROTOR_FAILURE: sim.fail_rotor(static_cast<int>(c.fault_index())); break;
+        case msg::FAULT_GNSS_OUTAGE: sim.sensor_faults().gnss_outage = true; break;
+        case msg::FAULT_AIR_DATA_BLOCKED: sim.sensor_faults().air_data_blocked = true; break;
+        case msg::FAULT_GYRO_BIAS: sim.sensor_faults().gyro_bias_radps = c.fault_value(); break;
+        default: throw std::invalid_argument("INJECT_FAULT: unknown fault kind " + std::to_string(c.fault()));
+      }
+      e.message = "fault injected";
+      std::string active;
+      for (const std::string& f : sim.active_faults()) active += (active.empty() ? "" : ", ") + f;
+      spdlog::warn("{}: now active: {}", e.message, active);
+      break;
+    }
+    case msg::SIM_COMMAND_CLEAR_FAULTS:
+      sim.clear_faults();
+      e.message = "faults cleared";
+      break;
+    case msg::SIM_COMMAND_STOP:
+      policy.stop("stop requested");
+      break;
+    default:
+      throw std::invalid_argument("unknown SimControl command " + std::to_string(c.command()));
+  }
+  return e;
+}
+
+}  // namespace evtol

@@ -1,0 +1,103 @@
+// SimControl requests applied to a Simulation and the frame policy, without DDS entities
+// (sim_core/node/sim_control_handler.h).
+#include "sim_core/node/sim_control_handler.h"
+
+#include <limits>
+
+#include <gtest/gtest.h>
+
+namespace evtol {
+namespace {
+
+namespace msg = evtol_msgs::msg;
+
+class SimControlHandler : public ::testing::Test {
+ protected:
+  SimControlHandler()
+      : sim_(load_scenario_file(std::string(EVTOL_SOURCE_DIR) + "/config/scenarios/paper_ground.yaml")),
+        policy_(FramePolicyParams{}) {}
+
+  static msg::SimControl request(msg::SimCommand c) {
+    msg::SimControl r;
+    r.command(c);
+    return r;
+  }
+
+  Simulation sim_;
+  FramePolicy policy_;
+};
+
+TEST_F(SimControlHandler, ResetGoesBackToFrameZeroAndForgetsEarlierAnswers) {
+  sim_.step_frame();
+  sim_.step_frame();
+  ASSERT_EQ(sim_.frame(), 2u);
+  msg::SimControl r = request(msg::SIM_COMMAND_RESET);
+  r.reset_trim_airspeed_mps(-1.0);  // the scenario's own initial condition
+  const ControlEffect e = apply_sim_control(r, sim_, policy_);
+  EXPECT_EQ(sim_.frame(), 0u);
+  EXPECT_TRUE(e.reset);
+  EXPECT_TRUE(e.clear_pacing);
+  EXPECT_EQ(e.message, "reset to frame 0");
+}
+
+TEST_F(SimControlHandler, ABadResetIsRefusedAndChangesNothing) {
+  sim_.step_frame();
+  msg::SimControl r = request(msg::SIM_COMMAND_RESET);
+  r.reset_trim_airspeed_mps(40.0);
+  r.reset_altitude_m(-5.0);
+  EXPECT_THROW(apply_sim_control(r, sim_, policy_), std::invalid_argument);
+  r.reset_trim_airspeed_mps(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_THROW(apply_sim_control(r, sim_, policy_), std::invalid_argument);
+  EXPECT_EQ(sim_.frame(), 1u);
+}
+
+TEST_F(SimControlHandler, PauseStepResumeDriveThePolicy) {
+  policy_.next(true, true);
+  EXPECT_EQ(apply_sim_control(request(msg::SIM_COMMAND_STEP), sim_, policy_).message,
+            "STEP ignored: the sim is not paused");
+  apply_sim_control(request(msg::SIM_COMMAND_PAUSE), sim_, policy_);
+  EXPECT_EQ(policy_.state(), RunState::kPaused);
+  msg::SimControl step = request(msg::SIM_COMMAND_STEP);
+  step.step_frames(4);
+  const ControlEffect e = apply_sim_control(step, sim_, policy_);
+  EXPECT_EQ(e.message, "stepping 4 frames");
+  EXPECT_EQ(policy_.step_budget(), 4u);
+  const ControlEffect r = apply_sim_control(request(msg::SIM_COMMAND_RESUME), sim_, policy_);
+  EXPECT_TRUE(r.restart_clock);
+  EXPECT_EQ(policy_.state(), RunState::kRunning);
+  EXPECT_EQ(policy_.step_budget(), 0u);
+}
+
+TEST_F(SimControlHandler, SetModeAndStop) {
+  msg::SimControl m = request(msg::SIM_COMMAND_SET_MODE);
+  m.mode(msg::SIM_MODE_REALTIME);
+  EXPECT_EQ(apply_sim_control(m, sim_, policy_).message, "mode realtime");
+  EXPECT_EQ(policy_.mode(), SimModeKind::kRealtime);
+  apply_sim_control(request(msg::SIM_COMMAND_STOP), sim_, policy_);
+  EXPECT_EQ(policy_.state(), RunState::kStopped);
+}
+
+TEST_F(SimControlHandler, FaultsAreInjectedAndCleared) {
+  msg::SimControl f = request(msg::SIM_COMMAND_INJECT_FAULT);
+  f.fault(msg::FAULT_GNSS_OUTAGE);
+  apply_sim_control(f, sim_, policy_);
+  EXPECT_TRUE(sim_.sensor_faults().gnss_outage);
+  EXPECT_FALSE(sim_.active_faults().empty());
+  f.fault(msg::FAULT_ROTOR_FAILURE);
+  f.fault_index(99);  // the aircraft has 6
+  EXPECT_THROW(apply_sim_control(f, sim_, policy_), std::out_of_range);
+  f.fault(static_cast<msg::FaultKind>(77));
+  EXPECT_THROW(apply_sim_control(f, sim_, policy_), std::invalid_argument);
+  f.fault(msg::FAULT_GYRO_BIAS);
+  f.fault_value(std::numeric_limits<double>::infinity());
+  EXPECT_THROW(apply_sim_control(f, sim_, policy_), std::invalid_argument);
+  EXPECT_EQ(apply_sim_control(request(msg::SIM_COMMAND_CLEAR_FAULTS), sim_, policy_).message, "faults cleared");
+  EXPECT_TRUE(sim_.active_faults().empty());
+}
+
+TEST_F(SimControlHandler, AnUnknownCommandIsRefused) {
+  EXPECT_THROW(apply_sim_control(request(static_cast<msg::SimCommand>(200)), sim_, policy_), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace evtol
