@@ -90,7 +90,7 @@ else
       --domain "$domain" > "$out/adapter.log" 2>&1 &
   fi
   adapter_pid=$!
-  build/flight_control_stub/evtol_stub_fc --controller "$controller" --mission "$mission" "${wire[@]}" \
+  build/io_adapters/evtol_stub_fc --controller "$controller" --mission "$mission" "${wire[@]}" \
     --link "pty:$tty" --log "$out/controller.csv" --exit-when-done --wall-s 1500 || rc=$?
 fi
 wall_ms=$(( ($(date +%s%N) - start_ns) / 1000000 ))

@@ -13,5 +13,3 @@ add_executable(evtol_stub node/evtol_stub.cpp)
 target_link_libraries(evtol_stub PRIVATE evtol_common evtol_fcs evtol_conversions evtol_warnings)
 
 # The stub as a flight controller behind a wire (MAVLink HIL; io_adapters/): no DDS.
-add_executable(evtol_stub_fc apps/evtol_stub_fc.cpp)
-target_link_libraries(evtol_stub_fc PRIVATE evtol_common evtol_fcs evtol_mavlink_hil evtol_can evtol_serial evtol_warnings)

@@ -26,20 +26,20 @@ add_library(evtol_flightgear flightgear/net_fdm.cpp)
 target_link_libraries(evtol_flightgear PUBLIC evtol_contract PRIVATE evtol_warnings)
 
 # The adapter processes (the only part of io_adapters that links Fast DDS).
-add_executable(mavlink_serial_adapter node/mavlink_adapter.cpp)
+add_executable(mavlink_serial_adapter nodes/mavlink_adapter/mavlink_adapter.cpp)
 target_link_libraries(mavlink_serial_adapter PRIVATE evtol_common evtol_mavlink_hil evtol_serial evtol_conversions evtol_warnings)
-add_executable(can_adapter node/can_adapter.cpp)
+add_executable(can_adapter nodes/can_adapter/can_adapter.cpp)
 target_link_libraries(can_adapter PRIVATE evtol_common evtol_can evtol_serial evtol_conversions evtol_warnings)
-add_executable(flightgear_bridge node/flightgear_bridge.cpp)
+add_executable(flightgear_bridge nodes/flightgear_bridge/flightgear_bridge.cpp)
 target_link_libraries(flightgear_bridge PRIVATE evtol_common evtol_flightgear evtol_serial evtol_conversions evtol_warnings)
 
 # Recording: MCAP files (our writer and reader, no DDS) and the DDS sample codec.
 add_library(evtol_recording recording/mcap_writer.cpp recording/mcap_reader.cpp)
 target_include_directories(evtol_recording PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_recording PRIVATE evtol_warnings)
-add_executable(evtol_record node/evtol_record.cpp)
+add_executable(evtol_record nodes/evtol_record/evtol_record.cpp)
 target_link_libraries(evtol_record PRIVATE evtol_common evtol_recording evtol_conversions evtol_warnings)
-add_executable(evtol_replay node/evtol_replay.cpp)
+add_executable(evtol_replay nodes/evtol_replay/evtol_replay.cpp)
 target_link_libraries(evtol_replay PRIVATE evtol_common evtol_recording evtol_conversions evtol_warnings)
 
 # The live monitor: HTTP/WebSocket (RFC 6455), JSON, the Foxglove WebSocket protocol server
@@ -52,5 +52,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 add_library(evtol_monitor_ws monitor/websocket.cpp monitor/json.cpp monitor/foxglove_server.cpp)
 target_include_directories(evtol_monitor_ws PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(evtol_monitor_ws PRIVATE evtol_warnings)
-add_executable(evtol_monitor node/evtol_monitor.cpp)
+add_executable(evtol_monitor nodes/evtol_monitor/evtol_monitor.cpp)
 target_link_libraries(evtol_monitor PRIVATE evtol_common evtol_monitor_ws evtol_conversions evtol_warnings)
+
+# The stub as a flight controller behind a MAVLink or CAN wire (no DDS): on the wire side,
+# next to the adapters it talks to.
+add_executable(evtol_stub_fc nodes/evtol_stub_fc/evtol_stub_fc.cpp)
+target_link_libraries(evtol_stub_fc PRIVATE evtol_common evtol_fcs evtol_mavlink_hil evtol_can evtol_serial evtol_warnings)

@@ -1,6 +1,6 @@
 #pragma once
 // The simulator's side of a MAVLink HIL session, without the wire or DDS (the adapter
-// process is a thin loop around it; io_adapters/node/mavlink_adapter.cpp):
+// process is a thin loop around it; io_adapters/nodes/mavlink_adapter/mavlink_adapter.cpp):
 //   encode_sample(frame k): the bytes for one sensor sample, HIL_GPS first when the
 //     sample has a new fix, then HIL_SENSOR, HIL_STATE_QUATERNION (truth) every
 //     state_every_frames frames, and SYSTEM_TIME and HEARTBEAT once per heartbeat_period_s

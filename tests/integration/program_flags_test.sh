@@ -20,7 +20,7 @@ programs=(
   sim_core/evtol_sim sim_core/evtol_analyze sim_core/evtol_fit_correction sim_core/evtol_vpm
   io_adapters/mavlink_serial_adapter io_adapters/can_adapter io_adapters/flightgear_bridge
   io_adapters/evtol_record io_adapters/evtol_replay io_adapters/evtol_monitor
-  flight_control_stub/evtol_fly flight_control_stub/evtol_stub flight_control_stub/evtol_stub_fc
+  flight_control_stub/evtol_fly flight_control_stub/evtol_stub io_adapters/evtol_stub_fc
 )
 
 failures=0
@@ -98,7 +98,7 @@ cfg=$src/config
 declare -A needs=(
   [sim_core/evtol_sim]="--scenario $cfg/scenarios/paper_ground.yaml"
   [flight_control_stub/evtol_stub]="--controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml"
-  [flight_control_stub/evtol_stub_fc]="--controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml --channel-map $cfg/mavlink/paper_evtol_channels.yaml --link pty:$tmp/tty"
+  [io_adapters/evtol_stub_fc]="--controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml --channel-map $cfg/mavlink/paper_evtol_channels.yaml --link pty:$tmp/tty"
   [io_adapters/mavlink_serial_adapter]="--link pty:$tmp/tty --channel-map $cfg/mavlink/paper_evtol_channels.yaml --aircraft $cfg/aircraft/paper_evtol.yaml"
   [io_adapters/can_adapter]="--link pty:$tmp/tty --dbc $cfg/can/paper_evtol.dbc --aircraft $cfg/aircraft/paper_evtol.yaml"
   [io_adapters/flightgear_bridge]=""

@@ -42,8 +42,8 @@ def folder_of(path):
 
 PHYSICS = lambda f: f.startswith("sim_core/") and f not in ("sim_core/node", "sim_core/apps")
 CONTROLLER = lambda f: f == "flight_control_stub"
-WIRE = lambda f: f.startswith("io_adapters/") and f != "io_adapters/node"
-DDS = lambda f: f in ("idl", "sim_core/node", "io_adapters/node")
+WIRE = lambda f: f.startswith("io_adapters/") and f != "io_adapters/nodes"
+DDS = lambda f: f in ("idl", "sim_core/node", "io_adapters/nodes")
 ADAPTER_OR_WIRE = lambda f: f.startswith("io_adapters/")
 
 CONTRACT = lambda f: f == "idl/contract"

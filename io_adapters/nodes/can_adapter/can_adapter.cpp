@@ -4,7 +4,7 @@
 // interface (io_adapters/can/can_port.h). Each SensorSample goes out as the DBC's sensor
 // frames due at that sample time and the sync frame; each complete command set (its
 // status frame last) comes back as the ActuatorCommand for the frame whose sample time it
-// answers. Lockstep, resend and reconnect: io_adapters/node/hil_bridge.h.
+// answers. Lockstep, resend and reconnect: io_adapters/nodes/hil_bridge.h.
 //
 //   can_adapter --link SPEC --dbc FILE --aircraft FILE [--slcan-role host|device]
 //       [--bitrate BPS] [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME]
@@ -27,7 +27,7 @@
 #include "io_adapters/can/can_hil.h"
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
-#include "io_adapters/node/hil_bridge.h"
+#include "io_adapters/nodes/hil_bridge.h"
 #include "idl/contract/actuator_layout.h"
 
 namespace {

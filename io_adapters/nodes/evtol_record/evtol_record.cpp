@@ -31,7 +31,7 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
-#include "io_adapters/node/client_args.h"
+#include "io_adapters/nodes/client_args.h"
 #include "io_adapters/recording/cdr_codec.h"
 #include "io_adapters/recording/evtol_topics.h"
 #include "io_adapters/recording/mcap_writer.h"

@@ -29,7 +29,7 @@
 #include "idl/dds_context.h"
 #include "io_adapters/flightgear/net_fdm.h"
 #include "io_adapters/flightgear/origin_option.h"
-#include "io_adapters/node/client_args.h"
+#include "io_adapters/nodes/client_args.h"
 #include "io_adapters/link/udp_link.h"
 #include "idl/conversions.h"
 

@@ -4,7 +4,7 @@
 // (from the latest VehicleState) and, once per sim second, SYSTEM_TIME and HEARTBEAT;
 // each HIL_ACTUATOR_CONTROLS comes back as the ActuatorCommand for the frame it answers
 // (io_adapters/mavlink/hil_session.h), through the YAML channel map. Lockstep, resend
-// and reconnect: io_adapters/node/hil_bridge.h.
+// and reconnect: io_adapters/nodes/hil_bridge.h.
 //
 //   mavlink_serial_adapter --link SPEC --channel-map FILE --aircraft FILE [--domain N]
 //       [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--state-every N]
@@ -22,7 +22,7 @@
 #include "common/program_info.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
-#include "io_adapters/node/hil_bridge.h"
+#include "io_adapters/nodes/hil_bridge.h"
 #include "idl/contract/actuator_layout.h"
 
 namespace {
