@@ -33,23 +33,6 @@ std::filesystem::path data_dir() {
   return fs::path(build_info::kSourceDir);
 }
 
-void handle_standard_flags(int argc, char** argv, std::string_view program, std::string_view usage) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << usage;
-      if (!usage.empty() && usage.back() != '\n') std::cout << '\n';
-      std::cout.flush();
-      std::exit(0);
-    }
-    if (a == "--version") {
-      std::cout << version_line(program) << '\n';
-      std::cout.flush();
-      std::exit(0);
-    }
-  }
-}
-
 std::string set_log_level(const std::string& name) {
   for (const char* known : {"trace", "debug", "info", "warn", "error", "critical", "off"}) {
     if (name == known) {

@@ -23,11 +23,6 @@ std::string version_line(std::string_view program);
 // package); else the source tree the program was built from (a build tree).
 std::filesystem::path data_dir();
 
-// Answers the two flags every program has, wherever they stand on the command line:
-// `--help` prints `usage` to stdout and exits 0; `--version` prints version_line(program)
-// and exits 0. Call it first in main, before any other argument is read.
-void handle_standard_flags(int argc, char** argv, std::string_view program, std::string_view usage);
-
 // Sets spdlog's level from a --log-level value (trace, debug, info, warn, error, critical,
 // off). Returns the error for a bad name ("--log-level: expected ..., got 'x'"), empty when
 // set: spdlog's own from_str answers "off" to any name it does not know, so a typo would

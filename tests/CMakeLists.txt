@@ -10,7 +10,7 @@ set(EVTOL_TEST_DEFS
 function(evtol_gtest name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE sim_core evtol_warnings GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE sim_core evtol_common evtol_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${EVTOL_TEST_DEFS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
@@ -35,6 +35,7 @@ evtol_gtest(unit_tests
   unit/fuselage_test.cpp
   unit/aircraft_test.cpp
   unit/evtol_analyze_cli_test.cpp
+  unit/cli_test.cpp
   unit/sensor_models_test.cpp
   unit/sensor_suite_test.cpp
   unit/pressure_air_data_gnss_test.cpp
@@ -79,7 +80,7 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
   unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
   unit/socketcan_test.cpp unit/net_fdm_test.cpp unit/mcap_test.cpp
-  unit/websocket_test.cpp)
+  unit/websocket_test.cpp unit/foxglove_protocol_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(codec_tests PRIVATE evtol_mavlink_hil evtol_can evtol_flightgear evtol_recording evtol_monitor_ws evtol_serial util evtol_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(codec_tests PRIVATE ${EVTOL_TEST_DEFS})

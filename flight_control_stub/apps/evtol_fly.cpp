@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "flight_control_stub/controller_log.h"
 #include "flight_control_stub/flight_controller.h"
 #include "common/config_node.h"
@@ -24,29 +24,21 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV] [--controller-log CSV]\n"
-    "                 [--max-s S] [--interference on|off]\n"
-    "                 [--pulse-at S --elevator-deg D]  (paper 5.3: controller off for 1 s from S,\n"
-    "                                                   ruddervators D deg down for the first 0.5 s)\n"
-    "       evtol_fly --help | --version\n";
+constexpr const char* kDescription =
+    "The stub flies a mission against the simulation in one process, without DDS (the libraries evtol_sim and "
+    "evtol_stub use, stepped in lockstep): for tuning, batch runs and the comparison plots. Prints the mode "
+    "changes and any abort.";
+
+constexpr const char* kFooter =
+    "Exit codes: 0 the mission finished (landed, or its last leg held); 1 aborted or not finished in --max-s; "
+    "2 bad input.";
 
 struct Options {
   std::string scenario, controller, mission, state_log, controller_log;
   double max_s = 1200.0;
-  bool interference = true;
+  std::string interference = "on";
   double pulse_at_s = -1.0, elevator_deg = 0.0;
 };
-
-double number(const std::string& flag, const std::string& v) {
-  try {
-    std::size_t n = 0;
-    const double d = std::stod(v, &n);
-    if (n == v.size() && std::isfinite(d)) return d;
-  } catch (const std::exception&) {
-  }
-  throw std::invalid_argument(flag + ": expected a number, got '" + v + "'");
-}
 
 std::FILE* open_csv(const std::string& path) {
   if (path.empty()) return nullptr;
@@ -58,42 +50,37 @@ std::FILE* open_csv(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_fly", kUsage);
+  namespace cli = evtol::cli;
   Options o;
-  try {
-    std::vector<std::string> args(argv + 1, argv + argc);
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& f = args[i];
-      auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw std::invalid_argument(f + ": missing value");
-        return args[++i];
-      };
-      if (f == "--scenario") o.scenario = value();
-      else if (f == "--controller") o.controller = value();
-      else if (f == "--mission") o.mission = value();
-      else if (f == "--state-log") o.state_log = value();
-      else if (f == "--controller-log") o.controller_log = value();
-      else if (f == "--max-s") o.max_s = number(f, value());
-      else if (f == "--pulse-at") o.pulse_at_s = number(f, value());
-      else if (f == "--elevator-deg") o.elevator_deg = number(f, value());
-      else if (f == "--interference") {
-        const std::string& v = value();
-        if (v != "on" && v != "off") throw std::invalid_argument("--interference: expected on or off, got '" + v + "'");
-        o.interference = v == "on";
-      } else throw std::invalid_argument("unknown option '" + f + "'");
-    }
-    if (o.scenario.empty() || o.controller.empty() || o.mission.empty()) {
-      throw std::invalid_argument("--scenario, --controller and --mission are required");
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "evtol_fly: " << e.what() << "\n" << kUsage;
-    return 2;
-  }
+  cli::App app("evtol_fly", kDescription, kFooter);
+  app.add_option("--scenario", o.scenario, "the scenario (config/scenarios/*.yaml)")->required()->type_name("FILE");
+  app.add_option("--controller", o.controller, "controller config (config/controllers/*.yaml)")
+      ->required()
+      ->type_name("FILE");
+  app.add_option("--mission", o.mission, "mission (config/missions/*.yaml)")->required()->type_name("FILE");
+  app.add_option("--state-log", o.state_log, "write the state of every frame to this CSV file")->type_name("CSV");
+  app.add_option("--controller-log", o.controller_log, "write the controller log to this CSV file")
+      ->type_name("CSV");
+  app.add_option("--max-s", o.max_s, "sim time in seconds after which an unfinished mission fails (default 1200)")
+      ->transform(cli::non_negative())
+      ->type_name("S");
+  app.add_option("--interference", o.interference, "on (default) or off: every interference class off")
+      ->check(cli::one_of({"on", "off"}))
+      ->type_name("on|off");
+  app.add_option("--pulse-at", o.pulse_at_s,
+                 "paper 5.3: the controller off for 1 s from S seconds of sim time, the controls frozen, and "
+                 "the ruddervators --elevator-deg down for the first 0.5 s (default: no pulse)")
+      ->transform(cli::non_negative())
+      ->type_name("S");
+  app.add_option("--elevator-deg", o.elevator_deg, "the pulse's ruddervator deflection in degrees, + down (default 0)")
+      ->transform(cli::number())
+      ->type_name("D");
+  app.parse_or_exit(argc, argv);
   std::unique_ptr<evtol::Simulation> sim;
   std::unique_ptr<evtol::fcs::FlightController> fc;
   try {
     evtol::Scenario sc = evtol::load_scenario_file(o.scenario);
-    sc.interference_off = !o.interference;
+    sc.interference_off = o.interference == "off";
     sim = std::make_unique<evtol::Simulation>(sc);
     fc = std::make_unique<evtol::fcs::FlightController>(evtol::fcs::load_controller_config(o.controller),
                                                         evtol::fcs::load_mission_file(o.mission));

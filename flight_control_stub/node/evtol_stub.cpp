@@ -7,7 +7,7 @@
 //
 //   evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE]
 //              [--vehicle ID] [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S]
-//              [--log-level LEVEL]
+//              [--log-level LEVEL]          (evtol_stub --help says what each means)
 // Exit 0: stopped by a signal, or the mission finished with --exit-when-done;
 // 1: DDS failure, or aborted / not finished by --wall-s; 2: bad input.
 
@@ -26,7 +26,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "flight_control_stub/controller_log.h"
@@ -47,7 +47,7 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
 struct Options {
-  std::string controller, mission, profiles, log, name = "evtol_stub", level = "info";
+  std::string controller, mission, profiles, log, name = "evtol_stub";
   int domain = 0;
   std::uint32_t vehicle = 1;
   bool exit_when_done = false;
@@ -132,46 +132,44 @@ class Stub : public DataReaderListener {
   fcs::ProgressLog progress_;
 };
 
-constexpr const char* kUsage =
-    "usage: evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
-    "                  [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S] [--log-level LEVEL]\n"
-    "       evtol_stub --help | --version\n";
+constexpr const char* kDescription =
+    "The flight-control stub as a DDS participant: one control cycle per SensorSample of its vehicle, the "
+    "ActuatorCommand for that frame back (a frame already answered gets the same answer again; a frame number "
+    "that goes backwards, a sim reset, restarts the controller). It may start before or after the sim.";
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_stub: " << e << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr const char* kFooter =
+    "Exit codes: 0 stopped by a signal, or the mission finished with --exit-when-done; 1 DDS failure, or "
+    "aborted / not finished by --wall-s; 2 bad input.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_stub", kUsage);
+  namespace cli = evtol::cli;
   Options o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--controller") o.controller = value();
-      else if (a == "--mission") o.mission = value();
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-      else if (a == "--name") o.name = value();
-      else if (a == "--log") o.log = value();
-      else if (a == "--exit-when-done") o.exit_when_done = true;
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--log-level") o.level = value();
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
-  }
-  if (o.controller.empty() || o.mission.empty()) usage("--controller and --mission are required");
-  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
+  cli::App app("evtol_stub", kDescription, kFooter);
+  app.add_option("--controller", o.controller, "controller config (config/controllers/*.yaml)")
+      ->required()
+      ->type_name("FILE");
+  app.add_option("--mission", o.mission, "mission (config/missions/*.yaml)")->required()->type_name("FILE");
+  app.add_dds_domain(o.domain);
+  app.add_option("--dds-profiles", o.profiles,
+                 "Fast DDS XML profiles (default: $EVTOL_DDS_PROFILES, else config/dds/evtol_loopback.xml)")
+      ->type_name("FILE");
+  app.add_option("--vehicle", o.vehicle, "vehicle_id to fly (default 1)")
+      ->transform(cli::integer<std::uint32_t>())
+      ->type_name("ID");
+  app.add_option("--name", o.name, "DDS participant name, also the commands' controller field (default evtol_stub)")
+      ->type_name("NAME");
+  app.add_option("--log", o.log, "write the controller log (one row per control cycle) to this CSV file")
+      ->type_name("CSV");
+  app.add_flag("--exit-when-done", o.exit_when_done, "exit 0 once the mission has finished");
+  app.add_option("--wall-s", o.wall_s,
+                 "give up (exit 1) if the mission has not finished after S seconds of wall time (default 0: "
+                 "no limit)")
+      ->transform(cli::non_negative())
+      ->type_name("S");
+  app.add_log_level();
+  app.parse_or_exit(argc, argv);
   spdlog::set_pattern("[%H:%M:%S.%e] [stub] [%l] %v");
   fcs::ControllerConfig config;
   fcs::Mission mission;

@@ -1,399 +1,321 @@
+// The Foxglove server's sockets: websocketpp 0.8.2 (HTTP, the RFC 6455 handshake, frames,
+// masking, UTF-8 checks, ping/pong, the closing handshake) on standalone asio, one
+// io_context run by run(). Our own acceptor, not websocketpp's listen(), so accepting can
+// pause while 64 connections are open and after accept() ran out of descriptors.
+//
+// This file is compiled as C++17 (io_adapters/CMakeLists.txt): websocketpp 0.8.2 declares
+// constructors with template-ids (`basic<concurrency, names>(...)`), which C++20 no longer
+// allows ([diff.cpp17.class]/2; zaphoyd/websocketpp issues 991 and 1068, not fixed in a
+// release). foxglove_server.h keeps websocketpp out of every other file.
+
 #include "io_adapters/monitor/foxglove_server.h"
 
-#include <arpa/inet.h>
 #include <fcntl.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
-#include <poll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <chrono>
-#include <cstring>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <stdexcept>
 
-#include "io_adapters/monitor/json.h"
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
 
 namespace evtol::monitor {
 
 namespace {
-constexpr std::size_t kMaxHead = 16 * 1024;
-constexpr std::size_t kMaxBehind = 8u << 20;
-constexpr std::size_t kMaxClients = 64;
 
-// A client-chosen JSON number as a uint32 id, or false (negative, fractional, too big, not a number).
-bool as_id(const JsonValue* v, std::uint32_t& out) {
-  if (!v || v->kind != JsonValue::Kind::kNumber) return false;
-  const double d = v->number;
-  if (!(d >= 0.0 && d <= 4294967295.0) || d != static_cast<double>(static_cast<std::uint64_t>(d))) return false;
-  out = static_cast<std::uint32_t>(d);
-  return true;
-}
+constexpr std::size_t kMaxBehind = 8u << 20;   // bytes queued to a client beyond which its messages are dropped
+constexpr std::size_t kMaxConnections = 64;
+constexpr std::size_t kMaxClientMessage = 1u << 20;  // a bigger client message is closed with 1009
+constexpr std::size_t kMaxHttpBody = 64u << 10;
+constexpr std::size_t kMaxQueued = 4096;  // published, not yet handed to the socket thread
+constexpr int kListenBacklog = 64;
 
-void nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK); }
+using WsServer = websocketpp::server<websocketpp::config::asio>;
+using Connection = WsServer::connection_ptr;
+using Hdl = websocketpp::connection_hdl;
+namespace status = websocketpp::http::status_code;
+namespace close_code = websocketpp::close::status;
 
-// Text for a status or close reason: printable ASCII only (the protocol's text frames must
-// be valid UTF-8, and a client's bytes are not).
-std::string ascii(const std::string& s) {
-  std::string out;
-  for (const char ch : s) out.push_back(ch >= 0x20 && ch < 0x7F ? ch : '?');
-  return out;
-}
+void close_on_exec(int fd) { ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC); }
+
 }  // namespace
 
-struct FoxgloveServer::Client {
-  int fd = -1;
-  bool websocket = false, closing = false;
-  std::string head;
-  WsParser parser;
-  std::string out;     // bytes to send, from out[sent]
-  std::size_t sent = 0;
-  std::map<std::uint32_t, std::uint32_t> subscriptions;  // subscription id -> channel id
+struct FoxgloveServer::Impl {
+  struct Outgoing {
+    std::uint32_t channel;
+    std::uint64_t t_ns;
+    std::string payload;
+  };
+
+  Impl(std::string name_in, std::vector<FoxgloveChannel> channels_in, std::string page_in);
+  void listen(const std::string& address, int port);
+  void accept_next();
+  void accept_later(std::chrono::milliseconds delay);
+  bool on_validate(Hdl h);
+  void on_open(Hdl h);
+  void on_close(Hdl h);
+  void on_http(Hdl h);
+  void on_message(Hdl h, const WsServer::message_ptr& m);
+  bool on_ping(Hdl h);
+  void close_if_not_reading(const Connection& con);
+  void drain();
+  Connection connection(Hdl h) {
+    websocketpp::lib::error_code ec;
+    return ws.get_con_from_hdl(std::move(h), ec);
+  }
+  void count(std::uint64_t FoxgloveStats::*field, std::uint64_t n = 1) {
+    if (n == 0) return;
+    std::lock_guard<std::mutex> lock(stats_mutex);
+    stats.*field += n;
+  }
+
+  asio::io_context io;
+  asio::executor_work_guard<asio::io_context::executor_type> work = asio::make_work_guard(io);
+  WsServer ws;
+  asio::ip::tcp::acceptor acceptor{io};
+  asio::steady_timer accept_timer{io};
+  std::vector<std::weak_ptr<WsServer::connection_type>> accepted;  // until closed
+  std::map<Hdl, Subscriptions, std::owner_less<Hdl>> clients;      // open WebSocket sessions
+  const std::string name, page, session_id = std::to_string(::getpid());
+  const std::vector<FoxgloveChannel> channels;
+
+  std::mutex queue_mutex;
+  std::deque<Outgoing> queue;
+  bool drain_posted = false;
+  mutable std::mutex stats_mutex;
+  FoxgloveStats stats;
 };
+
+FoxgloveServer::Impl::Impl(std::string name_in, std::vector<FoxgloveChannel> channels_in, std::string page_in)
+    : name(std::move(name_in)), page(std::move(page_in)), channels(std::move(channels_in)) {
+  ws.init_asio(&io);
+  // Quiet: what a client did wrong is answered and counted, not logged per connection
+  // (websocketpp logs a peer that left mid-write as "fatal"); our own failures throw.
+  ws.clear_access_channels(websocketpp::log::alevel::all);
+  ws.clear_error_channels(websocketpp::log::elevel::all);
+  ws.set_max_message_size(kMaxClientMessage);
+  ws.set_max_http_body_size(kMaxHttpBody);
+  ws.set_socket_init_handler([](Hdl, asio::ip::tcp::socket& s) {
+    asio::error_code ignored;
+    s.set_option(asio::ip::tcp::no_delay(true), ignored);
+    close_on_exec(s.native_handle());
+  });
+  ws.set_validate_handler([this](Hdl h) { return on_validate(std::move(h)); });
+  ws.set_open_handler([this](Hdl h) { on_open(std::move(h)); });
+  ws.set_close_handler([this](Hdl h) { on_close(std::move(h)); });
+  ws.set_http_handler([this](Hdl h) { on_http(std::move(h)); });
+  ws.set_message_handler([this](Hdl h, WsServer::message_ptr m) { on_message(std::move(h), m); });
+  ws.set_ping_handler([this](Hdl h, std::string) { return on_ping(std::move(h)); });
+}
+
+void FoxgloveServer::Impl::listen(const std::string& address, int port) {
+  asio::error_code ec;
+  const asio::ip::address_v4 ip = asio::ip::make_address_v4(address, ec);
+  if (ec) throw std::runtime_error("monitor: '" + address + "' is not an IPv4 address");
+  const std::string where = address + ":" + std::to_string(port);
+  acceptor.open(asio::ip::tcp::v4(), ec);
+  if (!ec) close_on_exec(acceptor.native_handle());
+  if (!ec) acceptor.set_option(asio::ip::tcp::acceptor::reuse_address(true), ec);
+  if (!ec) acceptor.bind({ip, static_cast<unsigned short>(port)}, ec);
+  if (!ec) acceptor.listen(kListenBacklog, ec);
+  if (ec) throw std::runtime_error("monitor: cannot listen on " + where + ": " + ec.message());
+  accept_next();
+}
+
+void FoxgloveServer::Impl::accept_next() {
+  // A connection counts until websocketpp has closed it and let it go.
+  accepted.erase(std::remove_if(accepted.begin(), accepted.end(),
+                                [](const auto& w) {
+                                  const auto c = w.lock();
+                                  return !c || c->get_state() == websocketpp::session::state::closed;
+                                }),
+                 accepted.end());
+  if (accepted.size() >= kMaxConnections) return accept_later(std::chrono::milliseconds(50));
+  const Connection con = ws.get_connection();
+  if (!con) return accept_later(std::chrono::seconds(1));
+  acceptor.async_accept(con->get_raw_socket(), [this, con](const asio::error_code& ec) {
+    if (ec == asio::error::operation_aborted) return;  // the acceptor closed
+    if (ec) {
+      // Out of descriptors or memory (the pending connection stays queued): try again later
+      // rather than spin on an accept that fails at once.
+      return accept_later(std::chrono::seconds(1));
+    }
+    accepted.push_back(con);
+    con->start();
+    accept_next();
+  });
+}
+
+void FoxgloveServer::Impl::accept_later(std::chrono::milliseconds delay) {
+  accept_timer.expires_after(delay);
+  accept_timer.async_wait([this](const asio::error_code& ec) {
+    if (!ec) accept_next();
+  });
+}
+
+bool FoxgloveServer::Impl::on_validate(Hdl h) {
+  const Connection con = connection(std::move(h));
+  if (!con) return false;
+  const auto refuse = [&](const std::string& expected) {
+    con->set_status(status::bad_request);
+    con->replace_header("Content-Type", "text/plain");
+    con->set_body("expected " + expected + "\n");
+    return false;
+  };
+  // websocketpp also speaks the drafts before RFC 6455 (hixie-76, hybi-07/08); we do not.
+  if (con->get_request_header("Sec-WebSocket-Version") != "13") {
+    con->replace_header("Sec-WebSocket-Version", "13");  // RFC 6455 4.4: the version we understand
+    return refuse("Sec-WebSocket-Version: 13 (RFC 6455)");
+  }
+  for (const std::string& p : con->get_requested_subprotocols()) {
+    if (p != kFoxgloveSubprotocol) continue;
+    websocketpp::lib::error_code ec;
+    con->select_subprotocol(p, ec);
+    return !ec;
+  }
+  return refuse(std::string("Sec-WebSocket-Protocol: ") + kFoxgloveSubprotocol);
+}
+
+void FoxgloveServer::Impl::on_open(Hdl h) {
+  const Connection con = connection(h);
+  if (!con) return;
+  clients.emplace(h, Subscriptions{});
+  count(&FoxgloveStats::clients);
+  con->send(server_info_message(name, session_id), websocketpp::frame::opcode::text);
+  con->send(advertise_message(channels), websocketpp::frame::opcode::text);
+}
+
+void FoxgloveServer::Impl::on_close(Hdl h) {
+  clients.erase(h);
+  if (const Connection con = connection(h)) {
+    const auto code = con->get_local_close_code();
+    if (code == close_code::protocol_error || code == close_code::invalid_payload ||
+        code == close_code::message_too_big) {
+      count(&FoxgloveStats::protocol_errors);
+    }
+  }
+}
+
+void FoxgloveServer::Impl::on_http(Hdl h) {
+  const Connection con = connection(std::move(h));
+  if (!con) return;
+  const auto reply = [&](status::value code, const char* type, const std::string& body) {
+    con->set_status(code);
+    con->replace_header("Content-Type", type);
+    con->replace_header("Cache-Control", "no-store");
+    con->replace_header("Connection", "close");
+    con->set_body(body);
+  };
+  const std::string resource = con->get_resource();
+  if (con->get_request().get_method() != "GET") {
+    con->replace_header("Allow", "GET");
+    reply(status::method_not_allowed, "text/plain", "only GET\n");
+  } else if (resource == "/" || resource == "/index.html") {
+    count(&FoxgloveStats::pages_served);
+    reply(status::ok, "text/html; charset=utf-8", page);
+  } else {
+    reply(status::not_found, "text/plain", "no " + resource + " here: the monitor page is /\n");
+  }
+}
+
+void FoxgloveServer::Impl::on_message(Hdl h, const WsServer::message_ptr& m) {
+  const auto it = clients.find(h);
+  const Connection con = connection(std::move(h));
+  if (it == clients.end() || !con) return;
+  const bool binary = m->get_opcode() == websocketpp::frame::opcode::binary;
+  const ClientAnswer a = handle_client_message(binary ? ClientFrame::kBinary : ClientFrame::kText, m->get_payload(),
+                                               channels, it->second);
+  count(&FoxgloveStats::protocol_errors, a.protocol_errors);
+  for (const std::string& text : a.texts) con->send(text, websocketpp::frame::opcode::text);
+  close_if_not_reading(con);
+}
+
+bool FoxgloveServer::Impl::on_ping(Hdl h) {
+  const Connection con = connection(std::move(h));
+  if (!con) return false;
+  close_if_not_reading(con);
+  return con->get_state() == websocketpp::session::state::open;  // true: answer with a pong
+}
+
+// A client whose answers (statuses, pongs) pile up beyond the limit sends without reading.
+void FoxgloveServer::Impl::close_if_not_reading(const Connection& con) {
+  if (con->get_buffered_amount() <= kMaxBehind || con->get_state() != websocketpp::session::state::open) return;
+  websocketpp::lib::error_code ignored;
+  con->close(close_code::policy_violation, "not reading what it is sent", ignored);
+}
+
+void FoxgloveServer::Impl::drain() {
+  std::deque<Outgoing> batch;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    batch.swap(queue);
+    drain_posted = false;
+  }
+  std::uint64_t sent = 0, dropped = 0;
+  std::vector<std::pair<Connection, std::uint32_t>> to;  // (client, subscription) of a message's channel
+  for (const Outgoing& m : batch) {
+    to.clear();
+    for (const auto& [h, subs] : clients) {
+      const Connection con = connection(h);
+      if (!con || con->get_state() != websocketpp::session::state::open) continue;
+      for (const auto& [sub, channel] : subs) {
+        if (channel == m.channel) to.emplace_back(con, sub);
+      }
+    }
+    for (const auto& [con, sub] : to) {
+      if (con->get_buffered_amount() > kMaxBehind ||
+          con->send(message_data(sub, m.t_ns, m.payload), websocketpp::frame::opcode::binary)) {
+        ++dropped;
+      } else {
+        ++sent;
+      }
+    }
+  }
+  count(&FoxgloveStats::messages_sent, sent);
+  count(&FoxgloveStats::messages_dropped, dropped);
+}
 
 FoxgloveServer::FoxgloveServer(const std::string& address, int port, std::string name,
                                std::vector<FoxgloveChannel> channels, std::string page_html)
-    : name_(std::move(name)), page_(std::move(page_html)), channels_(std::move(channels)) {
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  if (::inet_pton(AF_INET, address.c_str(), &a.sin_addr) != 1) {
-    throw std::runtime_error("monitor: '" + address + "' is not an IPv4 address");
-  }
-  listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0) throw std::runtime_error("monitor: socket: " + std::string(std::strerror(errno)));
-  const int one = 1;
-  ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 16) != 0) {
-    const std::string e = std::strerror(errno);
-    ::close(listen_fd_);
-    throw std::runtime_error("monitor: cannot listen on " + address + ":" + std::to_string(port) + ": " + e);
-  }
-  socklen_t len = sizeof a;
-  ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
-  port_ = ntohs(a.sin_port);
-  nonblocking(listen_fd_);
-  int p[2];
-  if (::pipe2(p, O_CLOEXEC | O_NONBLOCK) != 0) {
-    const std::string e = std::strerror(errno);
-    ::close(listen_fd_);
-    throw std::runtime_error("monitor: pipe: " + e);
-  }
-  wake_r_ = p[0];
-  wake_w_ = p[1];
+    : impl_(std::make_unique<Impl>(std::move(name), std::move(channels), std::move(page_html))) {
+  impl_->listen(address, port);
+  port_ = impl_->acceptor.local_endpoint().port();
 }
 
 FoxgloveServer::~FoxgloveServer() {
-  for (auto& c : clients_) ::close(c->fd);
-  ::close(listen_fd_);
-  ::close(wake_r_);
-  ::close(wake_w_);
+  asio::error_code ignored;
+  impl_->acceptor.close(ignored);
 }
 
 FoxgloveStats FoxgloveServer::stats() const {
-  std::lock_guard<std::mutex> lock(stats_mutex_);
-  return stats_;
+  std::lock_guard<std::mutex> lock(impl_->stats_mutex);
+  return impl_->stats;
 }
 
 void FoxgloveServer::publish(std::uint32_t channel_id, std::uint64_t timestamp_ns, std::string payload) {
+  bool post = false;
   {
-    std::lock_guard<std::mutex> lock(queue_mutex_);
-    if (queue_.size() > 4096) {  // the socket thread is stalled: newest wins
-      queue_.pop_front();
-      std::lock_guard<std::mutex> stats(stats_mutex_);
-      ++stats_.messages_dropped;
+    std::lock_guard<std::mutex> lock(impl_->queue_mutex);
+    if (impl_->queue.size() >= kMaxQueued) {  // the socket thread is stalled: newest wins
+      impl_->queue.pop_front();
+      impl_->count(&FoxgloveStats::messages_dropped);
     }
-    queue_.push_back({channel_id, timestamp_ns, std::move(payload)});
+    impl_->queue.push_back({channel_id, timestamp_ns, std::move(payload)});
+    post = !impl_->drain_posted;
+    impl_->drain_posted = true;
   }
-  const char b = 1;
-  [[maybe_unused]] const auto n = ::write(wake_w_, &b, 1);  // a full pipe is already a wake-up
+  if (post) asio::post(impl_->io, [impl = impl_.get()] { impl->drain(); });
 }
 
 void FoxgloveServer::run(const std::atomic<bool>& stop) {
   while (!stop.load()) {
-    // The listening socket is left out while the client table is full or accept() ran out of
-    // descriptors (it would report readable on every loop and spin).
-    const bool accepting = clients_.size() < kMaxClients && std::chrono::steady_clock::now() >= accept_paused_until_;
-    std::vector<pollfd> fds{{listen_fd_, static_cast<short>(accepting ? POLLIN : 0), 0}, {wake_r_, POLLIN, 0}};
-    for (const auto& c : clients_) {
-      fds.push_back({c->fd, static_cast<short>(POLLIN | (c->out.empty() ? 0 : POLLOUT)), 0});
-    }
-    if (::poll(fds.data(), fds.size(), 50) < 0 && errno != EINTR) throw std::runtime_error("monitor: poll failed");
-    if (fds[0].revents & POLLIN) accept_clients();
-    if (fds[1].revents & POLLIN) {
-      char buf[256];
-      while (::read(wake_r_, buf, sizeof buf) > 0) {
-      }
-    }
-    std::deque<Outgoing> batch;
-    {
-      std::lock_guard<std::mutex> lock(queue_mutex_);
-      batch.swap(queue_);
-    }
-    for (const auto& m : batch) deliver(m);
-    // Clients as they were when polled (accept_clients may have added some after them).
-    for (std::size_t i = 2; i < fds.size(); ++i) {
-      Client& c = *clients_[i - 2];
-      bool keep = true;
-      if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) keep = on_readable(c);
-      if (keep) keep = flush(c) && !(c.closing && c.out.empty());
-      if (!keep) {
-        ::close(c.fd);
-        c.fd = -1;
-      }
-    }
-    for (std::size_t i = 0; i < clients_.size();) {
-      if (clients_[i]->fd < 0) {
-        clients_.erase(clients_.begin() + static_cast<std::ptrdiff_t>(i));
-      } else {
-        ++i;
-      }
-    }
+    if (impl_->io.stopped()) impl_->io.restart();
+    impl_->io.run_for(std::chrono::milliseconds(50));
   }
-}
-
-void FoxgloveServer::accept_clients() {
-  for (;;) {
-    if (clients_.size() >= kMaxClients) return;
-    const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
-    if (fd < 0) {
-      if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM) {
-        accept_paused_until_ = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-      }
-      return;
-    }
-    const int one = 1;
-    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    auto c = std::make_unique<Client>();
-    c->fd = fd;
-    clients_.push_back(std::move(c));
-  }
-}
-
-bool FoxgloveServer::on_readable(Client& c) {
-  char buf[8192];
-  for (;;) {
-    const ssize_t n = ::recv(c.fd, buf, sizeof buf, 0);
-    if (n == 0) return false;
-    if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK;
-    if (c.closing) continue;
-    if (!c.websocket) {
-      c.head.append(buf, static_cast<std::size_t>(n));
-      if (c.head.find("\r\n\r\n") == std::string::npos) {
-        if (c.head.size() > kMaxHead) {
-          c.out += "HTTP/1.1 431 Request Header Fields Too Large\r\nContent-Length: 0\r\nConnection: close\r\n\r\n";
-          c.closing = true;
-        }
-        continue;
-      }
-      if (!on_http(c)) return true;  // answered; closing after the flush
-      continue;
-    }
-    feed(c, reinterpret_cast<const std::uint8_t*>(buf), static_cast<std::size_t>(n));
-    // A client that sends (pings, bad messages) but does not read what it is answered.
-    if (c.out.size() - c.sent > kMaxBehind) return false;
-  }
-}
-
-void FoxgloveServer::feed(Client& c, const std::uint8_t* data, std::size_t n) {
-  try {
-    for (const WsMessage& m : c.parser.push(data, n)) {
-      if (!on_ws_message(c, m)) break;
-    }
-  } catch (const ProtocolError& e) {
-    {
-      std::lock_guard<std::mutex> lock(stats_mutex_);
-      ++stats_.protocol_errors;
-    }
-    const std::string reason = std::string("\x03\xEA", 2) + ascii(e.what()).substr(0, 120);  // 1002
-    const auto f = websocket_frame(WsOpcode::kClose, reason);
-    c.out.append(f.begin(), f.end());
-    c.closing = true;
-  }
-}
-
-bool FoxgloveServer::on_http(Client& c) {
-  const std::size_t end = c.head.find("\r\n\r\n") + 4;
-  HttpRequest r;
-  auto reply = [&](const std::string& status, const std::string& type, const std::string& body) {
-    c.out += "HTTP/1.1 " + status + "\r\nContent-Type: " + type + "\r\nContent-Length: " + std::to_string(body.size()) +
-             "\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n" + body;
-    c.closing = true;
-    return false;
-  };
-  try {
-    r = parse_http_request(c.head.substr(0, end));
-  } catch (const ProtocolError& e) {
-    return reply("400 Bad Request", "text/plain", std::string(e.what()) + "\n");
-  }
-  if (r.method != "GET") return reply("405 Method Not Allowed", "text/plain", "only GET\n");
-  if (r.header("upgrade").empty()) {
-    if (r.path == "/" || r.path == "/index.html") {
-      {
-        std::lock_guard<std::mutex> lock(stats_mutex_);
-        ++stats_.pages_served;
-      }
-      return reply("200 OK", "text/html; charset=utf-8", page_);
-    }
-    return reply("404 Not Found", "text/plain", "no " + r.path + " here: the monitor page is /\n");
-  }
-  if (!r.header_has("upgrade", "websocket") || !r.header_has("connection", "upgrade")) {
-    return reply("400 Bad Request", "text/plain", "expected Upgrade: websocket and Connection: Upgrade\n");
-  }
-  if (r.header("sec-websocket-version") != "13" || r.header("sec-websocket-key").empty()) {
-    return reply("400 Bad Request", "text/plain", "expected Sec-WebSocket-Version: 13 and a Sec-WebSocket-Key\n");
-  }
-  if (!r.header_has("sec-websocket-protocol", kFoxgloveSubprotocol)) {
-    return reply("400 Bad Request", "text/plain", std::string("expected Sec-WebSocket-Protocol: ") + kFoxgloveSubprotocol + "\n");
-  }
-  c.out += "HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Accept: " +
-           websocket_accept(r.header("sec-websocket-key")) + "\r\nSec-WebSocket-Protocol: " + kFoxgloveSubprotocol +
-           "\r\n\r\n";
-  c.websocket = true;
-  const std::string rest = c.head.substr(end);
-  c.head.clear();
-  {
-    std::lock_guard<std::mutex> lock(stats_mutex_);
-    ++stats_.clients;
-  }
-  send_text(c, "{\"op\":\"serverInfo\",\"name\":" + json_string(name_) +
-                   ",\"capabilities\":[],\"supportedEncodings\":[],\"metadata\":{},\"sessionId\":" +
-                   json_string(std::to_string(::getpid())) + "}");
-  std::string adv = "{\"op\":\"advertise\",\"channels\":[";
-  for (std::size_t i = 0; i < channels_.size(); ++i) {
-    const auto& ch = channels_[i];
-    adv += (i ? "," : "") + std::string("{\"id\":") + std::to_string(ch.id) + ",\"topic\":" + json_string(ch.topic) +
-           ",\"encoding\":" + json_string(ch.encoding) + ",\"schemaName\":" + json_string(ch.schema_name) +
-           ",\"schema\":" + json_string(ch.schema) + ",\"schemaEncoding\":" + json_string(ch.schema_encoding) + "}";
-  }
-  send_text(c, adv + "]}");
-  if (!rest.empty()) feed(c, reinterpret_cast<const std::uint8_t*>(rest.data()), rest.size());
-  return true;
-}
-
-bool FoxgloveServer::on_ws_message(Client& c, const WsMessage& m) {
-  switch (m.op) {
-    case WsOpcode::kClose: {
-      // Echo a valid status code (RFC 6455 7.4); anything else is answered 1002.
-      std::string code = "\x03\xEA";
-      if (m.payload.size() >= 2) {
-        const int v = (static_cast<std::uint8_t>(m.payload[0]) << 8) | static_cast<std::uint8_t>(m.payload[1]);
-        if ((v >= 1000 && v <= 1003) || (v >= 1007 && v <= 1014) || (v >= 3000 && v <= 4999)) code = m.payload.substr(0, 2);
-      } else if (m.payload.empty()) {
-        code.clear();
-      }
-      const auto f = websocket_frame(WsOpcode::kClose, code);
-      c.out.append(f.begin(), f.end());
-      c.closing = true;
-      return false;
-    }
-    case WsOpcode::kPing: {
-      const auto f = websocket_frame(WsOpcode::kPong, m.payload);
-      c.out.append(f.begin(), f.end());
-      return true;
-    }
-    case WsOpcode::kText: break;
-    default: return true;  // pongs; client binary messages (client publishing) are not a capability we offer
-  }
-  JsonValue j;
-  try {
-    j = parse_json(m.payload);
-  } catch (const ProtocolError& e) {
-    send_status(c, 2, std::string("bad client message: ") + ascii(e.what()));
-    return true;
-  }
-  const JsonValue* op = j.get("op");
-  if (!op || op->kind != JsonValue::Kind::kString) {
-    send_status(c, 2, "client message without an \"op\" string");
-    return true;
-  }
-  if (op->string == "subscribe") {
-    const JsonValue* subs = j.get("subscriptions");
-    if (!subs || subs->kind != JsonValue::Kind::kArray) {
-      send_status(c, 2, "subscribe: expected \"subscriptions\": [{\"id\", \"channelId\"}, ...]");
-      return true;
-    }
-    for (const JsonValue& s : subs->array) {
-      std::uint32_t id = 0, channel = 0;
-      if (!as_id(s.get("id"), id) || !as_id(s.get("channelId"), channel)) {
-        send_status(c, 2, "subscribe: each subscription needs \"id\" and \"channelId\" as integers 0-4294967295");
-        continue;
-      }
-      bool known = false;
-      for (const auto& k : channels_) known = known || k.id == channel;
-      if (!known) {
-        send_status(c, 2, "subscribe: no channel " + std::to_string(channel));
-        continue;
-      }
-      c.subscriptions[id] = channel;
-    }
-  } else if (op->string == "unsubscribe") {
-    const JsonValue* ids = j.get("subscriptionIds");
-    if (ids && ids->kind == JsonValue::Kind::kArray) {
-      for (const JsonValue& v : ids->array) {
-        std::uint32_t id = 0;
-        if (as_id(&v, id)) c.subscriptions.erase(id);
-      }
-    }
-  } else {
-    send_status(c, 1, "operation '" + ascii(op->string.substr(0, 60)) + "' is not supported by this server");
-  }
-  return true;
-}
-
-void FoxgloveServer::send_text(Client& c, const std::string& text) {
-  const auto f = websocket_frame(WsOpcode::kText, text);
-  c.out.append(f.begin(), f.end());
-}
-
-void FoxgloveServer::send_status(Client& c, int level, const std::string& message) {
-  send_text(c, "{\"op\":\"status\",\"level\":" + std::to_string(level) + ",\"message\":" + json_string(message) + "}");
-}
-
-void FoxgloveServer::deliver(const Outgoing& m) {
-  for (auto& cp : clients_) {
-    Client& c = *cp;
-    if (!c.websocket || c.closing) continue;
-    for (const auto& [sub, channel] : c.subscriptions) {
-      if (channel != m.channel) continue;
-      if (c.out.size() - c.sent > kMaxBehind) {
-        std::lock_guard<std::mutex> lock(stats_mutex_);
-        ++stats_.messages_dropped;
-        continue;
-      }
-      std::string body(13, '\0');
-      body[0] = 0x01;
-      for (int k = 0; k < 4; ++k) body[1 + k] = static_cast<char>((sub >> (8 * k)) & 0xFFu);
-      for (int k = 0; k < 8; ++k) body[5 + k] = static_cast<char>((m.t_ns >> (8 * k)) & 0xFFu);
-      body += m.payload;
-      const auto f = websocket_frame(WsOpcode::kBinary, body);
-      c.out.append(f.begin(), f.end());
-      std::lock_guard<std::mutex> lock(stats_mutex_);
-      ++stats_.messages_sent;
-    }
-  }
-}
-
-// Sends what it can; the buffer is compacted only once its sent part is large (no
-// quadratic moves for a slow client).
-bool FoxgloveServer::flush(Client& c) {
-  bool ok = true;
-  while (c.sent < c.out.size()) {
-    const ssize_t n = ::send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
-    if (n < 0) {
-      ok = errno == EAGAIN || errno == EWOULDBLOCK;
-      break;
-    }
-    c.sent += static_cast<std::size_t>(n);
-  }
-  if (c.sent == c.out.size()) {
-    c.out.clear();
-    c.sent = 0;
-  } else if (c.sent > (1u << 20)) {
-    c.out.erase(0, c.sent);
-    c.sent = 0;
-  }
-  return ok;
 }
 
 }  // namespace evtol::monitor

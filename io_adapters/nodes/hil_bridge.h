@@ -40,18 +40,21 @@
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
+#include "common/cli.h"
 #include "idl/dds_context.h"
 #include "io_adapters/link/byte_link.h"
+#include "io_adapters/nodes/client_args.h"
 #include "idl/conversions.h"
 #include "common/latency_stats.h"
 
 namespace evtol::adapters {
 
-struct BridgeOptions {
-  std::string link, aircraft, profiles, name, level = "info";
-  int domain = 0, resend_ms = 500, reconnect_ms = 500;
+// The DDS options every client has (client_args.h: domain, profiles, name, wall_s) and the
+// bridge's own.
+struct BridgeOptions : node::ClientOptions {
+  std::string link, aircraft;
+  int resend_ms = 500, reconnect_ms = 500;
   std::uint32_t vehicle = 1;
-  double wall_s = 0.0;
 };
 
 struct BridgeAnswer {
@@ -63,35 +66,25 @@ struct BridgeAnswer {
 
 inline std::atomic<bool> g_stop{false};
 
-// The common flags; `extra(flag, value)` takes the adapter's own and returns false for an
-// unknown one. Calls usage(message) (which must not return) on bad input.
-inline void parse_bridge_args(int argc, char** argv, BridgeOptions& o,
-                              const std::function<bool(const std::string&, const std::function<std::string()>&)>& extra,
-                              const std::function<void(const std::string&)>& usage) {
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const std::function<std::string()> value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--link") o.link = value();
-      else if (a == "--aircraft") o.aircraft = value();
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-      else if (a == "--name") o.name = value();
-      else if (a == "--resend-ms") o.resend_ms = std::stoi(value());
-      else if (a == "--reconnect-ms") o.reconnect_ms = std::stoi(value());
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--log-level") o.level = value();
-      else if (!extra(a, value)) usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
-  }
-  if (o.resend_ms < 1 || o.reconnect_ms < 1) usage("--resend-ms and --reconnect-ms must be >= 1");
+// The options every adapter has, into `o`: --link SPEC and --aircraft FILE (required),
+// --vehicle, --resend-ms, --reconnect-ms and the clients' DDS options (client_args.h). The
+// adapter adds its own and says what SPEC is.
+inline void add_bridge_options(cli::App& app, BridgeOptions& o) {
+  app.add_option("--link", o.link, "the wire to the flight controller (SPEC below)")->required()->type_name("SPEC");
+  app.add_option("--aircraft", o.aircraft, "the aircraft file, for its actuators (config/aircraft/*.yaml)")
+      ->required()
+      ->type_name("FILE");
+  app.add_option("--vehicle", o.vehicle, "vehicle_id to bridge (default 1)")
+      ->transform(cli::integer<std::uint32_t>())
+      ->type_name("ID");
+  app.add_option("--resend-ms", o.resend_ms,
+                 "lockstep: send a republished sample again after MS without an answer (default 500)")
+      ->transform(cli::integer(1))
+      ->type_name("MS");
+  app.add_option("--reconnect-ms", o.reconnect_ms, "try to reopen a lost link every MS (default 500)")
+      ->transform(cli::integer(1))
+      ->type_name("MS");
+  node::add_client_options(app, o);
 }
 
 template <class Wire>

@@ -4,6 +4,9 @@
 // content length (uint64) and content; strings and byte arrays carry a uint32 length,
 // maps a uint32 byte length, a chunk's records a uint64 length.
 
+#include <zlib.h>
+
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +14,13 @@
 namespace evtol::recording {
 
 inline constexpr std::uint8_t kMcapMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
+
+// MCAP's CRCs (data section, chunk, summary) are CRC-32/ISO-HDLC, the CRC zlib's crc32()
+// computes: `crc` runs on over n more bytes (0 to start). n = 0 leaves it as it is (zlib
+// answers a null buffer with the initial value, which would restart a running CRC).
+inline std::uint32_t mcap_crc32(std::uint32_t crc, const std::uint8_t* data, std::size_t n) {
+  return n == 0 ? crc : static_cast<std::uint32_t>(::crc32_z(crc, data, n));
+}
 
 enum class McapOp : std::uint8_t {
   kHeader = 0x01,

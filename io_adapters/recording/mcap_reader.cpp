@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iterator>
 
-#include "io_adapters/recording/crc32.h"
 #include "io_adapters/recording/mcap_format.h"
 
 namespace evtol::recording {
@@ -79,8 +78,7 @@ class Parser {
     }
     std::size_t i = 8;
     bool first = true, data_end = false;
-    Crc32 crc;
-    crc.update(b_.data(), 8);
+    std::uint32_t crc = mcap_crc32(0, b_.data(), 8);
     while (i < b_.size()) {
       if (b_.size() - i < 9) break;  // a record header cut off: truncated
       const std::uint8_t op = b_[i];
@@ -94,13 +92,13 @@ class Parser {
       Fields f(b_.data() + i + 9, len, i + 9, name_);
       if (op == static_cast<std::uint8_t>(McapOp::kDataEnd)) {
         const std::uint32_t want = f.u32();
-        if (want != 0 && want != crc.value()) f.fail("data section CRC mismatch (file says " + std::to_string(want) +
-                                                     ", the bytes give " + std::to_string(crc.value()) + ")");
+        if (want != 0 && want != crc) f.fail("data section CRC mismatch (file says " + std::to_string(want) +
+                                              ", the bytes give " + std::to_string(crc) + ")");
         data_end = true;
         i += 9 + len;
         break;
       }
-      crc.update(b_.data() + i, 9 + len);
+      crc = mcap_crc32(crc, b_.data() + i, 9 + len);
       record(op, f, /*in_chunk=*/false);
       i += 9 + len;
     }
@@ -168,7 +166,7 @@ class Parser {
         if (n > f.left()) f.fail("chunk records overrun the chunk record");
         const std::uint64_t at = f.offset();
         const std::uint8_t* p = f.here();
-        if (want != 0 && Crc32::of(p, n) != want) f.fail("chunk CRC mismatch");
+        if (want != 0 && mcap_crc32(0, p, n) != want) f.fail("chunk CRC mismatch");
         std::size_t j = 0;
         while (j < n) {
           if (n - j < 9) throw McapError(name_ + ": byte " + std::to_string(at + j) + ": record header cut off inside a chunk");

@@ -30,7 +30,7 @@ McapWriter::~McapWriter() {
   }
 }
 
-void McapWriter::put(const std::vector<std::uint8_t>& bytes, Crc32* crc) {
+void McapWriter::put(const std::vector<std::uint8_t>& bytes, std::uint32_t* crc) {
   if (!file_) throw McapError(path_ + ": written after close");
   if (bytes.empty()) return;
   if (failed_) throw McapError(path_ + ": an earlier write failed; nothing more is written");
@@ -38,7 +38,7 @@ void McapWriter::put(const std::vector<std::uint8_t>& bytes, Crc32* crc) {
     failed_ = true;  // the file's offsets are no longer known: close() only closes it
     throw McapError(path_ + ": write failed at byte " + std::to_string(offset_) + ": " + std::strerror(errno));
   }
-  if (crc) crc->update(bytes.data(), bytes.size());
+  if (crc) *crc = mcap_crc32(*crc, bytes.data(), bytes.size());
   offset_ += bytes.size();
 }
 
@@ -130,7 +130,7 @@ void McapWriter::flush_chunk() {
   w.u64(chunk_start_ns_);
   w.u64(chunk_end_ns_);
   w.u64(chunk_.size());                          // uncompressed size
-  w.u32(Crc32::of(chunk_.data(), chunk_.size()));  // uncompressed CRC
+  w.u32(mcap_crc32(0, chunk_.data(), chunk_.size()));  // uncompressed CRC
   w.str("");                                     // no compression
   w.u64(chunk_.size());
   w.raw(chunk_.data(), chunk_.size());
@@ -168,13 +168,13 @@ void McapWriter::close() {
     std::vector<std::uint8_t> b;
     ByteWriter w(b);
     const std::size_t at = w.begin_record(McapOp::kDataEnd);
-    w.u32(data_crc_.value());
+    w.u32(data_crc_);
     w.end_record(at);
     put(b, nullptr);
   }
   // Summary: one group per record kind, each located by a SummaryOffset record.
   const std::uint64_t summary_start = offset_;
-  Crc32 summary_crc;
+  std::uint32_t summary_crc = 0;
   struct Group {
     McapOp op;
     std::uint64_t start, length;
@@ -262,8 +262,8 @@ void McapWriter::close() {
     w.u64(8 + 8 + 4);
     w.u64(summary_start);
     w.u64(summary_offset_start);
-    summary_crc.update(b.data(), b.size());
-    w.u32(summary_crc.value());
+    summary_crc = mcap_crc32(summary_crc, b.data(), b.size());
+    w.u32(summary_crc);
     w.raw(kMcapMagic, sizeof kMcapMagic);
     put(b, nullptr);
   }

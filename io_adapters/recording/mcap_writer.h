@@ -16,7 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "io_adapters/recording/crc32.h"
 #include "io_adapters/recording/mcap_format.h"
 
 namespace evtol::recording {
@@ -63,7 +62,7 @@ class McapWriter {
     std::map<std::string, std::string> metadata;
   };
 
-  void put(const std::vector<std::uint8_t>& bytes, Crc32* crc);
+  void put(const std::vector<std::uint8_t>& bytes, std::uint32_t* crc);  // crc: runs on over the bytes
   void flush_chunk();
   static void encode(ByteWriter& w, const Schema& s);
   static void encode(ByteWriter& w, const Channel& c);
@@ -72,7 +71,7 @@ class McapWriter {
   std::FILE* file_ = nullptr;
   std::size_t chunk_bytes_;
   std::uint64_t offset_ = 0;
-  Crc32 data_crc_;
+  std::uint32_t data_crc_ = 0;  // mcap_crc32 of the data section so far
   std::vector<Schema> schemas_;
   std::vector<Channel> channels_;
   std::vector<std::uint8_t> chunk_;  // the open chunk's records

@@ -1,162 +1,116 @@
-// evtol_analyze: steady analyses of model components from their config files.
-//   evtol_analyze rotor --config FILE [--rpm R | --tip-speed-mps V] [--collective-deg C]
-//       [--j-sweep A:B:N | --ct-sweep A:B:N | --collective-sweep A:B:N |
-//        --mu-sweep A:B:N [--shaft-deg S] | --thrust-n T --tip-speed-sweep A:B:N]
-//       [--altitude-m H] [--csv OUT]
-//   evtol_analyze wing --config FILE --alpha-sweep A:B:N [--beta-deg B] [--speed-mps V]
-//       [--propeller on|off] [--altitude-m H] [--csv OUT]
-//   evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]
-//       [--tip-speed-mps VT] [--plane xz|xy] [--extent-r E] [--points N] [--csv OUT] [--png OUT]
-//   (and trim, modes, pulse: kUsage below, or evtol_analyze --help)
+// evtol_analyze: steady analyses of model components from their config files, one command
+// each (CLI11 subcommands; `evtol_analyze --help`, `evtol_analyze COMMAND --help`):
+//   rotor       a rotor or propeller at a point or over a sweep (J, CT, collective, mu, tip speed)
+//   wing        a lifting surface over an alpha sweep, with its propellers' slipstream if asked
+//   trim|modes  level-flight trim of an aircraft, and its longitudinal modes
+//   slipstream  one rotor's slipstream on a plane through its axis
+//   pulse       the elevator pulse of paper 5.3, the interference classes compared
 // Exit codes: 0 ok, 1 bad config or failed solution, 2 bad command line.
 
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "common/program_info.h"
-#include "sim_core/apps/rotor_analysis.h"
-#include "sim_core/apps/pulse_analysis.h"
-#include "sim_core/apps/slipstream_analysis.h"
-#include "sim_core/apps/wing_analysis.h"
+#include "common/cli.h"
+#include "common/config_node.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/modes.h"
+#include "sim_core/apps/pulse_analysis.h"
+#include "sim_core/apps/rotor_analysis.h"
+#include "sim_core/apps/slipstream_analysis.h"
+#include "sim_core/apps/wing_analysis.h"
 #include "sim_core/math/units.h"
-#include "common/config_node.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: evtol_analyze rotor --config FILE [--rpm R | --tip-speed-mps V] [--collective-deg C]\n"
-    "         [--j-sweep A:B:N | --ct-sweep A:B:N | --collective-sweep A:B:N |\n"
-    "          --mu-sweep A:B:N [--shaft-deg S] | --thrust-n T --tip-speed-sweep A:B:N]\n"
-    "         [--altitude-m H] [--csv OUT]\n"
-    "       evtol_analyze wing --config FILE --alpha-sweep A:B:N [--beta-deg B] [--speed-mps V]\n"
-    "         [--propeller on|off] [--altitude-m H] [--csv OUT]\n"
-    "         (spanwise cl also to OUT with _spanwise before .csv)\n"
-    "       evtol_analyze trim|modes --aircraft FILE --speed V --tip-speed-mps VT [--tilt-deg T]\n"
-    "         [--altitude-m H] [--collective-guess-deg C] [--csv OUT]\n"
-    "       evtol_analyze pulse --aircraft FILE --speed V [--tilt-deg T] [--elevator-deg 3] [--pulse-s 0.5]\n"
-    "                 [--duration-s 5] [--csv FILE] [--png FILE]\n"
-    "       evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V [--tilt-deg T]\n"
-    "         [--tip-speed-mps 150] [--plane xz|xy] [--extent-r 6] [--points 121] [--csv OUT] [--png OUT]\n"
-    "       evtol_analyze --help | --version\n"
-    "Exit codes: 0 ok, 1 bad config or failed solution, 2 bad command line.\n";
+namespace cli = evtol::cli;
 
-struct UsageError {
-  std::string message;
-};
+constexpr const char* kFooter = "Exit codes: 0 ok, 1 bad config or failed solution, 2 bad command line.";
 
-// The value after option `flag` at args[i]; advances i.
-const std::string& next_value(const std::vector<std::string>& args, std::size_t& i, const std::string& flag) {
-  if (i + 1 >= args.size()) throw UsageError{flag + ": missing value"};
-  return args[++i];
-}
-
-double parse_number(const std::string& flag, const std::string& s) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size()) throw std::invalid_argument("trailing");
-    return v;
-  } catch (const std::exception&) {
-    throw UsageError{flag + ": expected a number, got '" + s + "'"};
-  }
-}
-
+// A sweep A:B:N: N points from A to B.
 evtol::app::Sweep parse_sweep(const std::string& flag, const std::string& s) {
   const auto a = s.find(':'), b = s.rfind(':');
-  if (a == std::string::npos || a == b) throw UsageError{flag + ": expected A:B:N, got '" + s + "'"};
-  evtol::app::Sweep w;
-  w.from = parse_number(flag, s.substr(0, a));
-  w.to = parse_number(flag, s.substr(a + 1, b - a - 1));
-  const double n = parse_number(flag, s.substr(b + 1));
-  if (n < 1 || n != static_cast<int>(n)) throw UsageError{flag + ": N must be a positive integer"};
-  w.count = static_cast<int>(n);
-  return w;
+  if (a == std::string::npos || a == b) throw CLI::ValidationError(flag, "expected A:B:N, got '" + s + "'");
+  const std::optional<double> from = cli::whole_number(s.substr(0, a)), to = cli::whole_number(s.substr(a + 1, b - a - 1)),
+                              n = cli::whole_number(s.substr(b + 1));
+  if (!from || !to || !n) throw CLI::ValidationError(flag, "expected A:B:N (three numbers), got '" + s + "'");
+  if (*n < 1 || *n > 1e6 || *n != static_cast<int>(*n)) {
+    throw CLI::ValidationError(flag, "N must be a positive integer, got '" + s + "'");
+  }
+  return {*from, *to, static_cast<int>(*n)};
 }
 
-evtol::app::RotorAnalysisOptions parse(const std::vector<std::string>& args) {
-  using Kind = evtol::app::RotorAnalysisOptions::Kind;
+// --csv OUT: where the table goes besides stdout.
+void add_csv(CLI::App& cmd, std::optional<std::string>& path, const std::string& what = "also write the table to OUT") {
+  cmd.add_option("--csv", path, what)->type_name("OUT");
+}
+
+// --- rotor ---
+
+struct RotorArgs {
   evtol::app::RotorAnalysisOptions o;
-  int sweeps = 0;
-  bool have_thrust = false, have_tip_sweep = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& f = args[i];
-    auto value = [&]() -> const std::string& { return next_value(args, i, f); };
-    if (f == "--config") o.config_path = value();
-    else if (f == "--rpm") o.rpm = parse_number(f, value());
-    else if (f == "--tip-speed-mps") o.tip_speed_mps = parse_number(f, value());
-    else if (f == "--collective-deg") o.collective_deg = parse_number(f, value());
-    else if (f == "--altitude-m") o.altitude_m = parse_number(f, value());
-    else if (f == "--shaft-deg") o.shaft_deg = parse_number(f, value());
-    else if (f == "--csv") o.csv_path = value();
-    else if (f == "--thrust-n") { o.thrust_n = parse_number(f, value()); have_thrust = true; }
-    else if (f == "--j-sweep") { o.kind = Kind::kJ; o.sweep = parse_sweep(f, value()); ++sweeps; }
-    else if (f == "--ct-sweep") { o.kind = Kind::kCt; o.sweep = parse_sweep(f, value()); ++sweeps; }
-    else if (f == "--collective-sweep") { o.kind = Kind::kCollective; o.sweep = parse_sweep(f, value()); ++sweeps; }
-    else if (f == "--mu-sweep") { o.kind = Kind::kMu; o.sweep = parse_sweep(f, value()); ++sweeps; }
-    else if (f == "--tip-speed-sweep") { o.kind = Kind::kThrustTipSpeed; o.sweep = parse_sweep(f, value()); ++sweeps; have_tip_sweep = true; }
-    else throw UsageError{"unknown option '" + f + "'"};
-  }
-  if (o.config_path.empty()) throw UsageError{"--config FILE is required"};
-  if (sweeps > 1) throw UsageError{"give at most one sweep"};
-  if (have_thrust != have_tip_sweep) throw UsageError{"--thrust-n and --tip-speed-sweep go together"};
-  if (o.rpm && o.tip_speed_mps) throw UsageError{"give --rpm or --tip-speed-mps, not both"};
-  if (!have_tip_sweep && !o.rpm && !o.tip_speed_mps) throw UsageError{"give --rpm or --tip-speed-mps"};
-  if (have_thrust && !(o.thrust_n > 0.0)) throw UsageError{"--thrust-n must be > 0"};
-  if ((o.rpm && !(*o.rpm > 0.0)) || (o.tip_speed_mps && !(*o.tip_speed_mps > 0.0))) {
-    throw UsageError{"rotor speed must be > 0"};
-  }
-  return o;
+  std::vector<CLI::Option*> sweeps;
+  CLI::Option* thrust = nullptr;
+  CLI::Option* tip_sweep = nullptr;
+};
+
+CLI::App* add_rotor(CLI::App& app, RotorArgs& r) {
+  using Kind = evtol::app::RotorAnalysisOptions::Kind;
+  auto& o = r.o;
+  CLI::App* cmd = app.add_subcommand("rotor", "a rotor or propeller (its config file) at one point or over a sweep");
+  cmd->add_option("--config", o.config_path, "the rotor (config/rotors/*.yaml)")->required()->type_name("FILE");
+  cmd->add_option("--rpm", o.rpm, "rotor speed in rev/min (this or --tip-speed-mps)")->transform(cli::positive())->type_name("R");
+  cmd->add_option("--tip-speed-mps", o.tip_speed_mps, "rotor speed as tip speed in m/s")->transform(cli::positive())->type_name("V");
+  cmd->add_option("--collective-deg", o.collective_deg, "collective pitch in degrees (default 0)")
+      ->transform(cli::number())
+      ->type_name("C");
+  const auto sweep = [&](const std::string& flag, Kind kind, const std::string& what) {
+    CLI::Option* opt = cmd->add_option_function<std::string>(
+        flag,
+        [&o, flag, kind](const std::string& text) {
+          o.kind = kind;
+          o.sweep = parse_sweep(flag, text);
+        },
+        what + ", N points from A to B (at most one sweep)");
+    r.sweeps.push_back(opt->type_name("A:B:N"));
+    return opt;
+  };
+  sweep("--j-sweep", Kind::kJ, "advance ratio J");
+  sweep("--ct-sweep", Kind::kCt, "thrust coefficient CT (hover)");
+  sweep("--collective-sweep", Kind::kCollective, "collective in degrees");
+  sweep("--mu-sweep", Kind::kMu, "advance ratio mu, the shaft at --shaft-deg");
+  cmd->add_option("--shaft-deg", o.shaft_deg, "shaft angle in degrees for --mu-sweep (default 0)")
+      ->transform(cli::number())
+      ->type_name("S");
+  r.thrust = cmd->add_option("--thrust-n", o.thrust_n, "the thrust in N that --tip-speed-sweep trims to")
+                 ->transform(cli::positive())
+                 ->type_name("T");
+  r.tip_sweep = sweep("--tip-speed-sweep", Kind::kThrustTipSpeed, "tip speed in m/s at --thrust-n");
+  cmd->add_option("--altitude-m", o.altitude_m, "altitude in m, standard atmosphere (default 0)")
+      ->transform(cli::number())
+      ->type_name("H");
+  add_csv(*cmd, o.csv_path);
+  return cmd;
 }
 
-evtol::app::WingAnalysisOptions parse_wing(const std::vector<std::string>& args) {
-  evtol::app::WingAnalysisOptions o;
-  bool have_sweep = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& f = args[i];
-    auto value = [&]() -> const std::string& { return next_value(args, i, f); };
-    if (f == "--config") o.config_path = value();
-    else if (f == "--alpha-sweep") { o.alpha_deg = parse_sweep(f, value()); have_sweep = true; }
-    else if (f == "--beta-deg") o.beta_deg = parse_number(f, value());
-    else if (f == "--speed-mps") o.speed_mps = parse_number(f, value());
-    else if (f == "--altitude-m") o.altitude_m = parse_number(f, value());
-    else if (f == "--propeller") {
-      const std::string& v = value();
-      if (v != "on" && v != "off") throw UsageError{"--propeller: expected on or off, got '" + v + "'"};
-      o.propellers = v == "on";
-    } else if (f == "--csv") o.csv_path = value();
-    else throw UsageError{"unknown option '" + f + "'"};
-  }
-  if (o.config_path.empty()) throw UsageError{"--config FILE is required"};
-  if (!have_sweep) throw UsageError{"--alpha-sweep A:B:N is required"};
-  if (!(o.speed_mps > 0.0)) throw UsageError{"--speed-mps must be > 0"};
-  return o;
-}
-
-int run_wing(const std::vector<std::string>& args) {
-  evtol::app::WingAnalysisOptions opts;
+int run_rotor(const cli::App& app, RotorArgs& r) {
+  auto& o = r.o;
+  std::size_t sweeps = 0;
+  for (const CLI::Option* s : r.sweeps) sweeps += s->count();
+  const bool have_thrust = r.thrust->count() > 0, have_tip_sweep = r.tip_sweep->count() > 0;
+  if (sweeps > 1) app.fail("give at most one sweep");
+  if (have_thrust != have_tip_sweep) app.fail("--thrust-n and --tip-speed-sweep go together");
+  if (o.rpm && o.tip_speed_mps) app.fail("give --rpm or --tip-speed-mps, not both");
+  if (!have_tip_sweep && !o.rpm && !o.tip_speed_mps) app.fail("give --rpm or --tip-speed-mps");
   try {
-    opts = parse_wing(args);
-  } catch (const UsageError& e) {
-    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
-    return 2;
-  }
-  try {
-    const auto [coeffs, span] = evtol::app::run_wing_analysis(opts);
-    evtol::app::print_table(std::cout, coeffs);
-    evtol::app::print_table(std::cout, span);
-    if (opts.csv_path) {
-      std::string span_path = *opts.csv_path;
-      const auto dot = span_path.rfind(".csv");
-      span_path = (dot == std::string::npos ? span_path : span_path.substr(0, dot)) + "_spanwise.csv";
-      evtol::app::write_csv(*opts.csv_path, coeffs);
-      evtol::app::write_csv(span_path, span);
-      std::cout << "# wrote " << *opts.csv_path << " and " << span_path << "\n";
+    const evtol::app::Table t = evtol::app::run_rotor_analysis(o);
+    evtol::app::print_table(std::cout, t);
+    if (o.csv_path) {
+      evtol::app::write_csv(*o.csv_path, t);
+      std::cout << "# wrote " << *o.csv_path << "\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "evtol_analyze: " << e.what() << "\n";
@@ -165,51 +119,104 @@ int run_wing(const std::vector<std::string>& args) {
   return 0;
 }
 
-// trim and modes share their options.
-int run_trim(const std::vector<std::string>& args, bool modes) {
-  std::string aircraft;
-  evtol::TrimRequest r;
-  double tip = 0.0;
-  std::optional<std::string> csv;
-  bool have_speed = false, have_tilt = false;
+// --- wing ---
+
+CLI::App* add_wing(CLI::App& app, evtol::app::WingAnalysisOptions& o, std::string& propeller) {
+  CLI::App* cmd = app.add_subcommand("wing", "a lifting surface (vortex lattice) over an alpha sweep");
+  cmd->add_option("--config", o.config_path, "the wing (config/wings/*.yaml)")->required()->type_name("FILE");
+  cmd->add_option_function<std::string>(
+         "--alpha-sweep", [&o](const std::string& text) { o.alpha_deg = parse_sweep("--alpha-sweep", text); },
+         "angle of attack in degrees, N points from A to B")
+      ->required()
+      ->type_name("A:B:N");
+  cmd->add_option("--beta-deg", o.beta_deg, "sideslip in degrees (default 0)")->transform(cli::number())->type_name("B");
+  cmd->add_option("--speed-mps", o.speed_mps, "airspeed in m/s (default 50)")->transform(cli::positive())->type_name("V");
+  cmd->add_option("--propeller", propeller, "the propellers the file lists, their slipstream on the wing: on or off (default)")
+      ->check(cli::one_of({"on", "off"}))
+      ->type_name("on|off");
+  cmd->add_option("--altitude-m", o.altitude_m, "altitude in m, standard atmosphere (default 0)")
+      ->transform(cli::number())
+      ->type_name("H");
+  add_csv(*cmd, o.csv_path, "also write the coefficients to OUT and the spanwise cl to OUT with _spanwise before .csv");
+  return cmd;
+}
+
+int run_wing(evtol::app::WingAnalysisOptions& o, const std::string& propeller) {
+  o.propellers = propeller == "on";
   try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& f = args[i];
-      auto value = [&]() -> const std::string& { return next_value(args, i, f); };
-      if (f == "--aircraft") aircraft = value();
-      else if (f == "--speed") { r.airspeed_mps = parse_number(f, value()); have_speed = true; }
-      else if (f == "--tilt-deg") { r.tilt_rad = evtol::deg_to_rad(parse_number(f, value())); have_tilt = true; }
-      else if (f == "--tip-speed-mps") tip = parse_number(f, value());
-      else if (f == "--altitude-m") r.altitude_m = parse_number(f, value());
-      else if (f == "--collective-guess-deg") r.collective_guess_rad = evtol::deg_to_rad(parse_number(f, value()));
-      else if (f == "--csv") csv = value();
-      else throw UsageError{"unknown option '" + f + "'"};
+    const auto [coeffs, span] = evtol::app::run_wing_analysis(o);
+    evtol::app::print_table(std::cout, coeffs);
+    evtol::app::print_table(std::cout, span);
+    if (o.csv_path) {
+      std::string span_path = *o.csv_path;
+      const auto dot = span_path.rfind(".csv");
+      span_path = (dot == std::string::npos ? span_path : span_path.substr(0, dot)) + "_spanwise.csv";
+      evtol::app::write_csv(*o.csv_path, coeffs);
+      evtol::app::write_csv(span_path, span);
+      std::cout << "# wrote " << *o.csv_path << " and " << span_path << "\n";
     }
-    if (aircraft.empty() || !have_speed || !(tip > 0.0)) {
-      throw UsageError{"--aircraft, --speed and --tip-speed-mps (> 0) are required"};
-    }
-  } catch (const UsageError& e) {
-    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
-    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_analyze: " << e.what() << "\n";
+    return 1;
   }
+  return 0;
+}
+
+// --- trim and modes (the same options) ---
+
+struct TrimArgs {
+  std::string aircraft;
+  evtol::TrimRequest request;
+  double tip_speed_mps = 0.0;
+  std::optional<double> tilt_deg;  // default: the aircraft's tilt schedule at the speed
+  std::optional<std::string> csv;
+};
+
+CLI::App* add_trim(CLI::App& app, const std::string& name, const std::string& what, TrimArgs& t) {
+  CLI::App* cmd = app.add_subcommand(name, what);
+  cmd->add_option("--aircraft", t.aircraft, "the aircraft (config/aircraft/*.yaml)")->required()->type_name("FILE");
+  cmd->add_option("--speed", t.request.airspeed_mps, "airspeed in m/s")->required()->transform(cli::number())->type_name("V");
+  cmd->add_option("--tip-speed-mps", t.tip_speed_mps, "rotor tip speed in m/s")
+      ->required()
+      ->transform(cli::positive())
+      ->type_name("VT");
+  cmd->add_option("--tilt-deg", t.tilt_deg, "rotor tilt in degrees (default: the aircraft's schedule at the speed)")
+      ->transform(cli::number())
+      ->type_name("T");
+  cmd->add_option_function<double>(
+         "--altitude-m", [&t](double h) { t.request.altitude_m = h; }, "altitude in m, standard atmosphere (default 0)")
+      ->transform(cli::number())
+      ->type_name("H");
+  cmd->add_option_function<double>(
+         "--collective-guess-deg", [&t](double c) { t.request.collective_guess_rad = evtol::deg_to_rad(c); },
+         "the trim's first guess of the collective in degrees (default 9.7)")
+      ->transform(cli::number())
+      ->type_name("C");
+  add_csv(*cmd, t.csv);
+  return cmd;
+}
+
+int run_trim(const TrimArgs& t, bool modes) {
   try {
-    const evtol::Aircraft a(evtol::load_aircraft_file(aircraft));
-    r.rotor_speed_radps = tip / a.rotor(0).params().radius_m;
-    if (!have_tilt) r.tilt_rad = a.params().scheduled_tilt_rad(r.airspeed_mps);
-    const evtol::TrimResult t = evtol::trim_level_flight(a, r);
-    if (!t.converged) {
+    const evtol::Aircraft a(evtol::load_aircraft_file(t.aircraft));
+    evtol::TrimRequest r = t.request;
+    r.rotor_speed_radps = t.tip_speed_mps / a.rotor(0).params().radius_m;
+    r.tilt_rad = t.tilt_deg ? evtol::deg_to_rad(*t.tilt_deg) : a.params().scheduled_tilt_rad(r.airspeed_mps);
+    const evtol::TrimResult trim = evtol::trim_level_flight(a, r);
+    if (!trim.converged) {
       std::cerr << "evtol_analyze: no trim at " << r.airspeed_mps << " m/s, tilt "
-                << evtol::rad_to_deg(r.tilt_rad) << " deg (residual " << t.residual_mps2 << " m/s^2)\n";
+                << evtol::rad_to_deg(r.tilt_rad) << " deg (residual " << trim.residual_mps2 << " m/s^2)\n";
       return 1;
     }
     evtol::app::Table tab;
     tab.notes.push_back("level flight trim of " + a.params().name + "; pitch control = differential collective "
                         "(front +) and ruddervators (-) in deg");
     tab.columns = {"speed_mps", "tilt_deg", "pitch_deg", "collective_deg", "pitch_control_deg", "residual_mps2"};
-    tab.rows.push_back({r.airspeed_mps, evtol::rad_to_deg(r.tilt_rad), evtol::rad_to_deg(t.pitch_rad),
-                        evtol::rad_to_deg(t.collective_rad), evtol::rad_to_deg(t.pitch_control_rad), t.residual_mps2});
+    tab.rows.push_back({r.airspeed_mps, evtol::rad_to_deg(r.tilt_rad), evtol::rad_to_deg(trim.pitch_rad),
+                        evtol::rad_to_deg(trim.collective_rad), evtol::rad_to_deg(trim.pitch_control_rad),
+                        trim.residual_mps2});
     if (modes) {
-      const evtol::LongitudinalModes m = evtol::longitudinal_modes(a, t);
+      const evtol::LongitudinalModes m = evtol::longitudinal_modes(a, trim);
       tab.notes.push_back("longitudinal modes (states u, w, q, theta; quasi-steady inflow): natural frequency "
                           "rad/s and damping ratio");
       for (const char* c : {"short_period_wn_radps", "short_period_zeta", "phugoid_wn_radps", "phugoid_zeta"}) {
@@ -219,7 +226,7 @@ int run_trim(const std::vector<std::string>& args, bool modes) {
                                                      m.phugoid.natural_frequency_radps, m.phugoid.damping_ratio});
     }
     evtol::app::print_table(std::cout, tab);
-    if (csv) evtol::app::write_csv(*csv, tab);
+    if (t.csv) evtol::app::write_csv(*t.csv, tab);
   } catch (const std::exception& e) {
     std::cerr << "evtol_analyze: " << e.what() << "\n";
     return 1;
@@ -227,67 +234,54 @@ int run_trim(const std::vector<std::string>& args, bool modes) {
   return 0;
 }
 
-evtol::app::SlipstreamAnalysisOptions parse_slipstream(const std::vector<std::string>& args) {
-  using Plane = evtol::app::SlipstreamAnalysisOptions::Plane;
-  evtol::app::SlipstreamAnalysisOptions o;
-  bool have_speed = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& f = args[i];
-    auto value = [&]() -> const std::string& { return next_value(args, i, f); };
-    if (f == "--aircraft") o.aircraft_path = value();
-    else if (f == "--rotor") o.rotor = value();
-    else if (f == "--speed") { o.speed_mps = parse_number(f, value()); have_speed = true; }
-    else if (f == "--tilt-deg") o.tilt_deg = parse_number(f, value());
-    else if (f == "--tip-speed-mps") o.tip_speed_mps = parse_number(f, value());
-    else if (f == "--extent-r") o.extent_r = parse_number(f, value());
-    else if (f == "--points") {
-      const double n = parse_number(f, value());
-      if (n < 2 || n > 2001 || n != static_cast<int>(n)) throw UsageError{"--points: expected an integer 2..2001"};
-      o.points = static_cast<int>(n);
-    } else if (f == "--plane") {
-      const std::string& v = value();
-      if (v == "xz") o.plane = Plane::kXz;
-      else if (v == "xy") o.plane = Plane::kXy;
-      else throw UsageError{"--plane: expected xz or xy, got '" + v + "'"};
-    } else if (f == "--csv") o.csv_path = value();
-    else if (f == "--png") o.png_path = value();
-    else throw UsageError{"unknown option '" + f + "'"};
-  }
-  if (o.aircraft_path.empty()) throw UsageError{"--aircraft FILE is required"};
-  if (o.rotor.empty()) throw UsageError{"--rotor N|NAME is required"};
-  if (!have_speed) throw UsageError{"--speed V is required"};
-  if (!(o.speed_mps >= 0.0)) throw UsageError{"--speed must be >= 0"};
-  if (!(o.tip_speed_mps > 0.0)) throw UsageError{"--tip-speed-mps must be > 0"};
-  if (!(o.extent_r > 0.0)) throw UsageError{"--extent-r must be > 0"};
-  return o;
+// --- slipstream ---
+
+CLI::App* add_slipstream(CLI::App& app, evtol::app::SlipstreamAnalysisOptions& o, std::string& plane) {
+  CLI::App* cmd = app.add_subcommand("slipstream", "one rotor's slipstream model on a plane through its axis");
+  cmd->add_option("--aircraft", o.aircraft_path, "the aircraft (config/aircraft/*.yaml)")->required()->type_name("FILE");
+  cmd->add_option("--rotor", o.rotor, "the rotor: its index from 0 or its name")->required()->type_name("N|NAME");
+  cmd->add_option("--speed", o.speed_mps, "airspeed in m/s")->required()->transform(cli::non_negative())->type_name("V");
+  cmd->add_option("--tilt-deg", o.tilt_deg, "rotor tilt in degrees (default: the aircraft's schedule at the speed)")
+      ->transform(cli::number())
+      ->type_name("T");
+  cmd->add_option("--tip-speed-mps", o.tip_speed_mps, "rotor tip speed in m/s (default 150)")
+      ->transform(cli::positive())
+      ->type_name("VT");
+  cmd->add_option("--plane", plane, "xz (default: the axis and the body's z) or xy")
+      ->check(cli::one_of({"xz", "xy"}))
+      ->type_name("xz|xy");
+  cmd->add_option("--extent-r", o.extent_r, "half-width of the plane in rotor radii (default 6)")
+      ->transform(cli::positive())
+      ->type_name("E");
+  cmd->add_option("--points", o.points, "grid points per side, 2-2001 (default 121)")
+      ->transform(cli::integer(2, 2001))
+      ->type_name("N");
+  add_csv(*cmd, o.csv_path, "also write the grid to OUT");
+  cmd->add_option("--png", o.png_path, "plot the slipstream to OUT (python3 with matplotlib)")->type_name("OUT");
+  return cmd;
 }
 
-int run_slipstream(const std::vector<std::string>& args) {
-  evtol::app::SlipstreamAnalysisOptions opts;
-  try {
-    opts = parse_slipstream(args);
-  } catch (const UsageError& e) {
-    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
-    return 2;
-  }
+int run_slipstream(const cli::App& app, evtol::app::SlipstreamAnalysisOptions& o, const std::string& plane) {
+  o.plane = plane == "xy" ? evtol::app::SlipstreamAnalysisOptions::Plane::kXy
+                          : evtol::app::SlipstreamAnalysisOptions::Plane::kXz;
   std::string temp_csv;
   try {
-    const evtol::app::SlipstreamAnalysis a = evtol::app::run_slipstream_analysis(opts);
+    const evtol::app::SlipstreamAnalysis a = evtol::app::run_slipstream_analysis(o);
     for (const auto& t : a.tables) evtol::app::print_table(std::cout, t);
     std::string csv;
-    if (opts.csv_path) {
-      csv = *opts.csv_path;
-    } else if (opts.png_path) {
-      csv = temp_csv = *opts.png_path + ".tmp.csv";
+    if (o.csv_path) {
+      csv = *o.csv_path;
+    } else if (o.png_path) {
+      csv = temp_csv = *o.png_path + ".tmp.csv";
     }
     if (!csv.empty()) evtol::app::write_slipstream_csv(csv, a.grid);
-    if (opts.csv_path) std::cout << "# wrote " << csv << "\n";
-    if (opts.png_path) {
-      evtol::app::plot_slipstream_png(csv, *opts.png_path, a);
-      std::cout << "# wrote " << *opts.png_path << "\n";
+    if (o.csv_path) std::cout << "# wrote " << csv << "\n";
+    if (o.png_path) {
+      evtol::app::plot_slipstream_png(csv, *o.png_path, a);
+      std::cout << "# wrote " << *o.png_path << "\n";
     }
   } catch (const evtol::app::UnknownRotorError& e) {
-    std::cerr << "evtol_analyze: " << e.what() << "\n" << kUsage;
+    std::cerr << evtol::cli::error_text(app, e.what());
     if (!temp_csv.empty()) std::remove(temp_csv.c_str());
     return 2;
   } catch (const std::exception& e) {
@@ -299,33 +293,34 @@ int run_slipstream(const std::vector<std::string>& args) {
   return 0;
 }
 
-int run_pulse(const std::vector<std::string>& args) {
-  evtol::app::PulseOptions o;
-  bool have_speed = false;
-  try {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      const std::string& f = args[i];
-      auto value = [&]() -> const std::string& { return next_value(args, i, f); };
-      if (f == "--aircraft") o.aircraft_file = value();
-      else if (f == "--speed") { o.speed_mps = parse_number(f, value()); have_speed = true; }
-      else if (f == "--tilt-deg") o.tilt_deg = parse_number(f, value());
-      else if (f == "--tip-speed-mps") o.tip_speed_mps = parse_number(f, value());
-      else if (f == "--elevator-deg") o.elevator_deg = parse_number(f, value());
-      else if (f == "--pulse-s") o.pulse_s = parse_number(f, value());
-      else if (f == "--duration-s") o.duration_s = parse_number(f, value());
-      else if (f == "--csv") o.csv_path = value();
-      else if (f == "--png") o.png_path = value();
-      else throw UsageError{"unknown option '" + f + "'"};
-    }
-    if (o.aircraft_file.empty()) throw UsageError{"--aircraft FILE is required"};
-    if (!have_speed || !(o.speed_mps >= 0.0)) throw UsageError{"--speed V (>= 0) is required"};
-    if (!(o.duration_s > 0.0 && o.duration_s <= 120.0)) throw UsageError{"--duration-s must be in (0, 120]"};
-    if (!(o.pulse_s >= 0.0 && o.pulse_s <= o.duration_s)) throw UsageError{"--pulse-s must be in [0, duration]"};
-    if (!(o.tip_speed_mps > 0.0)) throw UsageError{"--tip-speed-mps must be > 0"};
-  } catch (const UsageError& e) {
-    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
-    return 2;
-  }
+// --- pulse ---
+
+CLI::App* add_pulse(CLI::App& app, evtol::app::PulseOptions& o) {
+  CLI::App* cmd = app.add_subcommand("pulse", "paper 5.3: an elevator pulse from trim, the interference classes compared");
+  cmd->add_option("--aircraft", o.aircraft_file, "the aircraft (config/aircraft/*.yaml)")->required()->type_name("FILE");
+  cmd->add_option("--speed", o.speed_mps, "airspeed in m/s")->required()->transform(cli::non_negative())->type_name("V");
+  cmd->add_option("--tilt-deg", o.tilt_deg, "rotor tilt in degrees (default: the aircraft's schedule at the speed)")
+      ->transform(cli::number())
+      ->type_name("T");
+  cmd->add_option("--tip-speed-mps", o.tip_speed_mps, "rotor tip speed in m/s (default 150)")
+      ->transform(cli::positive())
+      ->type_name("VT");
+  cmd->add_option("--elevator-deg", o.elevator_deg, "the pulse: every ruddervator this many degrees down (default 3)")
+      ->transform(cli::number())
+      ->type_name("D");
+  cmd->add_option("--pulse-s", o.pulse_s, "how long the pulse lasts in s, 0 to --duration-s (default 0.5)")
+      ->transform(cli::non_negative())
+      ->type_name("S");
+  cmd->add_option("--duration-s", o.duration_s, "the sim time in s, up to 120 (default 5)")
+      ->transform(cli::number(0.0, 120.0, true))
+      ->type_name("S");
+  cmd->add_option("--csv", o.csv_path, "also write pitch and pitch rate over time to FILE")->type_name("FILE");
+  cmd->add_option("--png", o.png_path, "plot them to FILE (python3 with matplotlib)")->type_name("FILE");
+  return cmd;
+}
+
+int run_pulse(const cli::App& app, const evtol::app::PulseOptions& o) {
+  if (!(o.pulse_s <= o.duration_s)) app.fail("--pulse-s must be in [0, duration]");
   try {
     const evtol::app::PulseAnalysis a = evtol::app::run_pulse_analysis(o);
     std::printf("# elevator pulse %+.1f deg for %.2f s at %.1f m/s (paper 5.3), controls otherwise frozen\n",
@@ -356,39 +351,27 @@ int run_pulse(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --help anywhere (also after a command) gives this usage, which covers every command.
-  evtol::program::handle_standard_flags(argc, argv, "evtol_analyze", kUsage);
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args[0] == "wing") return run_wing({args.begin() + 1, args.end()});
-  if (!args.empty() && args[0] == "trim") return run_trim({args.begin() + 1, args.end()}, false);
-  if (!args.empty() && args[0] == "modes") return run_trim({args.begin() + 1, args.end()}, true);
-  if (!args.empty() && args[0] == "slipstream") return run_slipstream({args.begin() + 1, args.end()});
-  if (!args.empty() && args[0] == "pulse") return run_pulse({args.begin() + 1, args.end()});
-  if (args.empty()) {
-    std::cerr << "evtol_analyze: give a command\n" << kUsage;
-    return 2;
-  }
-  if (args[0] != "rotor") {
-    std::cerr << "evtol_analyze: unknown command '" << args[0] << "'\n" << kUsage;
-    return 2;
-  }
-  evtol::app::RotorAnalysisOptions opts;
-  try {
-    opts = parse({args.begin() + 1, args.end()});
-  } catch (const UsageError& e) {
-    std::cerr << "evtol_analyze: " << e.message << "\n" << kUsage;
-    return 2;
-  }
-  try {
-    const evtol::app::Table t = evtol::app::run_rotor_analysis(opts);
-    evtol::app::print_table(std::cout, t);
-    if (opts.csv_path) {
-      evtol::app::write_csv(*opts.csv_path, t);
-      std::cout << "# wrote " << *opts.csv_path << "\n";
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "evtol_analyze: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  cli::App app("evtol_analyze", "Steady analyses of model components from their config files.", kFooter);
+  app.require_subcommand(0, 1);
+  RotorArgs rotor;
+  evtol::app::WingAnalysisOptions wing;
+  TrimArgs trim;
+  evtol::app::SlipstreamAnalysisOptions slipstream;
+  evtol::app::PulseOptions pulse;
+  std::string propeller = "off", plane = "xz";
+  const CLI::App* rotor_cmd = add_rotor(app, rotor);
+  const CLI::App* wing_cmd = add_wing(app, wing, propeller);
+  const CLI::App* trim_cmd = add_trim(app, "trim", "level-flight trim of an aircraft", trim);
+  const CLI::App* modes_cmd =
+      add_trim(app, "modes", "level-flight trim and the longitudinal modes about it (quasi-steady inflow)", trim);
+  const CLI::App* slipstream_cmd = add_slipstream(app, slipstream, plane);
+  const CLI::App* pulse_cmd = add_pulse(app, pulse);
+  app.parse_or_exit(argc, argv);
+  if (rotor_cmd->parsed()) return run_rotor(app, rotor);
+  if (wing_cmd->parsed()) return run_wing(wing, propeller);
+  if (trim_cmd->parsed()) return run_trim(trim, false);
+  if (modes_cmd->parsed()) return run_trim(trim, true);
+  if (slipstream_cmd->parsed()) return run_slipstream(app, slipstream, plane);
+  if (pulse_cmd->parsed()) return run_pulse(app, pulse);
+  app.fail("give a command: rotor, wing, trim, modes, slipstream or pulse");
 }

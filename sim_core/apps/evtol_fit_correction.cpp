@@ -21,7 +21,7 @@
 #include <iostream>
 #include <string>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "common/config_node.h"
 #include "sim_core/interference/correction_fit.h"
@@ -29,38 +29,36 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: evtol_fit_correction --reference REF.yaml --aircraft AIRCRAFT.yaml --out TABLE.yaml\n"
-    "                            [--targets lift|lift+roll]\n"
-    "       evtol_fit_correction --help | --version\n";
+constexpr const char* kDescription =
+    "The VPM correction procedure of paper 4.4: fits the slipstream model's axial and tangential factors per "
+    "state of a slipstream reference (velocities at a wing's control points over a grid of tilt-transition "
+    "states, e.g. evtol_vpm's reference.yaml) so the strip lift (and with lift+roll the rolling moment) match, "
+    "and writes the table an aircraft file names under interference.correction. The aircraft file supplies the "
+    "slipstream parameters (interference.slipstream).";
 
-int usage_error(const std::string& e) {
-  std::cerr << "evtol_fit_correction: " << e << "\n" << kUsage;
-  return 2;
-}
+constexpr const char* kFooter =
+    "Exit codes: 0 written, 1 bad input or a failed fit (the message says which), 2 bad arguments.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_fit_correction", kUsage);
+  namespace cli = evtol::cli;
   std::string reference, aircraft, out, targets = "lift";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    std::string* target = nullptr;
-    if (a == "--reference") target = &reference;
-    else if (a == "--aircraft") target = &aircraft;
-    else if (a == "--out") target = &out;
-    else if (a == "--targets") target = &targets;
-    else return usage_error("unknown argument '" + a + "'");
-    if (i + 1 >= argc) return usage_error(a + " needs a value");
-    *target = argv[++i];
-  }
-  if (reference.empty() || aircraft.empty() || out.empty()) {
-    return usage_error("--reference, --aircraft and --out are required");
-  }
-  if (targets != "lift" && targets != "lift+roll") {
-    return usage_error("--targets: expected lift or lift+roll, got '" + targets + "'");
-  }
+  cli::App app("evtol_fit_correction", kDescription, kFooter);
+  app.add_option("--reference", reference, "the slipstream reference (evtol_vpm's reference.yaml)")
+      ->required()
+      ->type_name("REF.yaml");
+  app.add_option("--aircraft", aircraft, "the aircraft file (its interference.slipstream)")
+      ->required()
+      ->type_name("AIRCRAFT.yaml");
+  app.add_option("--out", out, "the correction table to write")->required()->type_name("TABLE.yaml");
+  app.add_option("--targets", targets,
+                 "lift (default, the paper's procedure: one factor per state scales the whole distribution so the "
+                 "strip lift matches) or lift+roll (separate axial and tangential factors match the lift and the "
+                 "rolling moment; correction_fit.h says when that is meaningful)")
+      ->check(cli::one_of({"lift", "lift+roll"}))
+      ->type_name("lift|lift+roll");
+  app.parse_or_exit(argc, argv);
   try {
     const evtol::AircraftParams p = evtol::load_aircraft_file(aircraft);
     const evtol::SlipstreamModel model(p.interference.slipstream);

@@ -23,6 +23,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/cli.h"
 #include "common/program_info.h"
 #include "sim_core/components/rotor_steady.h"
 #include "sim_core/apps/plot_python.h"
@@ -36,14 +37,13 @@ namespace {
 using evtol::Vec3;
 namespace vpm = evtol::vpm;
 
-constexpr const char* kUsage =
-    "usage: evtol_vpm --config RUN.yaml --out DIR [--case K] [--threads N] [--png]\n"
-    "       evtol_vpm --help | --version\n";
+constexpr const char* kDescription =
+    "The vortex-particle wake tool (paper 3.1, 4.4): runs the cases of a run file one after the other and writes "
+    "into OUT summary.csv (one row per case: the rotor loads of the VPM run and of the real-time blade-element "
+    "model at the same collective), points_K.csv, plane_K.csv, particles_K.csv, reference.yaml (for "
+    "evtol_fit_correction) and, with --png, wake_K.png.";
 
-int usage_error(const std::string& e) {
-  std::cerr << "evtol_vpm: " << e << "\n" << kUsage;
-  return 2;
-}
+constexpr const char* kFooter = "Exit codes: 0 done, 1 bad input (the message names file and key), 2 bad arguments.";
 
 void write_points(const std::string& path, const std::vector<Vec3>& pts, const std::vector<Vec3>& vel,
                   std::size_t from) {
@@ -75,31 +75,23 @@ std::string vec(const Vec3& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_vpm", kUsage);
+  namespace cli = evtol::cli;
   std::string config, out;
   int only_case = -1, threads = 0;
   bool png = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--png") {
-      png = true;
-      continue;
-    }
-    if (a != "--config" && a != "--out" && a != "--case" && a != "--threads") {
-      return usage_error("unknown argument '" + a + "'");
-    }
-    if (i + 1 >= argc) return usage_error(a + " needs a value");
-    const std::string v = argv[++i];
-    try {
-      if (a == "--config") config = v;
-      else if (a == "--out") out = v;
-      else if (a == "--case") only_case = std::stoi(v);
-      else threads = std::stoi(v);
-    } catch (const std::exception&) {
-      return usage_error(a + " expects an integer, got '" + v + "'");
-    }
-  }
-  if (config.empty() || out.empty()) return usage_error("--config and --out are required");
+  cli::App app("evtol_vpm", kDescription, kFooter);
+  app.add_option("--config", config, "the run file (config/vpm/*.yaml; sim_core/vpm/vpm_config.h)")
+      ->required()
+      ->type_name("RUN.yaml");
+  app.add_option("--out", out, "the folder to write into (made if missing)")->required()->type_name("DIR");
+  app.add_option("--case", only_case, "run case K alone, counting from 0 (default: every case)")
+      ->transform(cli::integer(0))
+      ->type_name("K");
+  app.add_option("--threads", threads, "OpenMP threads (default 0: OpenMP's choice)")
+      ->transform(cli::integer(0))
+      ->type_name("N");
+  app.add_flag("--png", png, "also plot the wake of each case (needs python3 with matplotlib and a plane: map)");
+  app.parse_or_exit(argc, argv);
   try {
     vpm::VpmRun run = vpm::load_vpm_run(config);
     if (only_case >= static_cast<int>(run.cases.size())) {

@@ -1,12 +1,6 @@
 // evtol_sim: the simulation node. See sim_node.h for what it does per frame and
-// README.md ("Running the simulation node") for how to use it.
-//
-//   evtol_sim --scenario config/scenarios/paper_hover.yaml [--mode lockstep|realtime]
-//             [--domain N] [--dds-profiles FILE] [--state-log FILE.csv]
-//             [--frames N] [--wall-s S] [--name NAME] [--log-level trace|debug|info|warn|error]
-//             [--rt-priority P]   (SCHED_FIFO priority 1-99 and locked memory, for benches)
-//             [--wait-state-readers N]  (hold until N readers of the state topic are matched,
-//                                        e.g. a recorder that must have the run from frame 0)
+// README.md ("Running the simulation node") for how to use it; `evtol_sim --help` lists
+// the options (--scenario FILE, --mode, --domain, --frames, --wall-s, --rt-priority, ...).
 //
 // Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments,
 // 3 stopped by the lockstep timeout policy "stop".
@@ -18,12 +12,11 @@
 #include <csignal>
 #include <cstring>
 #include <cstdlib>
-#include <iostream>
 #include <string>
 
 #include <spdlog/spdlog.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "sim_core/node/sim_node.h"
 
 namespace {
@@ -32,74 +25,57 @@ std::atomic<bool> g_stop{false};
 
 void on_signal(int) { g_stop.store(true); }
 
-constexpr const char* kUsage =
-    "usage: evtol_sim --scenario FILE [--mode lockstep|realtime] [--domain N] [--dds-profiles FILE]\n"
-    "                 [--state-log FILE] [--frames N] [--wall-s S] [--name NAME] [--log-level LEVEL]\n"
-    "                 [--rt-priority 1-99] [--interference on|off] [--wait-state-readers N]\n"
-    "       evtol_sim --help | --version\n";
+constexpr const char* kDescription =
+    "The simulation node: flies the scenario's aircraft and meets its controllers over DDS, in lockstep "
+    "(each frame waits for the commands that answer it) or in real time (README.md, \"Running the simulation "
+    "node\").";
 
-[[noreturn]] void usage(const std::string& error) {
-  std::cerr << "evtol_sim: " << error << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr const char* kFooter =
+    "Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments, 3 stopped by the lockstep "
+    "timeout policy \"stop\".";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_sim", kUsage);
+  namespace cli = evtol::cli;
   evtol::SimNodeOptions o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain_id = std::atoi(d);
-  std::string level = "info";
+  std::string mode, interference = "on";
   int rt_priority = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    auto number = [&](const std::string& v, double lo, double hi) {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || x < lo || x > hi) {
-        usage(a + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + v + "'");
-      }
-      return x;
-    };
-    if (a == "--scenario") {
-      o.scenario_file = value();
-    } else if (a == "--interference") {
-      const std::string v = value();
-      if (v != "on" && v != "off") usage("--interference: expected on or off, got '" + v + "'");
-      o.interference_off = v == "off";
-    } else if (a == "--mode") {
-      const std::string m = value();
-      if (m == "lockstep") o.mode = evtol::SimModeKind::kLockstep;
-      else if (m == "realtime") o.mode = evtol::SimModeKind::kRealtime;
-      else usage("--mode: expected lockstep or realtime, got '" + m + "'");
-    } else if (a == "--domain") {
-      o.domain_id = static_cast<int>(number(value(), 0, 232));
-    } else if (a == "--dds-profiles") {
-      o.dds_profiles = value();
-    } else if (a == "--state-log") {
-      o.state_log = value();
-    } else if (a == "--wait-state-readers") {
-      o.wait_state_readers = static_cast<int>(number(value(), 0, 1000));
-    } else if (a == "--frames") {
-      o.max_frames = static_cast<std::uint64_t>(number(value(), 1, 1e12));
-    } else if (a == "--wall-s") {
-      o.max_wall_s = number(value(), 0.001, 1e7);
-    } else if (a == "--name") {
-      o.participant_name = value();
-    } else if (a == "--rt-priority") {
-      rt_priority = static_cast<int>(number(value(), 1, 99));
-    } else if (a == "--log-level") {
-      level = value();
-    } else {
-      usage("unknown argument '" + a + "'");
-    }
-  }
-  if (o.scenario_file.empty()) usage("--scenario is required");
-  if (const std::string e = evtol::program::set_log_level(level); !e.empty()) usage(e);
+  cli::App app("evtol_sim", kDescription, kFooter);
+  app.add_option("--scenario", o.scenario_file, "the scenario (config/scenarios/*.yaml)")->required()->type_name("FILE");
+  app.add_option("--mode", mode, "lockstep or realtime (default: the scenario's)")
+      ->check(cli::one_of({"lockstep", "realtime"}))
+      ->type_name("lockstep|realtime");
+  app.add_dds_domain(o.domain_id);
+  app.add_option("--dds-profiles", o.dds_profiles,
+                 "Fast DDS XML profiles (default: $EVTOL_DDS_PROFILES, else config/dds/evtol_loopback.xml)")
+      ->type_name("FILE");
+  app.add_option("--state-log", o.state_log, "write the state of every frame to this CSV file")->type_name("FILE");
+  app.add_option("--frames", o.max_frames, "stop after N frames, 1-1e12 (default: run until stopped)")
+      ->transform(cli::integer<std::uint64_t>(1, 1000000000000))
+      ->type_name("N");
+  app.add_option("--wall-s", o.max_wall_s, "stop after S seconds of wall time, 0.001-1e7 (default: no limit)")
+      ->transform(cli::number(0.001, 1e7))
+      ->type_name("S");
+  app.add_option("--name", o.participant_name, "DDS participant name (default evtol_sim)")->type_name("NAME");
+  app.add_log_level();
+  app.add_option("--rt-priority", rt_priority,
+                 "SCHED_FIFO priority 1-99 and locked memory, for benches (needs root or CAP_SYS_NICE; without "
+                 "it the sim runs on with normal scheduling and says so)")
+      ->transform(cli::integer(1, 99))
+      ->type_name("1-99");
+  app.add_option("--interference", interference, "on (default) or off: every interference class off")
+      ->check(cli::one_of({"on", "off"}))
+      ->type_name("on|off");
+  app.add_option("--wait-state-readers", o.wait_state_readers,
+                 "hold until N readers of the state topic are matched, 0-1000 (e.g. a recorder that must have "
+                 "the run from frame 0; default 0)")
+      ->transform(cli::integer(0, 1000))
+      ->type_name("N");
+  app.parse_or_exit(argc, argv);
+  if (mode == "lockstep") o.mode = evtol::SimModeKind::kLockstep;
+  else if (mode == "realtime") o.mode = evtol::SimModeKind::kRealtime;
+  o.interference_off = interference == "off";
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_sim] [%l] %v");
 
   if (rt_priority > 0) {

@@ -1,12 +1,14 @@
-# libFuzzer targets for the wire parsers (issue 7: MAVLink, SLCAN, DBC). A build of their
-# own with clang (tests/fuzz/run_fuzz.sh), compiled from the parsers' sources alone so the
-# rest of the project does not need clang:
+# libFuzzer targets for the parsers of untrusted input (MAVLink, SLCAN, DBC, MCAP, the
+# monitor's client messages). A build of their own with clang (tests/fuzz/run_fuzz.sh),
+# compiled from the parsers' sources alone so the rest of the project does not need clang:
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
 cmake_minimum_required(VERSION 3.20)
 project(evtol_fuzz CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 get_filename_component(root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+find_package(ZLIB REQUIRED)  # the MCAP CRC
+find_package(nlohmann_json 3.11 REQUIRED)  # the monitor's JSON
 set(flags -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 function(evtol_fuzzer name)
   add_executable(${name} ${ARGN})
@@ -19,5 +21,8 @@ evtol_fuzzer(mavlink_parser_fuzz mavlink_parser_fuzz.cpp ${root}/io_adapters/mav
 evtol_fuzzer(slcan_parser_fuzz slcan_parser_fuzz.cpp ${root}/io_adapters/can/slcan.cpp)
 evtol_fuzzer(dbc_parser_fuzz dbc_parser_fuzz.cpp ${root}/io_adapters/can/dbc.cpp)
 evtol_fuzzer(mcap_parser_fuzz mcap_parser_fuzz.cpp ${root}/io_adapters/recording/mcap_reader.cpp)
-evtol_fuzzer(websocket_parser_fuzz websocket_parser_fuzz.cpp ${root}/io_adapters/monitor/websocket.cpp
+target_link_libraries(mcap_parser_fuzz PRIVATE ZLIB::ZLIB)
+evtol_fuzzer(foxglove_parser_fuzz foxglove_parser_fuzz.cpp ${root}/io_adapters/monitor/foxglove_protocol.cpp
              ${root}/io_adapters/monitor/json.cpp)
+target_link_libraries(foxglove_parser_fuzz PRIVATE nlohmann_json::nlohmann_json)
+

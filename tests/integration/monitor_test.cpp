@@ -173,11 +173,13 @@ TEST(LiveMonitor, BadRequestsGetClearAnswersAndABusyPortIsRefused) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   EXPECT_EQ(http(port, "GET / HTTP/1.1\r\nHost: x\r\n\r\n").rfind("HTTP/1.1 200 OK", 0), 0u);
-  EXPECT_EQ(http(port, "GET /nope HTTP/1.1\r\n\r\n").rfind("HTTP/1.1 404", 0), 0u);
-  EXPECT_EQ(http(port, "POST / HTTP/1.1\r\n\r\n").rfind("HTTP/1.1 405", 0), 0u);
+  EXPECT_EQ(http(port, "GET /nope HTTP/1.1\r\nHost: x\r\n\r\n").rfind("HTTP/1.1 404", 0), 0u);
+  EXPECT_EQ(http(port, "POST / HTTP/1.1\r\nHost: x\r\n\r\n").rfind("HTTP/1.1 405", 0), 0u);
   EXPECT_EQ(http(port, "NONSENSE\r\n\r\n").rfind("HTTP/1.1 400", 0), 0u);
+  // HTTP/1.1 without a Host header is a bad request (RFC 9112 3.2).
+  EXPECT_EQ(http(port, "GET / HTTP/1.1\r\n\r\n").rfind("HTTP/1.1 400", 0), 0u);
   const std::string no_protocol = http(port,
-                                       "GET / HTTP/1.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                                       "GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
                                        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n");
   EXPECT_EQ(no_protocol.rfind("HTTP/1.1 400", 0), 0u) << no_protocol;
   EXPECT_NE(no_protocol.find("expected Sec-WebSocket-Protocol: foxglove.websocket.v1"), std::string::npos);

@@ -4,6 +4,9 @@
 #   --version    exit 0, "<program> <version>" with the version of CMakeLists.txt's
 #                project(evtol_hil VERSION x.y.z), the one place it is set
 #   a bogus option   exit 2 (a bad command line), never a crash (exit >= 128)
+# a number that is not wholly a number or is out of its option's range (--vehicle -1,
+# --domain 12abc, --domain 300, a negative duration) and a bad $EVTOL_DDS_DOMAIN are bad
+# command lines too (exit 2, "<program>: " and the option or variable on stderr),
 # and every deploy/*.sh answers --help (exit 0, its usage on stdout) before it does
 # anything else. A script with no --help handling at all fails without being run: run
 # without it, a script would bootstrap, build or fly.
@@ -116,6 +119,73 @@ for p in "${!needs[@]}"; do
     echo "ok   $name --log-level bogus: exit 2"
   fi
 done
+
+# Numbers are wholly numbers within their option's range: not the leading digits of
+# "12abc", not -1 wrapped round to 4294967295. Each case: program, option, value; the rest
+# of the command line is what the program requires (needs, above, and these).
+needs[flight_control_stub/evtol_fly]="--scenario $cfg/scenarios/paper_ground.yaml --controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml"
+needs[sim_core/evtol_vpm]="--config $cfg/vpm/paper_rotor_transition.yaml --out $tmp/vpm"
+needs[sim_core/evtol_analyze]="rotor --config $cfg/rotors/paper_rotor.yaml --tip-speed-mps 150"
+bad_numbers=(
+  "sim_core/evtol_sim --domain 12abc" "sim_core/evtol_sim --domain 300" "sim_core/evtol_sim --wall-s -1"
+  "sim_core/evtol_sim --frames 1.5" "sim_core/evtol_sim --rt-priority 100"
+  "sim_core/evtol_analyze --collective-deg 3x" "sim_core/evtol_analyze --rpm -5"
+  "sim_core/evtol_vpm --case -1" "sim_core/evtol_vpm --threads 2x"
+  "flight_control_stub/evtol_fly --max-s -1" "flight_control_stub/evtol_fly --pulse-at 5s"
+  "flight_control_stub/evtol_stub --vehicle -1" "flight_control_stub/evtol_stub --domain 12abc"
+  "flight_control_stub/evtol_stub --domain 300" "flight_control_stub/evtol_stub --wall-s -1"
+  "io_adapters/evtol_stub_fc --wall-s -1" "io_adapters/evtol_stub_fc --connect-s -1"
+  "io_adapters/evtol_stub_fc --bitrate 12abc" "io_adapters/evtol_stub_fc --frame-s 0"
+  "io_adapters/mavlink_serial_adapter --vehicle -1" "io_adapters/mavlink_serial_adapter --domain 12abc"
+  "io_adapters/mavlink_serial_adapter --domain 300" "io_adapters/mavlink_serial_adapter --wall-s -1"
+  "io_adapters/mavlink_serial_adapter --resend-ms 0" "io_adapters/mavlink_serial_adapter --state-every 1.5"
+  "io_adapters/can_adapter --vehicle -1" "io_adapters/can_adapter --domain 12abc" "io_adapters/can_adapter --domain 300"
+  "io_adapters/can_adapter --wall-s -1" "io_adapters/can_adapter --bitrate 12abc"
+  "io_adapters/flightgear_bridge --vehicle -1" "io_adapters/flightgear_bridge --domain 12abc"
+  "io_adapters/flightgear_bridge --domain 300" "io_adapters/flightgear_bridge --wall-s -1"
+  "io_adapters/flightgear_bridge --port 70000" "io_adapters/flightgear_bridge --every 0"
+  "io_adapters/evtol_record --domain 12abc" "io_adapters/evtol_record --domain 300" "io_adapters/evtol_record --wall-s -1"
+  "io_adapters/evtol_replay --vehicle -1" "io_adapters/evtol_replay --domain 12abc" "io_adapters/evtol_replay --domain 300"
+  "io_adapters/evtol_replay --wall-s -1"
+  "io_adapters/evtol_monitor --vehicle -1" "io_adapters/evtol_monitor --domain 12abc" "io_adapters/evtol_monitor --domain 300"
+  "io_adapters/evtol_monitor --wall-s -1" "io_adapters/evtol_monitor --port 12abc" "io_adapters/evtol_monitor --rate-hz -1"
+)
+for c in "${bad_numbers[@]}"; do
+  read -r p opt value <<<"$c"
+  name=$(basename "$p")
+  # shellcheck disable=SC2086  # the required options are words
+  run "$build/$p" ${needs[$p]} "$opt" "$value"
+  if [[ $rc -ne 2 ]] || ! grep -q -- "^$name: .*$opt" "$tmp/err"; then
+    fail "$name $opt $value: $(status_word $rc), want exit 2 and '$name: ... $opt ...' ($(said))"
+  else
+    echo "ok   $name $opt $value: exit 2 ($(head -n 1 "$tmp/err"))"
+  fi
+done
+
+# $EVTOL_DDS_DOMAIN, the default of --domain, is checked as --domain is, and the error
+# names it. A program that read it loosely would run (for a second, on the domain this
+# test claimed: tests/support/test_domain.sh), so the check fails instead of passing.
+# shellcheck source=tests/support/test_domain.sh
+source "$src/tests/support/test_domain.sh"
+if claim_test_domain; then
+  for p in sim_core/evtol_sim flight_control_stub/evtol_stub io_adapters/mavlink_serial_adapter io_adapters/can_adapter \
+           io_adapters/flightgear_bridge io_adapters/evtol_record io_adapters/evtol_replay io_adapters/evtol_monitor; do
+    name=$(basename "$p")
+    guard="--wall-s 1"
+    [[ $p == io_adapters/evtol_monitor ]] && guard+=" --port 0"  # any free port, not 8765
+    for value in "${DOMAIN}abc" 300; do
+      # shellcheck disable=SC2086
+      run env EVTOL_DDS_DOMAIN="$value" "$build/$p" ${needs[$p]} $guard
+      if [[ $rc -ne 2 ]] || ! grep -q -- "^$name: .*EVTOL_DDS_DOMAIN" "$tmp/err"; then
+        fail "$name with EVTOL_DDS_DOMAIN=$value: $(status_word $rc), want exit 2 naming EVTOL_DDS_DOMAIN ($(said))"
+      else
+        echo "ok   $name with EVTOL_DDS_DOMAIN=$value: exit 2"
+      fi
+    done
+  done
+else
+  fail "no test domain free for the EVTOL_DDS_DOMAIN cases"
+fi
 
 for script in "$src"/deploy/*.sh; do
   name=deploy/$(basename "$script")

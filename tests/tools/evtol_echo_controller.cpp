@@ -9,6 +9,7 @@
 //
 //   evtol_echo_controller --aircraft FILE [--domain N] [--name NAME] [--rotor-speed RADPS]
 //       [--collective-deg DEG] [--climb-to M] [--exit-after N] [--silent-after N] [--wall-s S]
+//   (evtol_echo_controller --help says what each means)
 
 #include <unistd.h>
 
@@ -25,7 +26,7 @@
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "idl/dds_context.h"
@@ -93,47 +94,44 @@ class Echo : public DataReaderListener {
   double h_ref_ = 0.0;
 };
 
-constexpr const char* kUsage =
-    "usage: evtol_echo_controller --aircraft FILE [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME]\n"
-    "           [--rotor-speed RADPS] [--collective-deg DEG] [--climb-to M] [--exit-after N] [--silent-after N]\n"
-    "           [--wall-s S]\n"
-    "       evtol_echo_controller --help | --version\n";
-
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_echo_controller: " << e << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr const char* kDescription =
+    "A minimal DDS controller for tests and latency measurements: answers every SensorSample at once with an "
+    "ActuatorCommand for that frame, all rotors at one speed and one collective, collective = base + kp (target - "
+    "h) - kd climb_rate with --climb-to (h above the first sample's pressure altitude), else base.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_echo_controller", kUsage);
+  namespace cli = evtol::cli;
   Options o;
-  if (const char* d = std::getenv("EVTOL_DDS_DOMAIN")) o.domain = std::atoi(d);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--aircraft") o.aircraft = value();
-      else if (a == "--domain") o.domain = std::stoi(value());
-      else if (a == "--dds-profiles") o.profiles = value();
-      else if (a == "--name") o.name = value();
-      else if (a == "--vehicle") o.vehicle = static_cast<std::uint32_t>(std::stoul(value()));
-      else if (a == "--rotor-speed") o.rotor_speed = std::stod(value());
-      else if (a == "--collective-deg") o.collective_deg = std::stod(value());
-      else if (a == "--climb-to") o.climb_to = std::stod(value());
-      else if (a == "--exit-after") o.exit_after = std::stol(value());
-      else if (a == "--silent-after") o.silent_after = std::stol(value());
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {  // std::sto* on a value that is not a number
-      usage(a + ": expected a number");
-    }
-  }
-  if (o.aircraft.empty()) usage("--aircraft is required (it sizes the commands)");
+  cli::App app("evtol_echo_controller", kDescription, "Exit codes: 0 stopped, 1 DDS failure, 2 bad input; 9 --exit-after.");
+  app.add_option("--aircraft", o.aircraft, "the aircraft file (it sizes the commands)")->required()->type_name("FILE");
+  app.add_dds_domain(o.domain);
+  app.add_option("--dds-profiles", o.profiles, "Fast DDS XML profiles (default: the loopback ones)")->type_name("FILE");
+  app.add_option("--vehicle", o.vehicle, "vehicle_id to answer (default 1)")
+      ->transform(cli::integer<std::uint32_t>())
+      ->type_name("ID");
+  app.add_option("--name", o.name, "DDS participant name and the commands' controller (default echo_controller)")
+      ->type_name("NAME");
+  app.add_option("--rotor-speed", o.rotor_speed, "every rotor's speed in rad/s (default 100)")
+      ->transform(cli::number())
+      ->type_name("RADPS");
+  app.add_option("--collective-deg", o.collective_deg, "the base collective in degrees (default 0)")
+      ->transform(cli::number())
+      ->type_name("DEG");
+  app.add_option("--climb-to", o.climb_to, "hold this height in metres above the start (default: no altitude hold)")
+      ->transform(cli::number())
+      ->type_name("M");
+  app.add_option("--exit-after", o.exit_after, "test hook: crash (_exit 9, no clean-up) after N answers")
+      ->transform(cli::integer<long>(0))
+      ->type_name("N");
+  app.add_option("--silent-after", o.silent_after, "test hook: stop answering after N answers, staying connected")
+      ->transform(cli::integer<long>(0))
+      ->type_name("N");
+  app.add_option("--wall-s", o.wall_s, "stop after S seconds of wall time (default 0: at SIGINT/SIGTERM)")
+      ->transform(cli::non_negative())
+      ->type_name("S");
+  app.parse_or_exit(argc, argv);
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, nullptr);

@@ -66,6 +66,55 @@ TEST(EvtolAnalyzeCli, BadCommandLinesExitTwoWithAReason) {
   EXPECT_NE(r.output.find("expected A:B:N"), std::string::npos);
 }
 
+TEST(EvtolAnalyzeCli, NumbersAreWhollyNumbersInTheirRange) {
+  const std::string rotor = "rotor --config " + kRotors + "paper_rotor.yaml ";
+  CliRun r = run(rotor + "--rpm 12abc");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("evtol_analyze: --rpm: expected a number, got '12abc'"), std::string::npos) << r.output;
+  r = run(rotor + "--rpm 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--rpm: expected a number > 0, got '0'"), std::string::npos) << r.output;
+  r = run(rotor + "--tip-speed-mps 150 --ct-sweep 0.01:0.02:2.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--ct-sweep: N must be a positive integer"), std::string::npos) << r.output;
+  r = run(rotor + "--tip-speed-mps 150 --ct-sweep 0.01:0.02x:3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--ct-sweep: expected A:B:N (three numbers), got '0.01:0.02x:3'"), std::string::npos)
+      << r.output;
+  r = run(rotor + "--rpm 100 --j-sweep 0:1:2 --ct-sweep 0:1:2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("give at most one sweep"), std::string::npos) << r.output;
+  const std::string ac = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml";
+  r = run("slipstream --aircraft " + ac + " --rotor 2 --speed 0 --points 41.5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--points: expected an integer 2..2001, got '41.5'"), std::string::npos) << r.output;
+  r = run("pulse --aircraft " + ac + " --speed 55 --duration-s 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--duration-s: expected a number > 0 and <= 120, got '0'"), std::string::npos) << r.output;
+  r = run("rotor --config x.yaml --no-such-option 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown arguments '--no-such-option', '3'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Try 'evtol_analyze rotor --help'"), std::string::npos) << r.output;
+}
+
+TEST(EvtolAnalyzeCli, EachCommandHasItsOwnHelp) {
+  CliRun r = run("slipstream --help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output.rfind("usage: evtol_analyze slipstream --aircraft FILE --rotor N|NAME --speed V", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find("--points N"), std::string::npos) << r.output;
+  r = run("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* command : {"rotor", "wing", "trim", "modes", "slipstream", "pulse"}) {
+    EXPECT_NE(r.output.find(std::string("evtol_analyze ") + command + " "), std::string::npos) << command;
+  }
+  r = run("pulse --speed abc --help");  // --help wins over the error beside it
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output.rfind("usage: evtol_analyze pulse", 0), 0u) << r.output;
+  r = run("");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("give a command: rotor, wing, trim, modes, slipstream or pulse"), std::string::npos);
+}
+
 TEST(EvtolAnalyzeCli, WingSweepWritesCoefficientsAndSpanwiseCsv) {
   const auto csv = std::filesystem::temp_directory_path() / "evtol_cli_wing.csv";
   const CliRun r = run("wing --config " + std::string(EVTOL_SOURCE_DIR) +
@@ -144,10 +193,10 @@ TEST(EvtolAnalyzeCli, SlipstreamBadOptionsExitTwoNamingThem) {
   EXPECT_NE(r.output.find("no rotor '6'"), std::string::npos) << r.output;
   r = run("slipstream --aircraft " + ac + " --rotor 2 --speed -5");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--speed must be >= 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--speed: expected a number >= 0, got '-5'"), std::string::npos) << r.output;
   r = run("slipstream --aircraft " + ac + " --rotor 2");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--speed V is required"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--speed is required"), std::string::npos) << r.output;
   r = run("slipstream --aircraft " + ac + " --rotor 2 --speed 0 --plane yz");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--plane: expected xz or xy, got 'yz'"), std::string::npos) << r.output;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -121,6 +122,27 @@ TEST(EvtolVpmCli, BadRunFilesNameFileAndKey) {
   EXPECT_EQ(run(std::string(EVTOL_VPM_EXE) + " --config").status, 2);
   EXPECT_EQ(run(std::string(EVTOL_VPM_EXE) + " --out x").status, 2);
   fs::remove_all(d);
+}
+
+TEST(EvtolVpmCli, BadArgumentsExitTwoNamingTheOption) {
+  // Refused before the run file is read: none of these runs the wake.
+  const std::string vpm = std::string(EVTOL_VPM_EXE) + " --config nowhere.yaml --out " + fs::temp_directory_path().string();
+  const std::pair<const char*, const char*> cases[] = {
+      {" --case 1.5", "evtol_vpm: --case: expected an integer >= 0, got '1.5'"},
+      {" --case -1", "evtol_vpm: --case: expected an integer >= 0, got '-1'"},
+      {" --threads 2x", "evtol_vpm: --threads: expected a number, got '2x'"},
+      {" --png yes", "evtol_vpm: unknown argument 'yes'"},
+      {" --case", "evtol_vpm: --case needs a value"},
+  };
+  for (const auto& [args, error] : cases) {
+    const CliRun r = run(vpm + args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(error), std::string::npos) << args << ": " << r.output;
+  }
+  const CliRun help = run(std::string(EVTOL_VPM_EXE) + " --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_EQ(help.output.rfind("usage: evtol_vpm --config RUN.yaml --out DIR [--case K] [--threads N] [--png]\n", 0), 0u)
+      << help.output;
 }
 
 TEST(EvtolVpmCli, TheShippedTableIsTheToolsFitOverTheShippedRunFile) {

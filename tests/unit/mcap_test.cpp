@@ -8,8 +8,9 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
-#include "io_adapters/recording/crc32.h"
+#include "io_adapters/recording/mcap_format.h"
 #include "io_adapters/recording/mcap_reader.h"
 #include "io_adapters/recording/mcap_writer.h"
 
@@ -41,10 +42,14 @@ std::string write_sample(const std::string& name, std::size_t chunk_bytes = 256)
 }
 
 TEST(Crc32, CheckValueOfTheIeeeCrc) {
-  // The CRC catalogue's check value for CRC-32/ISO-HDLC (zlib's crc32).
+  // The CRC catalogue's check value for CRC-32/ISO-HDLC, the CRC MCAP uses: zlib's crc32()
+  // and our running form of it, in one go and in pieces (an empty piece changes nothing).
   const std::string s = "123456789";
-  EXPECT_EQ(Crc32::of(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()), 0xCBF43926u);
-  EXPECT_EQ(Crc32::of(nullptr, 0), 0u);
+  const auto* p = reinterpret_cast<const std::uint8_t*>(s.data());
+  EXPECT_EQ(::crc32(0, p, static_cast<uInt>(s.size())), 0xCBF43926u);
+  EXPECT_EQ(mcap_crc32(0, p, s.size()), 0xCBF43926u);
+  EXPECT_EQ(mcap_crc32(mcap_crc32(mcap_crc32(0, p, 4), nullptr, 0), p + 4, 5), 0xCBF43926u);
+  EXPECT_EQ(mcap_crc32(0, nullptr, 0), 0u);
 }
 
 TEST(Mcap, WhatIsWrittenReadsBackInOrderAcrossChunks) {

@@ -23,7 +23,7 @@
 
 #include <fmt/format.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "io_adapters/can/can_hil.h"
 #include "io_adapters/can/can_port.h"
 #include "io_adapters/can/slcan.h"
@@ -83,42 +83,37 @@ struct CanWire {
   std::atomic<std::uint64_t> current_bad_{0}, current_errors_{0};
 };
 
-constexpr const char* kUsage =
-    "usage: can_adapter --link SPEC --dbc FILE --aircraft FILE [--slcan-role host|device] [--bitrate BPS]\n"
-    "         [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--resend-ms MS]\n"
-    "         [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]\n"
-    "       can_adapter --help | --version\n"
-    "  SPEC: serial:DEVICE[:BAUD] | pty:PATH | socketcan:IFNAME\n";
+constexpr const char* kDescription =
+    "evtol_sim's DDS topics <-> a flight controller on CAN, the frame layout from a DBC file: each SensorSample "
+    "goes out as the DBC's sensor frames due at that sample time and the sync frame; each complete command set "
+    "(its status frame last) comes back as the ActuatorCommand for the frame whose sample time it answers.";
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "can_adapter: " << e << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr const char* kFooter =
+    "SPEC: serial:DEVICE[:BAUD] (SLCAN to a dongle: host seat by default) | pty:PATH (we play the dongle for a "
+    "host on PATH, e.g. python-can: device seat by default) | socketcan:IFNAME (a kernel CAN interface: can0, or "
+    "slcan0 from slcand)\n"
+    "Exit codes: 0 stopped by a signal or --wall-s; 1 DDS failure; 2 bad input (a DBC error names the file and "
+    "line).";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "can_adapter", kUsage);
+  namespace cli = evtol::cli;
   evtol::adapters::BridgeOptions o;
   o.name = "can_adapter";
   std::string dbc, role;
   int bitrate = 500000;
-  evtol::adapters::parse_bridge_args(
-      argc, argv, o,
-      [&](const std::string& a, const std::function<std::string()>& value) {
-        if (a == "--dbc") dbc = value();
-        else if (a == "--slcan-role") role = value();
-        else if (a == "--bitrate") bitrate = std::stoi(value());
-        else return false;
-        return true;
-      },
-      usage);
-  if (o.link.empty() || dbc.empty() || o.aircraft.empty()) usage("--link, --dbc and --aircraft are required");
-  if (!role.empty() && role != "host" && role != "device") usage("--slcan-role: expected host or device");
+  cli::App app("can_adapter", kDescription, kFooter);
+  evtol::adapters::add_bridge_options(app, o);
+  app.add_option("--dbc", dbc, "the CAN frame layout (config/can/*.dbc)")->required()->type_name("FILE");
+  app.add_option("--slcan-role", role, "SLCAN seat, host or device (default: by SPEC, below)")
+      ->check(cli::one_of({"host", "device"}))
+      ->type_name("host|device");
+  app.add_option("--bitrate", bitrate, "CAN bit rate in bit/s (default 500000)")->transform(cli::integer())->type_name("BPS");
+  app.parse_or_exit(argc, argv);
   if (o.link.rfind("serial:", 0) != 0 && o.link.rfind("pty:", 0) != 0 && o.link.rfind("socketcan:", 0) != 0) {
-    usage("--link: expected serial:DEVICE[:BAUD], pty:PATH or socketcan:IFNAME");
+    app.fail("--link: expected serial:DEVICE[:BAUD], pty:PATH or socketcan:IFNAME, got '" + o.link + "'");
   }
-  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
   spdlog::set_pattern("[%H:%M:%S.%e] [can] [%l] %v");
   std::unique_ptr<evtol::can::CanHilLayout> layout;
   std::unique_ptr<CanWire> wire;

@@ -218,27 +218,33 @@ class Feed : public DataReaderListener {
   std::uint64_t last_state_ns_ = 0, last_command_ns_ = 0;
 };
 
-constexpr const char* kUsage =
-    "usage: evtol_monitor [--address IPV4] [--port N] [--rate-hz HZ] [--domain N] [--dds-profiles FILE]\n"
-    "                     [--vehicle ID] [--name NAME] [--wall-s S] [--log-level LEVEL]\n"
-    "       evtol_monitor --help | --version\n";
+constexpr const char* kDescription =
+    "The live monitor: serves the Foxglove WebSocket protocol (connect Foxglove Studio to ws://HOST:PORT) and, "
+    "on the same port, a page of its own (http://HOST:PORT/): attitude, height, speed, tilt and the controls as "
+    "plots, and the sim's status. A pluggable client: start and stop it at any time; it never writes to the sim.";
+
+constexpr const char* kFooter = "Exit codes: 0 stopped by a signal or --wall-s; 1 DDS or socket failure; 2 bad input.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  evtol::node::ArgReader args(argc, argv, "evtol_monitor", kUsage);
-  while (args.next()) {
-    if (args.common(o.c)) continue;
-    if (args.arg() == "--address") o.address = args.value();
-    else if (args.arg() == "--port") o.port = args.int_value();
-    else if (args.arg() == "--rate-hz") o.rate_hz = args.double_value();
-    else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
-    else args.unknown();
-  }
-  if (o.port < 0 || o.port > 65535) args.fail("--port must be 0-65535");
-  if (o.rate_hz < 0) args.fail("--rate-hz must be >= 0 (0: every sample)");
-  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
+  evtol::cli::App app("evtol_monitor", kDescription, kFooter);
+  app.add_option("--address", o.address, "the address to serve on (default 127.0.0.1: this machine only)")
+      ->type_name("IPV4");
+  app.add_option("--port", o.port, "the TCP port, 0-65535 (default 8765, Foxglove's usual one; 0: any free one)")
+      ->transform(evtol::cli::integer(0, 65535))
+      ->type_name("N");
+  app.add_option("--rate-hz", o.rate_hz,
+                 "at most this many VehicleState and ActuatorCommand messages a second each (default 25; 0: "
+                 "every sample)")
+      ->transform(evtol::cli::non_negative())
+      ->type_name("HZ");
+  app.add_option("--vehicle", o.vehicle, "vehicle_id to show (default 1)")
+      ->transform(evtol::cli::integer<std::uint32_t>())
+      ->type_name("ID");
+  evtol::node::add_client_options(app, o.c);
+  app.parse_or_exit(argc, argv);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_monitor] [%l] %v");
   std::unique_ptr<evtol::monitor::FoxgloveServer> server;
   try {

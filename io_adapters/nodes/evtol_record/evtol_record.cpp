@@ -24,7 +24,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <spdlog/spdlog.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "evtol_msgs/sim_controlPubSubTypes.h"
@@ -137,24 +137,22 @@ class TopicRecorder : public TopicRecorderBase {
   std::uint64_t unserializable_ = 0;
 };
 
-constexpr const char* kUsage =
-    "usage: evtol_record --out FILE.mcap [--domain N] [--dds-profiles FILE] [--name NAME]\n"
-    "                    [--wall-s S] [--until-stopped] [--log-level LEVEL]\n"
-    "       evtol_record --help | --version\n";
+constexpr const char* kDescription =
+    "Records every topic of the contract to an MCAP file (Foxglove, ROS 2 tooling): one channel per topic, its "
+    "IDL as the schema, each sample's CDR bytes as sent. A pluggable client: start it before or during a run; "
+    "it never writes to the sim. SIGINT/SIGTERM finish the file properly.";
+
+constexpr const char* kFooter = "Exit codes: 0 file complete; 1 DDS or file failure; 2 bad input.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  evtol::node::ArgReader args(argc, argv, "evtol_record", kUsage);
-  while (args.next()) {
-    if (args.common(o.c)) continue;
-    if (args.arg() == "--out") o.out = args.value();
-    else if (args.arg() == "--until-stopped") o.until_stopped = true;
-    else args.unknown();
-  }
-  if (o.out.empty()) args.fail("--out FILE.mcap is required");
-  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
+  evtol::cli::App app("evtol_record", kDescription, kFooter);
+  app.add_option("--out", o.out, "the MCAP file to write")->required()->type_name("FILE.mcap");
+  app.add_flag("--until-stopped", o.until_stopped, "finish when the sim reports RUN_STATE_STOPPED");
+  evtol::node::add_client_options(app, o.c);
+  app.parse_or_exit(argc, argv);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_record] [%l] %v");
   evtol::node::stop_on_signals(g_stop);
 

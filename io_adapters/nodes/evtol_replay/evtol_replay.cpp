@@ -28,7 +28,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "evtol_msgs/sim_statusPubSubTypes.h"
@@ -189,24 +189,26 @@ class Replayer : public DataReaderListener {
   std::string first_difference_;
 };
 
-constexpr const char* kUsage =
-    "usage: evtol_replay --in FILE.mcap [--domain N] [--dds-profiles FILE] [--vehicle ID]\n"
-    "                    [--name NAME] [--wall-s S] [--log-level LEVEL]\n"
-    "       evtol_replay --help | --version\n";
+constexpr const char* kDescription =
+    "Plays a recording's actuator commands back into a lockstep sim, as its controller, and checks the sim's "
+    "state against the recorded one, byte for byte. It ends when the sim reaches the frame after the last "
+    "recorded command or reports that it stopped.";
+
+constexpr const char* kFooter =
+    "Exit codes: 0 every compared state identical; 3 a state differed (the first one is logged) or none could "
+    "be compared; 1 DDS failure, or --wall-s or a signal came first (incomplete); 2 bad input (file).";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
-  evtol::node::ArgReader args(argc, argv, "evtol_replay", kUsage);
-  while (args.next()) {
-    if (args.common(o.c)) continue;
-    if (args.arg() == "--in") o.in = args.value();
-    else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
-    else args.unknown();
-  }
-  if (o.in.empty()) args.fail("--in FILE.mcap is required");
-  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
+  evtol::cli::App app("evtol_replay", kDescription, kFooter);
+  app.add_option("--in", o.in, "the MCAP recording (evtol_record's)")->required()->type_name("FILE.mcap");
+  app.add_option("--vehicle", o.vehicle, "vehicle_id to replay (default 1)")
+      ->transform(evtol::cli::integer<std::uint32_t>())
+      ->type_name("ID");
+  evtol::node::add_client_options(app, o.c);
+  app.parse_or_exit(argc, argv);
   spdlog::set_pattern("[%H:%M:%S.%e] [evtol_replay] [%l] %v");
   Recording rec;
   try {

@@ -36,7 +36,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "flight_control_stub/controller_log.h"
 #include "idl/lockstep_responder.h"
 #include "io_adapters/can/can_hil.h"
@@ -61,23 +61,23 @@ std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop.store(true); }
 
 struct Options {
-  std::string controller, mission, channel_map, link, log, level = "info", protocol = "mavlink", dbc, role;
+  std::string controller, mission, channel_map, link, log, protocol = "mavlink", dbc, role;
   double frame_s = 0.02, wall_s = 0.0, connect_s = 30.0;
   int bitrate = 500000;
   bool exit_when_done = false;
 };
 
-constexpr const char* kUsage =
-    "usage: evtol_stub_fc --controller FILE --mission FILE --link SPEC\n"
-    "           (--channel-map FILE | --protocol can --dbc FILE [--bitrate BPS] [--slcan-role host|device])\n"
-    "           [--frame-s S] [--log CSV] [--exit-when-done] [--wall-s S] [--connect-s S] [--log-level LEVEL]\n"
-    "       evtol_stub_fc --help | --version\n"
-    "  SPEC: pty:PATH | serial:DEVICE[:BAUD] | tcp:HOST:PORT (MAVLink) | socketcan:IFNAME (CAN)\n";
+constexpr const char* kDescription =
+    "The flight-control stub as a flight controller on the far side of a wire: MAVLink HIL (HIL_SENSOR and "
+    "HIL_GPS in, HIL_ACTUATOR_CONTROLS with the same time_usec out, through the channel map) or, with --protocol "
+    "can, CAN frames by a DBC over SLCAN or SocketCAN. No DDS: mavlink_serial_adapter or can_adapter bridge it "
+    "to evtol_sim.";
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "evtol_stub_fc: " << e << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr const char* kFooter =
+    "SPEC: pty:PATH (the board end of a pseudo-terminal; the adapter opens PATH) | serial:DEVICE[:BAUD] | "
+    "tcp:HOST:PORT (PX4-style, to an adapter listening; MAVLink) | socketcan:IFNAME (CAN).\n"
+    "Exit codes: 0 stopped by a signal, or the mission finished with --exit-when-done; 1 aborted, link failure, "
+    "or not finished by --wall-s; 2 bad input.";
 
 // The flight controller behind the wire: bytes in, bytes out.
 class WireController {
@@ -213,41 +213,47 @@ class WireController {
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "evtol_stub_fc", kUsage);
+  namespace cli = evtol::cli;
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(a + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--controller") o.controller = value();
-      else if (a == "--mission") o.mission = value();
-      else if (a == "--channel-map") o.channel_map = value();
-      else if (a == "--protocol") o.protocol = value();
-      else if (a == "--dbc") o.dbc = value();
-      else if (a == "--bitrate") o.bitrate = std::stoi(value());
-      else if (a == "--slcan-role") o.role = value();
-      else if (a == "--link") o.link = value();
-      else if (a == "--frame-s") o.frame_s = std::stod(value());
-      else if (a == "--log") o.log = value();
-      else if (a == "--exit-when-done") o.exit_when_done = true;
-      else if (a == "--wall-s") o.wall_s = std::stod(value());
-      else if (a == "--connect-s") o.connect_s = std::stod(value());
-      else if (a == "--log-level") o.level = value();
-      else usage("unknown argument '" + a + "'");
-    } catch (const std::logic_error&) {
-      usage(a + ": expected a number");
-    }
-  }
-  if (o.controller.empty() || o.mission.empty() || o.link.empty()) usage("--controller, --mission and --link are required");
-  if (o.protocol != "mavlink" && o.protocol != "can") usage("--protocol: expected mavlink or can");
-  if (o.protocol == "mavlink" && o.channel_map.empty()) usage("--channel-map is required with MAVLink");
-  if (o.protocol == "can" && o.dbc.empty()) usage("--dbc is required with --protocol can");
-  if (!o.role.empty() && o.role != "host" && o.role != "device") usage("--slcan-role: expected host or device");
-  if (!(o.frame_s > 0.0)) usage("--frame-s must be > 0");
-  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
+  cli::App app("evtol_stub_fc", kDescription, kFooter);
+  app.add_option("--controller", o.controller, "controller config (config/controllers/*.yaml)")
+      ->required()
+      ->type_name("FILE");
+  app.add_option("--mission", o.mission, "mission (config/missions/*.yaml)")->required()->type_name("FILE");
+  app.add_option("--link", o.link, "the wire (SPEC below)")->required()->type_name("SPEC");
+  app.add_option("--channel-map", o.channel_map, "MAVLink channel map (config/mavlink/*.yaml; required with MAVLink)")
+      ->type_name("FILE");
+  app.add_option("--protocol", o.protocol, "mavlink (default) or can")
+      ->check(cli::one_of({"mavlink", "can"}))
+      ->type_name("mavlink|can");
+  app.add_option("--dbc", o.dbc, "CAN frame layout (config/can/*.dbc; required with --protocol can)")
+      ->type_name("FILE");
+  app.add_option("--bitrate", o.bitrate, "CAN bit rate in bit/s (default 500000)")
+      ->transform(cli::integer())
+      ->type_name("BPS");
+  app.add_option("--slcan-role", o.role,
+                 "SLCAN seat: device (default on a pty: we play the dongle) or host (default on a serial port)")
+      ->check(cli::one_of({"host", "device"}))
+      ->type_name("host|device");
+  app.add_option("--frame-s", o.frame_s,
+                 "the sim's frame in seconds, for the controller log's frame column (time / S; default 0.02)")
+      ->transform(cli::positive())
+      ->type_name("S");
+  app.add_option("--log", o.log, "write the controller log (one row per control cycle) to this CSV file")
+      ->type_name("CSV");
+  app.add_flag("--exit-when-done", o.exit_when_done, "exit 0 once the mission has finished");
+  app.add_option("--wall-s", o.wall_s,
+                 "give up (exit 1) if the mission has not finished after S seconds of wall time (default 0: "
+                 "no limit)")
+      ->transform(cli::non_negative())
+      ->type_name("S");
+  app.add_option("--connect-s", o.connect_s, "seconds to wait for the link to open, 0-1e6 (default 30)")
+      ->transform(cli::number(0.0, 1e6))
+      ->type_name("S");
+  app.add_log_level();
+  app.parse_or_exit(argc, argv);
+  if (o.protocol == "mavlink" && o.channel_map.empty()) app.fail("--channel-map is required with MAVLink");
+  if (o.protocol == "can" && o.dbc.empty()) app.fail("--dbc is required with --protocol can");
   spdlog::set_pattern("[%H:%M:%S.%e] [stub-fc] [%l] %v");
   fcs::ControllerConfig config;
   fcs::Mission mission;

@@ -6,7 +6,7 @@
 // --origin LAT_DEG,LON_DEG,ALT_M draws the sim's NED origin at that point instead of the
 // scenario's origin (which the samples carry), e.g. on the scenery FlightGear has.
 // A pluggable client: start and stop it at any time; it never writes to the sim.
-// Usage: kUsage below (also `flightgear_bridge --help`).
+// Usage: `flightgear_bridge --help` (the options: main() below).
 // Exit 0: stopped by a signal or --wall-s, or --help / --version; 1: DDS failure; 2: bad input.
 
 #include <atomic>
@@ -24,7 +24,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <spdlog/spdlog.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
 #include "io_adapters/flightgear/net_fdm.h"
@@ -46,24 +46,12 @@ struct Options {
   std::optional<evtol::GeodeticOrigin> origin;  // --origin; none: the scenario's
 };
 
-const std::string kUsage =
-    "usage: flightgear_bridge [--host IPV4] [--port N] [--every N] [--origin LAT_DEG,LON_DEG,ALT_M]\n"
-    "                         [--domain N] [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--wall-s S]\n"
-    "                         [--log-level LEVEL]\n"
-    "       flightgear_bridge --help | --version\n"
+constexpr const char* kDescription =
     "Sends the VehicleState of one vehicle as FlightGear's FGNetFDM v24 over UDP, for\n"
     "  fgfs --fdm=null --native-fdm=socket,in,50,127.0.0.1,5502,udp\n"
-    "  --host IPV4, --port N  where fgfs listens (default 127.0.0.1, 5502)\n"
-    "  --every N              one packet every N sim frames (default 1)\n"
-    "  --origin LAT_DEG,LON_DEG,ALT_M\n"
-    "                         draw the sim's NED origin at this point (degrees, degrees, metres MSL) instead\n"
-    "                         of the scenario's origin, e.g. on scenery FlightGear has: --origin\n"
-    "                         37.6189,-122.3750,4 is KSFO, the area Debian's flightgear-data-base ships\n"
-    "  --domain N             DDS domain (default $EVTOL_DDS_DOMAIN, else 0)\n"
-    "  --vehicle ID           vehicle_id to draw (default 1)\n"
-    "  --wall-s S             stop after S seconds of wall time (default: at SIGINT/SIGTERM)\n"
-    "  --dds-profiles FILE, --name NAME, --log-level LEVEL\n"
-    "                         Fast DDS profiles, participant name, spdlog level (default info)\n";
+    "A pluggable client: start and stop it at any time; it never writes to the sim.";
+
+constexpr const char* kFooter = "Exit codes: 0 stopped by a signal or --wall-s; 1 DDS failure; 2 bad input.";
 
 class Bridge : public DataReaderListener {
  public:
@@ -104,24 +92,30 @@ class Bridge : public DataReaderListener {
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = evtol::cli;
   Options o;
-  evtol::node::ArgReader args(argc, argv, "flightgear_bridge", kUsage);  // answers --help, --version
-  while (args.next()) {
-    if (args.common(o.c)) continue;
-    if (args.arg() == "--host") o.host = args.value();
-    else if (args.arg() == "--port") o.port = args.int_value();
-    else if (args.arg() == "--every") o.every = args.int_value();
-    else if (args.arg() == "--vehicle") o.vehicle = args.u32_value();
-    else if (args.arg() == "--origin") {
-      try {
-        o.origin = evtol::flightgear::parse_origin(args.value());
-      } catch (const std::invalid_argument& e) {
-        args.fail(std::string("--origin: ") + e.what());
-      }
-    } else args.unknown();
-  }
-  if (o.every < 1) args.fail("--every must be >= 1");
-  if (const std::string e = evtol::program::set_log_level(o.c.level); !e.empty()) args.fail(e);
+  cli::App app("flightgear_bridge", kDescription, kFooter);
+  app.add_option("--host", o.host, "where fgfs listens (default 127.0.0.1)")->type_name("IPV4");
+  app.add_option("--port", o.port, "its UDP port (default 5502)")->transform(cli::integer(1, 65535))->type_name("N");
+  app.add_option("--every", o.every, "one packet every N sim frames (default 1)")->transform(cli::integer(1))->type_name("N");
+  app.add_option_function<std::string>(
+         "--origin",
+         [&o](const std::string& text) {
+           try {
+             o.origin = evtol::flightgear::parse_origin(text);
+           } catch (const std::invalid_argument& e) {
+             throw CLI::ValidationError("--origin", e.what());
+           }
+         },
+         "draw the sim's NED origin at this point (degrees, degrees, metres MSL) instead of the scenario's "
+         "origin, e.g. on scenery FlightGear has: --origin 37.6189,-122.3750,4 is KSFO, the area Debian's "
+         "flightgear-data-base ships")
+      ->type_name("LAT_DEG,LON_DEG,ALT_M");
+  app.add_option("--vehicle", o.vehicle, "vehicle_id to draw (default 1)")
+      ->transform(cli::integer<std::uint32_t>())
+      ->type_name("ID");
+  evtol::node::add_client_options(app, o.c);
+  app.parse_or_exit(argc, argv);
   spdlog::set_pattern("[%H:%M:%S.%e] [flightgear] [%l] %v");
   std::unique_ptr<evtol::io::UdpLink> link;
   try {

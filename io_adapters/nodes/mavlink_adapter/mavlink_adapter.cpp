@@ -19,7 +19,7 @@
 
 #include <fmt/format.h>
 
-#include "common/program_info.h"
+#include "common/cli.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
 #include "io_adapters/nodes/hil_bridge.h"
@@ -71,40 +71,33 @@ struct MavlinkWire {
   std::optional<evtol::VehicleTruth> truth_;
 };
 
-constexpr const char* kUsage =
-    "usage: mavlink_serial_adapter --link SPEC --channel-map FILE --aircraft FILE [--domain N]\n"
-    "         [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--state-every N] [--resend-ms MS]\n"
-    "         [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]\n"
-    "       mavlink_serial_adapter --help | --version\n"
-    "  SPEC: serial:DEVICE[:BAUD] | pty:PATH | tcp-listen:HOST:PORT | tcp:HOST:PORT\n";
+constexpr const char* kDescription =
+    "evtol_sim's DDS topics <-> a flight controller speaking MAVLink v2 HIL: each SensorSample goes out as "
+    "HIL_GPS (on a new fix), HIL_SENSOR, HIL_STATE_QUATERNION and, once per sim second, SYSTEM_TIME and "
+    "HEARTBEAT; each HIL_ACTUATOR_CONTROLS comes back, through the channel map, as the ActuatorCommand for the "
+    "frame it answers.";
 
-[[noreturn]] void usage(const std::string& e) {
-  std::cerr << "mavlink_serial_adapter: " << e << "\n" << kUsage;
-  std::exit(2);
-}
+constexpr const char* kFooter =
+    "SPEC: serial:DEVICE[:BAUD] | pty:PATH | tcp-listen:HOST:PORT | tcp:HOST:PORT\n"
+    "Exit codes: 0 stopped by a signal or --wall-s; 1 DDS failure; 2 bad input.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  evtol::program::handle_standard_flags(argc, argv, "mavlink_serial_adapter", kUsage);
+  namespace cli = evtol::cli;
   evtol::adapters::BridgeOptions o;
   o.name = "mavlink_adapter";
   std::string channel_map;
   int state_every = 1;
-  evtol::adapters::parse_bridge_args(
-      argc, argv, o,
-      [&](const std::string& a, const std::function<std::string()>& value) {
-        if (a == "--channel-map") channel_map = value();
-        else if (a == "--state-every") state_every = std::stoi(value());
-        else return false;
-        return true;
-      },
-      usage);
-  if (o.link.empty() || channel_map.empty() || o.aircraft.empty()) {
-    usage("--link, --channel-map and --aircraft are required");
-  }
-  if (state_every < 0) usage("--state-every must be >= 0");
-  if (const std::string e = evtol::program::set_log_level(o.level); !e.empty()) usage(e);
+  cli::App app("mavlink_serial_adapter", kDescription, kFooter);
+  evtol::adapters::add_bridge_options(app, o);
+  app.add_option("--channel-map", channel_map, "MAVLink channel map (config/mavlink/*.yaml)")
+      ->required()
+      ->type_name("FILE");
+  app.add_option("--state-every", state_every, "HIL_STATE_QUATERNION every N frames (default 1; 0: never)")
+      ->transform(cli::integer(0))
+      ->type_name("N");
+  app.parse_or_exit(argc, argv);
   spdlog::set_pattern("[%H:%M:%S.%e] [mavlink] [%l] %v");
   std::unique_ptr<MavlinkWire> wire;
   try {
