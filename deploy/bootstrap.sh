@@ -10,6 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git file
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libcli11-dev nlohmann-json3-dev libwebsocketpp-dev libasio-dev libssl-dev zlib1g-dev
+  cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   valgrind xfoil python3 python3-matplotlib

@@ -1,6 +1,6 @@
 # The DDS contract: fastddsgen turns the IDL files into C++ at build time (nothing
-# generated is committed). -typeros2 gives ROS 2 type names
-# (evtol_msgs::msg::dds_::SensorSample_) so ROS 2 tools can read the rt/ topics.
+# generated is committed). The registered type names are the IDL's scoped names
+# (evtol_msgs::msg::SensorSample), what any conforming IDL compiler gives (idl/README.md).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
@@ -54,7 +54,7 @@ file(CONFIGURE OUTPUT ${gen_dir}/evtol_msgs/idl_text.h CONTENT "${idl_text}" @ON
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_files})
 
 # Participant, topic and QoS helper (our code, warnings on).
-add_library(evtol_dds dds_context.cpp)
+add_library(evtol_dds dds_context.cpp sample_guard.cpp qos_contract.cpp)
 target_include_directories(evtol_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_common evtol_warnings)
 

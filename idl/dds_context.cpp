@@ -86,16 +86,40 @@ Topic* Participant::make_topic(const std::string& name, TypeSupport& type) {
   return t;
 }
 
+std::uint64_t Participant::rejected_samples() const {
+  std::uint64_t n = 0;
+  for (const auto& [name, r] : rejected_) n += r->count();
+  return n;
+}
+
+std::string Participant::last_rejection() const {
+  std::string last;
+  for (const auto& [name, r] : rejected_) {
+    const std::string why = r->last_reason();
+    if (!why.empty()) last = name + ": " + why;
+  }
+  return last;
+}
+
 DataWriter* Participant::writer(Topic* topic, const std::string& profile, DataWriterListener* listener) {
-  DataWriter* w = publisher_->create_datawriter_with_profile(topic, profile, listener);
+  return writer(topic, profile, listener, [](DataWriterQos&) {});
+}
+
+DataWriter* Participant::writer(Topic* topic, const std::string& profile, DataWriterListener* listener,
+                                const std::function<void(DataWriterQos&)>& adjust) {
+  DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(file_ + ": no writer profile '" + profile + "'");
+  }
+  qos.representation().m_value = {XCDR_DATA_REPRESENTATION};
+  adjust(qos);
+  DataWriter* w = publisher_->create_datawriter(topic, qos, listener);
   if (!w) throw DdsError(file_ + ": could not create a writer with profile '" + profile + "' on " + topic->get_name());
   return w;
 }
 
 DataReader* Participant::reader(Topic* topic, const std::string& profile, DataReaderListener* listener) {
-  DataReader* r = subscriber_->create_datareader_with_profile(topic, profile, listener);
-  if (!r) throw DdsError(file_ + ": could not create a reader with profile '" + profile + "' on " + topic->get_name());
-  return r;
+  return reader(topic, profile, listener, [](DataReaderQos&) {});
 }
 
 DataReader* Participant::reader(Topic* topic, const std::string& profile, DataReaderListener* listener,
@@ -104,9 +128,10 @@ DataReader* Participant::reader(Topic* topic, const std::string& profile, DataRe
   if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(file_ + ": no reader profile '" + profile + "'");
   }
+  qos.type_consistency().representation.m_value = {XCDR_DATA_REPRESENTATION};
   adjust(qos);
   DataReader* r = subscriber_->create_datareader(topic, qos, listener);
-  if (!r) throw DdsError(file_ + ": could not create a reader with profile '" + profile + "' (adjusted) on " +
+  if (!r) throw DdsError(file_ + ": could not create a reader with profile '" + profile + "' on " +
                          topic->get_name());
   return r;
 }

@@ -2,10 +2,15 @@
 // The one place that knows how our processes join the DDS domain: topic names, QoS
 // profile names (config/dds/*.xml) and a participant that owns what it creates.
 //
-// Topic scheme (ROS 2's, so ROS 2 tools can see the topics): "rt/evtol/<name>", type
-// names "evtol_msgs::msg::dds_::<Type>_" (fastddsgen -typeros2).
+// Topics "rt/evtol/<name>"; type names the IDL's scoped names ("evtol_msgs::msg::<Type>"),
+// as every conforming IDL compiler registers them. Every reader and writer declares the
+// contract's data representation, plain CDR (XCDR1): the profiles' XML cannot say it in
+// Fast DDS 2.9, so the code sets it here, once.
 
+#include <cstdint>
 #include <functional>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +22,8 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "idl/sample_guard.h"
 
 namespace evtol::dds {
 
@@ -63,14 +70,31 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
+  // The topic of a generated type, its type support wrapped in GuardedType (sample_guard.h):
+  // a sample that is not one of the contract's is refused and counted, never thrown.
   template <class PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& topic_name) {
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    auto& rejected = rejected_[topic_name];
+    if (!rejected) rejected = std::make_shared<RejectedSamples>(topic_name);
+    eprosima::fastdds::dds::TypeSupport type(new GuardedType<PubSubType>(rejected));
     return make_topic(topic_name, type);
   }
 
+  // Samples refused on a topic this participant made (0 for another name).
+  std::uint64_t rejected_samples(const std::string& topic_name) const {
+    const auto it = rejected_.find(topic_name);
+    return it == rejected_.end() ? 0 : it->second->count();
+  }
+  // Every refusal of every topic, and the last reason (empty when none).
+  std::uint64_t rejected_samples() const;
+  std::string last_rejection() const;
+
   eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                              eprosima::fastdds::dds::DataWriterListener* listener = nullptr);
+  // The profile's QoS changed by `adjust` first (e.g. a controller's ownership strength).
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+                                             eprosima::fastdds::dds::DataWriterListener* listener,
+                                             const std::function<void(eprosima::fastdds::dds::DataWriterQos&)>& adjust);
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
   // The profile's QoS changed by `adjust` first (e.g. a recorder's deeper history).
@@ -85,6 +109,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* make_topic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
 
   std::string file_;
+  std::map<std::string, std::shared_ptr<RejectedSamples>> rejected_;  // by topic name
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -24,7 +24,7 @@ file(REMOVE_RECURSE "${SCRATCH}")
 file(MAKE_DIRECTORY "${SCRATCH}/tmp" "${SCRATCH}/out" "${OUT_DIR}")
 
 execute_process(
-  COMMAND "${FASTDDSGEN}" -typeros2 -replace -t "${SCRATCH}/tmp" -d "${SCRATCH}/out" -I "${INCLUDE_DIR}" "${IDL}"
+  COMMAND "${FASTDDSGEN}" -replace -t "${SCRATCH}/tmp" -d "${SCRATCH}/out" -I "${INCLUDE_DIR}" "${IDL}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 # fastddsgen 2.3 exits 0 on some parse errors: its ERROR lines are the verdict too.
 if(NOT rc EQUAL 0 OR out MATCHES "ERROR" OR err MATCHES "ERROR")

@@ -101,12 +101,15 @@ function(evtol_node_gtest name)
 endfunction()
 
 # Processes on loopback DDS (each test in its own domain).
-evtol_node_gtest(node_tests unit/conversions_test.cpp unit/frame_policy_test.cpp unit/sim_control_handler_test.cpp)
-evtol_node_gtest(integration_tests integration/sim_node_test.cpp integration/ros_discovery_server_test.cpp)
+evtol_node_gtest(node_tests unit/conversions_test.cpp unit/frame_policy_test.cpp unit/sim_control_handler_test.cpp
+  unit/qos_contract_test.cpp)
+evtol_node_gtest(integration_tests integration/sim_node_test.cpp integration/ros_discovery_server_test.cpp
+  integration/foreign_peer_test.cpp)
 add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 
 # The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
-evtol_node_gtest(flight_tests integration/flight_test.cpp integration/services_test.cpp)
+evtol_node_gtest(flight_tests integration/flight_test.cpp integration/services_test.cpp
+  integration/two_vehicles_test.cpp integration/arbitration_test.cpp)
 target_link_libraries(flight_tests PRIVATE evtol_recording)
 target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
     EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
@@ -150,6 +153,21 @@ evtol_node_gtest(monitor_tests integration/monitor_test.cpp)
 target_compile_definitions(monitor_tests PRIVATE EVTOL_MONITOR_EXE="$<TARGET_FILE:evtol_monitor>"
     EVTOL_NODE_EXE="${EVTOL_NODE}")
 add_dependencies(monitor_tests evtol_sim evtol_echo_controller evtol_monitor)
+
+# Another vendor in the controller's seat: Eclipse Cyclone DDS, in C, from its own idlc run
+# on idl/*.idl (tests/peers/cyclone), flies evtol_sim in lockstep. Without Cyclone
+# (deploy/bootstrap.sh installs cyclonedds-dev and cyclonedds-tools) the tests say so and skip.
+find_package(CycloneDDS 0.10 CONFIG QUIET)
+evtol_node_gtest(cyclone_tests integration/cyclone_peer_test.cpp)
+add_dependencies(cyclone_tests evtol_sim evtol_echo_controller)
+if(CycloneDDS_FOUND)
+  add_subdirectory(peers/cyclone)
+  add_dependencies(cyclone_tests cyclone_controller cyclone_state_listener)
+  target_compile_definitions(cyclone_tests PRIVATE EVTOL_CYCLONE_CONTROLLER_EXE="$<TARGET_FILE:cyclone_controller>"
+      EVTOL_CYCLONE_LISTENER_EXE="$<TARGET_FILE:cyclone_state_listener>")
+else()
+  target_compile_definitions(cyclone_tests PRIVATE EVTOL_CYCLONE_CONTROLLER_EXE="" EVTOL_CYCLONE_LISTENER_EXE="")
+endif()
 
 # The front door, as a user meets it (tests/integration/*.sh): deterministic type
 # generation, the run bit on every script a user is told to run, the installed package and

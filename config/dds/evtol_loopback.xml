@@ -121,6 +121,10 @@ participant lease (2 s) removes a crashed process's endpoints.
                 <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
                 <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
             </liveliness>
+            <!-- exclusive ownership: the sim follows the strongest live controller (a standby or a
+                 safety pilot's override writes with another strength; idl/README.md) -->
+            <ownership><kind>EXCLUSIVE</kind></ownership>
+            <ownershipStrength><value>0</value></ownershipStrength>
         </qos>
     </data_writer>
     <data_reader profile_name="actuators_reader">
@@ -133,6 +137,7 @@ participant lease (2 s) removes a crashed process's endpoints.
                 <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
                 <announcement_period><sec>0</sec><nanosec>250000000</nanosec></announcement_period>
             </liveliness>
+            <ownership><kind>EXCLUSIVE</kind></ownership>
         </qos>
     </data_reader>
     <!-- sim control: reliable, and a sim that starts late still gets the latest requests -->

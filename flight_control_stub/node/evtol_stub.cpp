@@ -6,8 +6,9 @@
 // abort; writes the controller log (flight_control_stub/controller_log.h).
 //
 //   evtol_stub --controller FILE --mission FILE [--domain N] [--dds-profiles FILE]
-//              [--vehicle ID] [--name NAME] [--log CSV] [--exit-when-done] [--wall-s S]
-//              [--log-level LEVEL]          (evtol_stub --help says what each means)
+//              [--vehicle ID] [--name NAME] [--ownership-strength N] [--log CSV]
+//              [--exit-when-done] [--wall-s S] [--log-level LEVEL]
+//              (evtol_stub --help says what each means)
 // Exit 0: stopped by a signal, or the mission finished with --exit-when-done;
 // 1: DDS failure, or aborted / not finished by --wall-s; 2: bad input.
 
@@ -50,6 +51,7 @@ struct Options {
   std::string controller, mission, profiles, log, name = "evtol_stub";
   int domain = 0;
   std::uint32_t vehicle = 1;
+  std::uint32_t ownership_strength = 0;  // exclusive ownership of the vehicle's commands
   bool exit_when_done = false;
   double wall_s = 0.0;
 };
@@ -160,6 +162,11 @@ int main(int argc, char** argv) {
       ->type_name("ID");
   app.add_option("--name", o.name, "DDS participant name, also the commands' controller field (default evtol_stub)")
       ->type_name("NAME");
+  app.add_option("--ownership-strength", o.ownership_strength,
+                 "the command writer's exclusive-ownership strength: the sim follows the strongest live "
+                 "controller of its vehicle (a primary above a standby; default 0)")
+      ->transform(cli::integer<std::uint32_t>())
+      ->type_name("N");
   app.add_option("--log", o.log, "write the controller log (one row per control cycle) to this CSV file")
       ->type_name("CSV");
   app.add_flag("--exit-when-done", o.exit_when_done, "exit 0 once the mission has finished");
@@ -200,7 +207,9 @@ int main(int argc, char** argv) {
     {
       evtol::dds::Participant p(o.profiles.empty() ? evtol::dds::default_profiles_file() : o.profiles, o.domain, o.name);
       DataWriter* w = p.writer(p.topic<msg::ActuatorCommandPubSubType>(evtol::dds::kActuatorsTopic),
-                               evtol::dds::kActuatorsWriter);
+                               evtol::dds::kActuatorsWriter, nullptr, [&](DataWriterQos& q) {
+                                 q.ownership_strength().value = o.ownership_strength;
+                               });
       stub = std::make_unique<Stub>(o, config, mission, w, log);
       p.reader(p.topic<msg::SensorSamplePubSubType>(evtol::dds::kSensorsTopic), evtol::dds::kSensorsReader, stub.get());
       spdlog::info("mission {} ({} legs) loaded; waiting for sensor samples on domain {}", mission.name,

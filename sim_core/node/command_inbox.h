@@ -3,6 +3,10 @@
 // the newest command for this vehicle (with its arrival time and a sequence number), which
 // frames have been answered (a ring of the last 64), late answers, and the set of live
 // controllers; the node's loop waits on it and acts.
+// A controller of this vehicle is a writer that is alive (DDS liveliness) and has sent at
+// least one command for this vehicle_id: on a domain shared by several vehicles, another
+// vehicle's controller is not ours, and an adapter whose autopilot has not answered yet is
+// not a controller.
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +15,7 @@
 #include <iterator>
 #include <mutex>
 #include <optional>
+#include <set>
 
 #include <fastdds/dds/core/status/LivelinessChangedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -24,6 +29,7 @@ namespace evtol {
 
 struct ReceivedCommand {
   evtol_msgs::msg::ActuatorCommand command;
+  eprosima::fastrtps::rtps::InstanceHandle_t writer;  // who sent it (the owner: exclusive ownership)
   std::int64_t received_ns = 0;
   std::uint64_t sequence = 0;
 };
@@ -38,11 +44,13 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
     while (reader->take_next_sample(&c, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || c.vehicle_id() != vehicle_) continue;
       std::lock_guard<std::mutex> lock(mutex_);
+      if (ours_.insert(info.publication_handle).second) recount();
       // Late: the first answer to a frame that is already over. Repeated answers to a frame
       // (a controller answers each republished frame while the sim holds) are not late.
       const std::uint64_t slot = c.answers_frame() % kAnsweredRing;
       if (c.answers_frame() < frame_now_ && answered_[slot] != c.answers_frame() + 1) ++late_;
       latest_.command = c;
+      latest_.writer = info.publication_handle;
       latest_.received_ns = monotonic_ns();
       latest_.sequence = ++sequence_;
       answered_[slot] = c.answers_frame() + 1;
@@ -51,15 +59,17 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
   }
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    alive_ = s.alive_count;
-    ++presence_generation_;
-    cv_.notify_all();
+    if (s.alive_count_change > 0) alive_writers_.insert(s.last_publication_handle);
+    if (s.alive_count_change < 0) alive_writers_.erase(s.last_publication_handle);
+    recount();
   }
   void on_subscription_matched(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    matched_ = s.current_count;
-    ++presence_generation_;
-    cv_.notify_all();
+    if (s.current_count_change < 0) {
+      alive_writers_.erase(s.last_publication_handle);
+      ours_.erase(s.last_publication_handle);
+    }
+    recount();
   }
 
   // Waits (for idle frames) until the set of controllers changes or deadline_ns; never
@@ -109,7 +119,7 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
   }
   bool present() {
     std::lock_guard<std::mutex> lock(mutex_);
-    return matched_ > 0 && alive_ > 0;
+    return alive_ > 0;
   }
   int alive() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -128,7 +138,18 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
   ReceivedCommand latest_;
   std::uint64_t sequence_ = 0, late_ = 0, frame_now_ = 0, presence_generation_ = 0;
   std::uint64_t answered_[kAnsweredRing] = {};
-  int alive_ = 0, matched_ = 0;
+  std::set<eprosima::fastrtps::rtps::InstanceHandle_t> alive_writers_, ours_;
+  int alive_ = 0;  // alive writers that have commanded this vehicle
+
+  void recount() {  // under mutex_
+    int n = 0;
+    for (const auto& h : alive_writers_) n += static_cast<int>(ours_.count(h));
+    if (n != alive_) {
+      alive_ = n;
+      ++presence_generation_;
+      cv_.notify_all();
+    }
+  }
 };
 
 }  // namespace evtol

@@ -71,8 +71,11 @@ class SimNode {
     sensors_w_ = dds_->writer(dds_->topic<msg::SensorSamplePubSubType>(dds::kSensorsTopic), dds::kSensorsWriter);
     state_w_ = dds_->writer(dds_->topic<msg::VehicleStatePubSubType>(dds::kStateTopic), dds::kStateWriter);
     status_w_ = dds_->writer(dds_->topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusWriter);
-    dds_->reader(dds_->topic<msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsReader, &commands_);
-    dds_->reader(dds_->topic<msg::SimControlPubSubType>(dds::kSimControlTopic), dds::kControlReader, &controls_in_);
+    for (DataReader* r :
+         {dds_->reader(dds_->topic<msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsReader, &commands_),
+          dds_->reader(dds_->topic<msg::SimControlPubSubType>(dds::kSimControlTopic), dds::kControlReader, &controls_in_)}) {
+      peers_.watch(r->get_topicdescription()->get_name(), r->get_topicdescription()->get_type_name(), r->get_qos());
+    }
     sim_.set_profiler(&timer_);
     last_good_ = sim_.initial_controls();
     if (!o.state_log.empty()) {
@@ -222,11 +225,12 @@ class SimNode {
           AircraftControls u = last_good_;
           std::string error;
           if (from_msg(c->command, layout_, u, &error)) {
+            note_owner(c->writer);
             last_good_ = u;
             last_controller_ = c->command.controller();
             on_fallback_ = false;
           } else {
-            bad_command(error);
+            bad_command(c->command.controller(), error);
           }
           run_steps(last_good_, nullptr);
           return true;
@@ -324,14 +328,27 @@ class SimNode {
     AircraftControls u = last_good_;
     std::string error;
     if (from_msg(c.command, layout_, u, &error)) {
+      note_owner(c.writer);
       last_good_ = u;
       last_controller_ = c.command.controller();
       if (on_fallback_) spdlog::info("commands again from '{}'", last_controller_);
       on_fallback_ = false;
       apply(last_good_);
     } else {
-      bad_command(error);
+      bad_command(c.command.controller(), error);
     }
+  }
+
+  // Exclusive ownership: the commands come from the strongest live controller; say so when
+  // that changes (a standby taking over, an override).
+  void note_owner(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) {
+    if (writer == owner_writer_ && !owner_.empty()) return;
+    std::uint32_t strength = 0;
+    const std::string name = peers_.writer_owner(eprosima::fastrtps::rtps::iHandle2GUID(writer), &strength);
+    if (name.empty()) return;  // not discovered yet: the next command says
+    owner_writer_ = writer;
+    if (name != owner_) spdlog::info("commands from '{}' (ownership strength {})", name, strength);
+    owner_ = name;
   }
 
   void apply(const AircraftControls& c) {
@@ -339,9 +356,10 @@ class SimNode {
     applied_ = c;
   }
 
-  void bad_command(const std::string& error) {
+  void bad_command(const std::string& controller, const std::string& error) {
     ++stats_.bad_commands;
-    message_ = "rejected command: " + error;
+    message_ = "rejected command from '" + controller + "': " + error;
+    last_rejection_ = message_;
     if (stats_.bad_commands <= 5 || stats_.bad_commands % 500 == 0) {
       spdlog::error("{} (rejected so far: {})", message_, stats_.bad_commands);
     }
@@ -432,6 +450,15 @@ class SimNode {
     s.last_control_request(last_request_);
     s.active_faults(sim_.active_faults());
     s.message(message_);
+    if (const std::uint64_t n = dds_->rejected_samples(); n != rejected_seen_) {
+      rejected_seen_ = n;
+      last_rejection_ = "refused sample: " + dds_->last_rejection();
+    }
+    s.rejected_samples(rejected_seen_);
+    s.rejected_commands(stats_.bad_commands);
+    s.last_rejection(last_rejection_);
+    s.qos_mismatches(peers_.mismatches());
+    s.command_owner(owner_);
     status_w_->write(&s);
   }
 
@@ -459,7 +486,10 @@ class SimNode {
   msg::VehicleState state_msg_;
   PartTimer timer_;
   AircraftControls last_good_, applied_;
-  std::string last_controller_, message_;
+  std::string last_controller_, message_, last_rejection_;
+  std::uint64_t rejected_seen_ = 0;  // refused samples (dds::Participant) at the last status
+  std::string owner_;                 // the participant whose commands the sim applies
+  eprosima::fastrtps::rtps::InstanceHandle_t owner_writer_;
   FrameStats stats_;
   bool on_fallback_ = false, rt_round_trip_done_ = false;
   bool readers_reached_ = false;

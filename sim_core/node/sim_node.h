@@ -12,8 +12,12 @@
 //             own deadline (frame start + i * step), and the newest command received
 //             by then is applied at that step boundary. Overruns, late and missed
 //             commands are counted.
-// Until a controller first appears the sim holds its initial condition (or free runs
-// on the initial controls, per scenario). SimControl requests act between frames.
+// A controller is a live ActuatorCommand writer that has sent a command for this vehicle
+// (command_inbox.h). Until one first appears the sim holds its initial condition (or free
+// runs on the initial controls, per scenario). SimControl requests act between frames.
+// What each frame is, is decided by the frame policy (frame_policy.h, no DDS); every sample
+// read is refused unless it is the contract's (idl/sample_guard.h), and peers whose writers
+// cannot match are named (peer_list.h, idl/qos_contract.h).
 
 #include <atomic>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (build-fuzz/, or $EVTOL_FUZZ_BUILD) and runs each
 # from seeds we write here (golden MAVLink frames, SLCAN lines, the shipped DBC, a small
-# MCAP file, Foxglove client messages).
+# MCAP file, Foxglove client messages, an ActuatorCommand in plain CDR).
 #   tests/fuzz/run_fuzz.sh             the test command's run: a fixed seed and a fixed number
 #                                      of inputs per target (about 20 s each on 2 cores), so
 #                                      the same tree gives the same run
@@ -12,8 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-}
 build=${EVTOL_FUZZ_BUILD:-build-fuzz}
-declare -A runs=([mavlink]=120000 [slcan]=300000 [dbc]=100000 [mcap]=100000 [foxglove]=45000)
-targets=(mavlink slcan dbc mcap foxglove)
+declare -A runs=([mavlink]=120000 [slcan]=300000 [dbc]=100000 [mcap]=100000 [foxglove]=45000 [cdr]=600000)
+targets=(mavlink slcan dbc mcap foxglove cdr)
 cmake -S tests/fuzz -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ > /dev/null
 cmake --build "$build" -j2
 for t in "${targets[@]}"; do mkdir -p "$build/seeds/$t"; done
@@ -50,6 +50,25 @@ for name, m in [("subscribe", b'{"op":"subscribe","subscriptions":[{"id":0,"chan
                 ("advertise", b'{"op":"advertise","channels":[{"id":2,"topic":"/c","encoding":"json","schemaName":"C"}]}'),
                 ("message_data", b"\x01\x02\x00\x00\x00{}")]:
     open(build + "/seeds/foxglove/" + name, "wb").write(m)
+PY
+# An ActuatorCommand as plain CDR, little endian (the contract's representation): vehicle 1,
+# frame 7, 6 rotors, 6 tilts, 4 surfaces, armed, flight mode 0, controller "fuzz".
+EVTOL_FUZZ_BUILD="$build" "$python" - <<'PY'
+import os, struct
+build = os.environ["EVTOL_FUZZ_BUILD"]
+b = bytearray(b"\x00\x01\x00\x00")
+def pad(n):
+    while (len(b) - 4) % n: b.append(0)
+def u32(v): pad(4); b.extend(struct.pack("<I", v))
+def u64(v): pad(8); b.extend(struct.pack("<Q", v))
+def doubles(xs):
+    u32(len(xs))
+    if xs: pad(8)
+    for x in xs: b.extend(struct.pack("<d", x))
+u32(1); u64(7); u64(140000000)
+for xs in ([100.0] * 6, [0.1] * 6, [0.0] * 6, [0.0] * 4): doubles(xs)
+b.append(1); u32(0); u32(5); b.extend(b"fuzz\x00")
+open(build + "/seeds/cdr/actuator_command", "wb").write(bytes(b))
 PY
 cp config/can/paper_evtol.dbc "$build/seeds/dbc/"
 for t in "${targets[@]}"; do

@@ -259,7 +259,10 @@ TEST(MavlinkAdapter, ABaudMismatchIsCountedGarbageNeverACommand) {
   const std::string log = adapter.log();
   EXPECT_NE(log.find("samples sent, 0 commands published"), std::string::npos) << log;
   EXPECT_EQ(log.find("skipped bytes 0,"), std::string::npos) << "the garbage was counted: " << log;
-  EXPECT_NE(sim.log().find("no command for frame"), std::string::npos) << sim.log();
+  // An adapter whose board has sent no command is no controller: the sim holds frame 0 and
+  // never applies anything (sim_core/node/command_inbox.h).
+  EXPECT_NE(sim.log().find("frames run 0,"), std::string::npos) << sim.log();
+  EXPECT_EQ(sim.log().find("controller present"), std::string::npos) << sim.log();
   std::filesystem::remove_all(dir);
 }
 

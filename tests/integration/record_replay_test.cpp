@@ -95,7 +95,7 @@ TEST(RecordReplay, AHopRecordedToMcapReadsInFoxgloveToolsAndReplaysBitForBit) {
   EXPECT_GE(test::peer_number(json, "chunk_count"), 2);
   EXPECT_NE(json.find("\"schema\": \"evtol_msgs::msg::VehicleState\""), std::string::npos);
   EXPECT_NE(json.find("\"message_encoding\": \"cdr\""), std::string::npos);
-  EXPECT_NE(json.find("\"dds_type\": \"evtol_msgs::msg::dds_::VehicleState_\""), std::string::npos);
+  EXPECT_NE(json.find("\"dds_type\": \"evtol_msgs::msg::VehicleState\""), std::string::npos);
   EXPECT_NE(json.find("\"controller\": \"evtol_stub\""), std::string::npos);
   // Every frame's command (a reliable topic); sensors and state are best effort, so a
   // loaded machine may drop a few, never most.

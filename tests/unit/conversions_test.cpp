@@ -185,10 +185,12 @@ TEST_F(CommandTest, MalformedCommandsAreRejectedWithTheFieldNamed) {
   EXPECT_EQ(out.rotor_speed_radps, before.rotor_speed_radps);  // nothing applied
 }
 
-TEST(DdsContract, TypeAndTopicNamesFollowTheRos2Scheme) {
-  EXPECT_STREQ(msg::SensorSamplePubSubType().getName(), "evtol_msgs::msg::dds_::SensorSample_");
-  EXPECT_STREQ(msg::ActuatorCommandPubSubType().getName(), "evtol_msgs::msg::dds_::ActuatorCommand_");
-  EXPECT_STREQ(msg::SimStatusPubSubType().getName(), "evtol_msgs::msg::dds_::SimStatus_");
+// The registered names are the IDL's scoped names, what any conforming IDL compiler (Cyclone's
+// idlc, RTI's rtiddsgen) registers, so a peer built from idl/ as published pairs with us.
+TEST(DdsContract, TypeNamesAreTheIdlScopedNames) {
+  EXPECT_STREQ(msg::SensorSamplePubSubType().getName(), "evtol_msgs::msg::SensorSample");
+  EXPECT_STREQ(msg::ActuatorCommandPubSubType().getName(), "evtol_msgs::msg::ActuatorCommand");
+  EXPECT_STREQ(msg::SimStatusPubSubType().getName(), "evtol_msgs::msg::SimStatus");
   EXPECT_EQ(std::string(dds::kSensorsTopic), "rt/evtol/sensors");
   EXPECT_TRUE(msg::SensorSamplePubSubType().m_isGetKeyDefined) << "vehicle_id is the key";
 }

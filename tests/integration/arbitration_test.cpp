@@ -1,0 +1,129 @@
+// Two controllers of one vehicle: a primary and a standby evtol_stub fly the hover hop with
+// exclusive ownership of the command topic (strengths 20 and 10). The sim applies only the
+// primary's commands; when the primary dies in the air (SIGKILL, no goodbye), its lease runs
+// out, the standby owns the topic and the hop lands. Judged by what the sim reports: the
+// owner in SimStatus before and after, the owner changes in its log, and the state log.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <gtest/gtest.h>
+
+#include "evtol_msgs/actuator_commandPubSubTypes.h"
+#include "evtol_msgs/sim_statusPubSubTypes.h"
+#include "idl/dds_context.h"
+#include "support/process.h"
+#include "support/test_domain.h"
+
+namespace evtol {
+namespace {
+
+using namespace eprosima::fastdds::dds;
+namespace msg = evtol_msgs::msg;
+namespace fs = std::filesystem;
+
+const std::string kSource = EVTOL_SOURCE_DIR;
+
+class LastStatus : public DataReaderListener {
+ public:
+  void on_data_available(DataReader* r) override {
+    msg::SimStatus s;
+    SampleInfo info;
+    while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(m_);
+      last_ = s;
+    }
+  }
+  std::optional<msg::SimStatus> last() {
+    std::lock_guard<std::mutex> lock(m_);
+    return last_;
+  }
+
+ private:
+  std::mutex m_;
+  std::optional<msg::SimStatus> last_;
+};
+
+std::unique_ptr<test::Process> stub(const fs::path& dir, const std::string& name, int strength) {
+  return std::make_unique<test::Process>(
+      std::vector<std::string>{EVTOL_STUB_EXE, "--controller", kSource + "/config/controllers/paper_evtol_stub.yaml",
+                               "--mission", kSource + "/config/missions/hover_hop.yaml", "--domain",
+                               std::to_string(test::test_domain()), "--name", name, "--ownership-strength",
+                               std::to_string(strength), "--wall-s", "120"},
+      (dir / (name + ".log")).string());
+}
+
+// The height above the start (-d) in the state log's last row.
+double last_height_m(const std::string& csv) {
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  std::vector<double> cols;
+  std::stringstream ss(last);
+  for (std::string c; std::getline(ss, c, ',');) cols.push_back(std::stod(c));
+  return -cols.at(4);  // d_m
+}
+
+TEST(Arbitration, TheStandbyTakesOverWhenThePrimaryDiesAndTheHopLands) {
+  const fs::path dir = fs::temp_directory_path() / ("evtol_arbitration_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  dds::Participant probe(dds::default_profiles_file(), test::test_domain(), "arbitration_probe");
+  LastStatus status;
+  probe.reader(probe.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
+  auto primary = stub(dir, "primary", 20);
+  auto standby = stub(dir, "standby", 10);
+  // Both controllers must be up before the run starts: a controller that joins in the air
+  // starts its mission late (the hardening issue's case). Their command writers matched by
+  // the probe say they are; the sim then finds both within a few frames of each other.
+  class Quiet : public DataReaderListener {
+  } quiet;
+  DataReader* commands = probe.reader(probe.topic<msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic),
+                                      dds::kActuatorsReader, &quiet);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  for (SubscriptionMatchedStatus m; commands->get_subscription_matched_status(m), m.current_count < 2;) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "both stubs' writers within 30 s";
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", kSource + "/config/scenarios/paper_ground.yaml", "--mode", "lockstep",
+                     "--domain", std::to_string(test::test_domain()), "--state-log", (dir / "state.csv").string(),
+                     "--frames", "3000"},
+                    (dir / "sim.log").string());
+  const auto until = [&](auto pred, double s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
+    while (std::chrono::steady_clock::now() < end) {
+      if (auto st = status.last(); st && pred(*st)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  };
+  // In the air (the hop climbs to 10 m and hovers): the primary owns the commands.
+  ASSERT_TRUE(until([](const msg::SimStatus& s) { return s.frame() >= 800; }, 90.0)) << sim.log();
+  EXPECT_EQ(status.last()->command_owner(), "primary");
+  primary->signal(SIGKILL);
+  ASSERT_TRUE(until([](const msg::SimStatus& s) { return s.command_owner() == "standby"; }, 30.0)) << sim.log();
+  EXPECT_EQ(sim.wait(120.0), 0) << sim.log();
+  const std::string log = sim.log();
+  // (Before both are discovered the first commands may be the standby's: it owns until the
+  // primary is matched.)
+  const auto first = log.find("commands from 'primary' (ownership strength 20)");
+  const auto second = log.rfind("commands from 'standby' (ownership strength 10)");
+  EXPECT_NE(first, std::string::npos) << log;
+  EXPECT_NE(second, std::string::npos) << log;
+  EXPECT_LT(first, second) << log;
+  // Back on the ground: the standby flew the rest of the hop.
+  EXPECT_LT(last_height_m(test::read_file((dir / "state.csv").string())), 1.6) << log;  // the CG at rest: 1.1 m
+  EXPECT_NE(standby->log().find("mission hover_hop finished"), std::string::npos) << standby->log();
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace evtol

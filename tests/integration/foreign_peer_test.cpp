@@ -1,0 +1,256 @@
+// Peers we did not write, as the sim meets them on a shared domain.
+// MalformedSamples: no sample can crash the sim. A peer on the domain writes ActuatorCommand payloads that are
+// not the contract's (an extra field, a truncated sample, garbage, a bool that is not 0 or
+// 1, XCDR2's encapsulation, a lone header) and then good commands, all from a raw writer
+// registered under the contract's type name. The sim must refuse each bad one without
+// throwing (idl/sample_guard.h), count it in SimStatus.rejected_samples, and go on to run
+// the frames the good commands answer. Before the guard, the bool case terminated evtol_sim
+// with fastcdr's BadParamException from Fast DDS's receive thread.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <gtest/gtest.h>
+
+#include "evtol_msgs/actuator_commandPubSubTypes.h"
+#include "evtol_msgs/sensor_samplePubSubTypes.h"
+#include "evtol_msgs/sim_statusPubSubTypes.h"
+#include "idl/dds_context.h"
+#include "support/process.h"
+#include "support/test_domain.h"
+
+namespace evtol {
+namespace {
+
+using namespace eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::InstanceHandle_t;
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+namespace msg = evtol_msgs::msg;
+namespace fs = std::filesystem;
+
+const std::string kSource = EVTOL_SOURCE_DIR;
+
+// Bytes as the payload, under another type's name: what a peer with another idea of the type
+// puts on the wire. Keyed like the contract's types (vehicle_id 1: the key hash is the key's
+// big-endian CDR, zero-padded to 16 bytes, RTPS 2.3 9.6.3.8).
+struct RawSample {
+  std::vector<unsigned char> bytes;
+};
+
+class RawType : public TopicDataType {
+ public:
+  explicit RawType(const char* name) {
+    setName(name);
+    m_typeSize = 4096;
+    m_isGetKeyDefined = true;
+  }
+  bool serialize(void* data, SerializedPayload_t* payload) override {
+    const auto& b = static_cast<RawSample*>(data)->bytes;
+    if (b.size() > payload->max_size) return false;
+    std::memcpy(payload->data, b.data(), b.size());
+    payload->length = static_cast<std::uint32_t>(b.size());
+    return true;
+  }
+  bool deserialize(SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] { return static_cast<std::uint32_t>(static_cast<RawSample*>(data)->bytes.size()); };
+  }
+  void* createData() override { return new RawSample(); }
+  void deleteData(void* data) override { delete static_cast<RawSample*>(data); }
+  bool getKey(void*, InstanceHandle_t* handle, bool) override {
+    std::memset(handle->value, 0, 16);
+    handle->value[3] = 1;  // vehicle_id 1, big endian
+    return true;
+  }
+};
+
+std::vector<unsigned char> serialized(msg::ActuatorCommand c) {
+  msg::ActuatorCommandPubSubType t;
+  SerializedPayload_t p(4096);
+  EXPECT_TRUE(t.serialize(&c, &p));
+  return {p.data, p.data + p.length};
+}
+
+msg::ActuatorCommand command(std::uint64_t frame, bool armed) {
+  msg::ActuatorCommand c;
+  c.vehicle_id(1);
+  c.answers_frame(frame);
+  c.rotor_speed_radps(std::vector<double>(6, 100.0));
+  c.rotor_collective_rad(std::vector<double>(6, 0.0));
+  c.tilt_rad(std::vector<double>(6, 0.0));
+  c.surface_deflection_rad(std::vector<double>(4, 0.0));
+  c.armed(armed);
+  c.controller("raw_peer");
+  return c;
+}
+
+template <class T>
+class Latest : public DataReaderListener {
+ public:
+  void on_data_available(DataReader* r) override {
+    T s;
+    SampleInfo info;
+    while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(m_);
+      last_ = s;
+    }
+  }
+  std::optional<T> last() {
+    std::lock_guard<std::mutex> lock(m_);
+    return last_;
+  }
+
+ private:
+  std::mutex m_;
+  std::optional<T> last_;
+};
+
+std::string write_scenario(const fs::path& dir) {
+  const std::string scenario = (dir / "scenario.yaml").string();
+  std::ofstream f(scenario);
+  f << "scenario:\n  name: foreign\n  vehicle_id: 1\n"
+    << "  aircraft: " << kSource << "/config/aircraft/paper_evtol.yaml\n"
+    << "  sensors: " << kSource << "/config/sensors/hil_default.yaml\n"
+    << "  seed: 7\n  origin: {latitude_deg: 48.1, longitude_deg: 11.6, altitude_msl_m: 520}\n"
+    << "  initial: {kind: ground, heading_deg: 0, rotor_speed_radps: 100, collective_deg: 0}\n"
+    << "  wind_ned_mps: [0, 0, 0]\n  temperature_offset_k: 0\n"
+    << "  timing: {mode: lockstep, frame_s: 0.02, steps_per_frame: 4}\n"
+    << "  lockstep: {command_timeout_s: 30, timeout_policy: hold_last}\n"
+    << "  no_controller: hold\n  status_period_frames: 1\n";
+  return scenario;
+}
+
+bool until(const std::function<bool()>& pred, double s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+TEST(MalformedSamples, AreRefusedCountedAndTheSimFliesOn) {
+  const fs::path dir = fs::temp_directory_path() / ("evtol_malformed_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string scenario = write_scenario(dir);
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", scenario, "--domain", std::to_string(test::test_domain()),
+                     "--frames", "2"},
+                    (dir / "sim.log").string());
+
+  dds::Participant p(dds::default_profiles_file(), test::test_domain(), "raw_peer");
+  TypeSupport raw(new RawType(msg::ActuatorCommandPubSubType().getName()));
+  ASSERT_EQ(raw.register_type(p.get()), ReturnCode_t::RETCODE_OK);
+  Topic* topic = p.get()->create_topic(dds::kActuatorsTopic, raw.get_type_name(), TOPIC_QOS_DEFAULT);
+  ASSERT_NE(topic, nullptr);
+  DataWriter* w = p.writer(topic, dds::kActuatorsWriter);
+  Latest<msg::SensorSample> sensors;
+  Latest<msg::SimStatus> status;
+  p.reader(p.topic<msg::SensorSamplePubSubType>(dds::kSensorsTopic), dds::kSensorsReader, &sensors);
+  p.reader(p.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
+
+  // The sim holds frame 0 (a writer is not a controller until it has commanded this
+  // vehicle) and publishes it; the raw writer is matched.
+  ASSERT_TRUE(until([&] {
+    PublicationMatchedStatus m;
+    w->get_publication_matched_status(m);
+    return m.current_count > 0 && sensors.last();
+  }, 30.0)) << sim.log();
+
+  const std::vector<unsigned char> good = serialized(command(0, true));
+  std::vector<std::vector<unsigned char>> bad;
+  {
+    std::vector<unsigned char> extra = good;  // one extra double after the type's end
+    extra.insert(extra.end(), 8, 0x40);
+    bad.push_back(extra);
+    bad.emplace_back(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(good.size() / 2));  // truncated
+    std::vector<unsigned char> garbage = {0x00, 0x01, 0x00, 0x00};
+    garbage.insert(garbage.end(), 64, 0xFF);  // every sequence length 0xFFFFFFFF
+    bad.push_back(garbage);
+    // armed is the only byte where the armed and the disarmed command differ: make it 7.
+    const std::vector<unsigned char> off = serialized(command(0, false));
+    std::vector<unsigned char> bool7 = good;
+    for (std::size_t i = 0; i < good.size(); ++i) {
+      if (good[i] != off[i]) bool7[i] = 7;
+    }
+    bad.push_back(bool7);
+    std::vector<unsigned char> xcdr2 = good;
+    xcdr2[1] = 0x07;  // PLAIN_CDR2_LE (DDS-XTypes 1.3, 7.6.3.1.2)
+    bad.push_back(xcdr2);
+    bad.push_back({0x00, 0x01});  // a lone, short header
+  }
+  for (auto& b : bad) {
+    RawSample s{b};
+    ASSERT_TRUE(w->write(&s));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(sensors.last()->frame(), 0u) << "no bad sample may answer a frame";
+  ASSERT_TRUE(status.last());
+  EXPECT_EQ(status.last()->run_state(), msg::RUN_STATE_HOLDING) << "a writer of garbage is no controller";
+
+  // Good commands for frames 0 and 1: the sim runs them and ends (--frames 2).
+  for (std::uint64_t k = 0; k < 2; ++k) {
+    ASSERT_TRUE(until([&] { auto s = sensors.last(); return s && s->frame() == k; }, 20.0)) << sim.log();
+    RawSample s{serialized(command(k, true))};
+    ASSERT_TRUE(w->write(&s));
+  }
+  EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
+  // The final status counts every refusal (a lockstep sim publishes status between frames).
+  ASSERT_TRUE(until([&] { auto s = status.last(); return s && s->run_state() == msg::RUN_STATE_STOPPED; }, 10.0));
+  EXPECT_EQ(status.last()->rejected_samples(), bad.size()) << status.last()->last_rejection();
+  EXPECT_EQ(status.last()->rejected_commands(), 0u);
+  EXPECT_NE(status.last()->last_rejection().find("refused sample: rt/evtol/actuators:"), std::string::npos)
+      << status.last()->last_rejection();
+  EXPECT_EQ(status.last()->frame(), 2u);
+  const std::string log = sim.log();
+  EXPECT_NE(log.find("rt/evtol/actuators: sample refused"), std::string::npos) << log;
+  EXPECT_EQ(log.find("terminate called"), std::string::npos) << log;
+  fs::remove_all(dir);
+}
+
+// A controller whose writer cannot match (Cyclone DDS's default writer offers an infinite
+// liveliness lease; the sim's reader asks for 1 s) is named in the log and in SimStatus,
+// where DDS alone would leave both sides silently unmatched.
+TEST(ForeignPeers, AWriterThatCannotMatchIsNamedWithTheReason) {
+  const fs::path dir = fs::temp_directory_path() / ("evtol_qos_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", write_scenario(dir), "--domain", std::to_string(test::test_domain()),
+                     "--wall-s", "30"},
+                    (dir / "sim.log").string());
+  dds::Participant p(dds::default_profiles_file(), test::test_domain(), "default_qos_controller");
+  Latest<msg::SimStatus> status;
+  p.reader(p.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
+  DataWriterQos q = DATAWRITER_QOS_DEFAULT;  // the vendor default: AUTOMATIC, infinite lease
+  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataWriter* w = p.get()->create_publisher(PUBLISHER_QOS_DEFAULT)
+                      ->create_datawriter(p.topic<msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), q);
+  ASSERT_NE(w, nullptr);
+  const std::string want =
+      "default_qos_controller: rt/evtol/actuators: liveliness lease infinite, needs 1.000 s or shorter; "
+      "ownership SHARED, needs EXCLUSIVE";
+  EXPECT_TRUE(until([&] {
+    auto s = status.last();
+    return s && std::find(s->qos_mismatches().begin(), s->qos_mismatches().end(), want) != s->qos_mismatches().end();
+  }, 20.0)) << (status.last() && !status.last()->qos_mismatches().empty() ? status.last()->qos_mismatches()[0] : "none")
+            << "\n" << sim.log();
+  EXPECT_EQ(status.last()->controllers(), 0u) << "it cannot control the sim";
+  EXPECT_NE(sim.log().find("peer writer cannot match: " + want), std::string::npos) << sim.log();
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace evtol
