@@ -4,13 +4,16 @@
 // 1, XCDR2's encapsulation, a lone header) and then good commands, all from a raw writer
 // registered under the contract's type name. The sim must refuse each bad one without
 // throwing (idl/sample_guard.h), count it in SimStatus.rejected_samples, and go on to run
-// the frames the good commands answer. Before the guard, the bool case terminated evtol_sim
+// the frames the good commands answer. Commands that read but cannot be right (a NaN, a
+// sequence of the wrong length) are refused with the field named (rejected_commands); one
+// for another vehicle is not this sim's. Before the guard, the bool case terminated evtol_sim
 // with fastcdr's BadParamException from Fast DDS's receive thread.
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -148,7 +151,7 @@ TEST(MalformedSamples, AreRefusedCountedAndTheSimFliesOn) {
   fs::create_directories(dir);
   const std::string scenario = write_scenario(dir);
   test::Process sim({EVTOL_SIM_EXE, "--scenario", scenario, "--domain", std::to_string(test::test_domain()),
-                     "--frames", "2"},
+                     "--frames", "4"},
                     (dir / "sim.log").string());
 
   dds::Participant p(dds::default_profiles_file(), test::test_domain(), "raw_peer");
@@ -202,22 +205,39 @@ TEST(MalformedSamples, AreRefusedCountedAndTheSimFliesOn) {
   ASSERT_TRUE(status.last());
   EXPECT_EQ(status.last()->run_state(), msg::RUN_STATE_HOLDING) << "a writer of garbage is no controller";
 
-  // Good commands for frames 0 and 1: the sim runs them and ends (--frames 2).
-  for (std::uint64_t k = 0; k < 2; ++k) {
+  // Commands that read but cannot be right answer frames 0 and 1: refused with the field
+  // named, the frame runs on the last good controls (the scenario's initial ones). Another
+  // vehicle's command is not this sim's: frame 2 waits for its own. Good commands answer
+  // frames 2 and 3, and the sim ends (--frames 4).
+  for (std::uint64_t k = 0; k < 4; ++k) {
     ASSERT_TRUE(until([&] { auto s = sensors.last(); return s && s->frame() == k; }, 20.0)) << sim.log();
-    RawSample s{serialized(command(k, true))};
+    msg::ActuatorCommand c = command(k, true);
+    if (k == 0) c.rotor_speed_radps()[2] = std::nan("");
+    if (k == 1) c.rotor_collective_rad().pop_back();
+    if (k == 2) {
+      msg::ActuatorCommand other = c;
+      other.vehicle_id(2);
+      RawSample s{serialized(other)};
+      ASSERT_TRUE(w->write(&s));
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      EXPECT_EQ(sensors.last()->frame(), 2u) << "vehicle 2's command answered vehicle 1's frame";
+    }
+    RawSample s{serialized(c)};
     ASSERT_TRUE(w->write(&s));
   }
   EXPECT_EQ(sim.wait(30.0), 0) << sim.log();
   // The final status counts every refusal (a lockstep sim publishes status between frames).
   ASSERT_TRUE(until([&] { auto s = status.last(); return s && s->run_state() == msg::RUN_STATE_STOPPED; }, 10.0));
   EXPECT_EQ(status.last()->rejected_samples(), bad.size()) << status.last()->last_rejection();
-  EXPECT_EQ(status.last()->rejected_commands(), 0u);
-  EXPECT_NE(status.last()->last_rejection().find("refused sample: rt/evtol/actuators:"), std::string::npos)
-      << status.last()->last_rejection();
-  EXPECT_EQ(status.last()->frame(), 2u);
+  EXPECT_EQ(status.last()->rejected_commands(), 2u);
+  EXPECT_EQ(status.last()->last_rejection(),
+            "rejected command from 'raw_peer': ActuatorCommand.rotor_collective_rad: 5 entries, the aircraft "
+            "'paper_evtol' has 6");
+  EXPECT_EQ(status.last()->frame(), 4u);
   const std::string log = sim.log();
   EXPECT_NE(log.find("rt/evtol/actuators: sample refused"), std::string::npos) << log;
+  EXPECT_NE(log.find("rejected command from 'raw_peer': ActuatorCommand.rotor_speed_radps[2] is not finite"),
+            std::string::npos) << log;
   EXPECT_EQ(log.find("terminate called"), std::string::npos) << log;
   fs::remove_all(dir);
 }
