@@ -4,11 +4,12 @@
 // Judged the strong way: vehicle 1's state log with vehicle 2 flying beside it is byte for
 // byte the log of vehicle 1 flying alone (vehicle 2's sensors differ, so a stub that read
 // them, or a sim that applied the other stub's commands, would change it), and each sim
-// counts exactly one controller of its own.
+// counts exactly one controller of its own. A recorder on the domain records both.
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,6 +25,7 @@
 
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "idl/dds_context.h"
+#include "io_adapters/recording/mcap_reader.h"
 #include "support/process.h"
 #include "support/test_domain.h"
 
@@ -86,7 +88,8 @@ struct Pair {
   std::unique_ptr<test::Process> sim, stub;
 };
 
-Pair fly(const fs::path& dir, const std::string& tag, const std::string& scenario, int vehicle) {
+Pair fly(const fs::path& dir, const std::string& tag, const std::string& scenario, int vehicle,
+         bool wait_for_recorder = false) {
   const std::string domain = std::to_string(test::test_domain());
   Pair p;
   p.stub = std::make_unique<test::Process>(
@@ -97,7 +100,7 @@ Pair fly(const fs::path& dir, const std::string& tag, const std::string& scenari
   p.sim = std::make_unique<test::Process>(
       std::vector<std::string>{EVTOL_SIM_EXE, "--scenario", scenario, "--mode", "lockstep", "--domain", domain,
                                "--name", "sim_" + tag, "--state-log", (dir / (tag + ".csv")).string(), "--frames",
-                               std::to_string(kHopFrames)},
+                               std::to_string(kHopFrames), "--wait-state-readers", wait_for_recorder ? "1" : "0"},
       (dir / ("sim_" + tag + ".log")).string());
   return p;
 }
@@ -114,10 +117,15 @@ TEST(TwoVehicles, FlyOneDomainWithoutCrossTalk) {
   dds::Participant probe(dds::default_profiles_file(), test::test_domain(), "two_vehicle_probe");
   Statuses status;
   probe.reader(probe.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
-  Pair a = fly(dir, "one", one, 1);
-  Pair b = fly(dir, "two", two, 2);
+  test::Process recorder({EVTOL_RECORD_EXE, "--out", (dir / "both.mcap").string(), "--domain",
+                          std::to_string(test::test_domain())},
+                         (dir / "record.log").string());
+  Pair a = fly(dir, "one", one, 1, true);
+  Pair b = fly(dir, "two", two, 2, true);
   ASSERT_EQ(a.sim->wait(180.0), 0) << a.sim->log();
   ASSERT_EQ(b.sim->wait(180.0), 0) << b.sim->log();
+  recorder.signal(SIGTERM);
+  ASSERT_EQ(recorder.wait(30.0), 0) << recorder.log();
 
   const std::string ref = test::read_file((dir / "alone.csv").string());
   const std::string log1 = test::read_file((dir / "one.csv").string());
@@ -132,6 +140,18 @@ TEST(TwoVehicles, FlyOneDomainWithoutCrossTalk) {
   }
   EXPECT_EQ(status.max_controllers(1), 1u) << "sim 1 counts only its own controller";
   EXPECT_EQ(status.max_controllers(2), 1u) << "sim 2 counts only its own controller";
+  // The recording holds both vehicles' states (the topic is keyed: vehicle_id, the first
+  // field, little-endian after the 4-byte encapsulation). Best effort: a few may be lost.
+  const recording::McapContents m = recording::read_mcap((dir / "both.mcap").string());
+  const recording::McapChannel* state = m.channel(dds::kStateTopic);
+  ASSERT_NE(state, nullptr);
+  std::map<std::uint32_t, int> states;
+  for (const recording::McapMessage& r : m.messages) {
+    if (r.channel_id != state->id || r.data.size() < 8) continue;
+    ++states[r.data[4] | r.data[5] << 8 | r.data[6] << 16 | static_cast<std::uint32_t>(r.data[7]) << 24];
+  }
+  EXPECT_GT(states[1], kHopFrames * 9 / 10) << recorder.log();
+  EXPECT_GT(states[2], kHopFrames * 9 / 10) << recorder.log();
   fs::remove_all(dir);
 }
 
