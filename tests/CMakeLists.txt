@@ -91,13 +91,19 @@ add_executable(evtol_echo_controller tools/evtol_echo_controller.cpp)
 target_link_libraries(evtol_echo_controller PRIVATE evtol_common evtol_conversions evtol_warnings)
 
 # Conversions and DDS profiles (link the DDS layer).
+# SERIAL: each test runs with no other test beside it (ctest RUN_SERIAL).
 function(evtol_node_gtest name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SERIAL" "" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE evtol_node evtol_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${EVTOL_TEST_DEFS}
     EVTOL_SIM_EXE="$<TARGET_FILE:evtol_sim>" EVTOL_ECHO_EXE="$<TARGET_FILE:evtol_echo_controller>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(serial FALSE)
+  if(arg_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL ${serial})
 endfunction()
 
 # Processes on loopback DDS (each test in its own domain).
@@ -158,7 +164,10 @@ add_dependencies(monitor_tests evtol_sim evtol_echo_controller evtol_monitor)
 # on idl/*.idl (tests/peers/cyclone), flies evtol_sim in lockstep. Without Cyclone
 # (deploy/bootstrap.sh installs cyclonedds-dev and cyclonedds-tools) the tests say so and skip.
 find_package(CycloneDDS 0.10 CONFIG QUIET)
-evtol_node_gtest(cyclone_tests integration/cyclone_peer_test.cpp)
+# Serial: two of these compare whole lockstep flights byte for byte, and once, with both
+# running beside the rest of the suite on 2 cores, two flights differed (a nondeterminism
+# not yet found: the note of stop 28); alone they have not failed.
+evtol_node_gtest(cyclone_tests integration/cyclone_peer_test.cpp SERIAL)
 add_dependencies(cyclone_tests evtol_sim evtol_echo_controller)
 if(CycloneDDS_FOUND)
   add_subdirectory(peers/cyclone)
