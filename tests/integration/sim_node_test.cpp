@@ -274,8 +274,11 @@ TEST_F(SimNodeTest, ControllerJoinsLateCrashesAndIsReplaced) {
   // policy has carried it at most a few frames, until liveliness is lost).
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_HOLDING; }, 20.0))
       << sim->log();
+  // Of its 100 answers, the first go to frame 0, republished while the sim holds until it
+  // has the controller's first command (a loaded machine: 15 copies seen), the rest each
+  // answer a frame; the timeout policy may carry it a few frames more.
   const std::uint64_t held = probe.status.last()->frame();
-  EXPECT_GE(held, 100u);
+  EXPECT_GE(held, 50u);
   EXPECT_LT(held, 300u);
 
   auto second = start_echo("second_controller", {});
