@@ -22,6 +22,7 @@
 #include "evtol_msgs/actuator_commandPubSubTypes.h"
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "idl/dds_context.h"
+#include "support/latest_sample.h"
 #include "support/process.h"
 #include "support/test_domain.h"
 
@@ -34,26 +35,6 @@ namespace fs = std::filesystem;
 
 const std::string kSource = EVTOL_SOURCE_DIR;
 
-class LastStatus : public DataReaderListener {
- public:
-  void on_data_available(DataReader* r) override {
-    msg::SimStatus s;
-    SampleInfo info;
-    while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      std::lock_guard<std::mutex> lock(m_);
-      last_ = s;
-    }
-  }
-  std::optional<msg::SimStatus> last() {
-    std::lock_guard<std::mutex> lock(m_);
-    return last_;
-  }
-
- private:
-  std::mutex m_;
-  std::optional<msg::SimStatus> last_;
-};
 
 std::unique_ptr<test::Process> stub(const fs::path& dir, const std::string& name, int strength) {
   return std::make_unique<test::Process>(
@@ -77,7 +58,7 @@ TEST(Arbitration, TheStandbyTakesOverWhenThePrimaryDiesAndTheHopLands) {
   const fs::path dir = fs::temp_directory_path() / ("evtol_arbitration_" + std::to_string(getpid()));
   fs::create_directories(dir);
   dds::Participant probe(dds::default_profiles_file(), test::test_domain(), "arbitration_probe");
-  LastStatus status;
+  test::Latest<msg::SimStatus> status;
   probe.reader(probe.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
   auto primary = stub(dir, "primary", 20);
   auto standby = stub(dir, "standby", 10);

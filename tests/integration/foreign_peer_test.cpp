@@ -32,6 +32,7 @@
 #include "evtol_msgs/sensor_samplePubSubTypes.h"
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "idl/dds_context.h"
+#include "support/latest_sample.h"
 #include "support/process.h"
 #include "support/test_domain.h"
 
@@ -100,27 +101,7 @@ msg::ActuatorCommand command(std::uint64_t frame, bool armed) {
   return c;
 }
 
-template <class T>
-class Latest : public DataReaderListener {
- public:
-  void on_data_available(DataReader* r) override {
-    T s;
-    SampleInfo info;
-    while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      std::lock_guard<std::mutex> lock(m_);
-      last_ = s;
-    }
-  }
-  std::optional<T> last() {
-    std::lock_guard<std::mutex> lock(m_);
-    return last_;
-  }
-
- private:
-  std::mutex m_;
-  std::optional<T> last_;
-};
+using test::Latest;
 
 std::string write_scenario(const fs::path& dir) {
   const std::string scenario = (dir / "scenario.yaml").string();
