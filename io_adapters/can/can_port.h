@@ -29,6 +29,10 @@ class CanPort {
 
 enum class SlcanRole { kHost, kDevice };
 
+// Checks a spec and role without opening anything (a program's command line, before it
+// starts): throws std::invalid_argument saying what was expected.
+void check_can_port_spec(const std::string& spec, const std::string& role_override);
+
 // role_override "host" / "device" / "" (SLCAN only: device on a pty, host on a serial port).
 std::unique_ptr<CanPort> open_can_port(const std::string& spec, const std::string& role_override, int bitrate,
                                        int timeout_ms);

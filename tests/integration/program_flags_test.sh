@@ -149,6 +149,13 @@ bad_numbers=(
   "io_adapters/evtol_replay --wall-s -1"
   "io_adapters/evtol_monitor --vehicle -1" "io_adapters/evtol_monitor --domain 12abc" "io_adapters/evtol_monitor --domain 300"
   "io_adapters/evtol_monitor --wall-s -1" "io_adapters/evtol_monitor --port 12abc" "io_adapters/evtol_monitor --rate-hz -1"
+  # A link spec is read before the program starts (io_adapters/link/open_link.h), not
+  # thrown from its reconnect loop (which once aborted the process, exit 134).
+  "io_adapters/mavlink_serial_adapter --link bogus:xyz" "io_adapters/mavlink_serial_adapter --link tcp-listen:127.0.0.1:notaport"
+  "io_adapters/mavlink_serial_adapter --link serial:/dev/ttyS0:abc" "io_adapters/mavlink_serial_adapter --link tcp:localhost:4560"
+  "io_adapters/mavlink_serial_adapter --link udp:127.0.0.1:70000" "io_adapters/mavlink_serial_adapter --link serial:/dev/ttyS0:12345"
+  "io_adapters/can_adapter --link serial:/dev/ttyS0:abc" "io_adapters/can_adapter --link socketcan:" "io_adapters/can_adapter --link tcp:127.0.0.1:1"
+  "io_adapters/evtol_stub_fc --link bogus:xyz" "io_adapters/evtol_stub_fc --link tcp:127.0.0.1:0"
 )
 for c in "${bad_numbers[@]}"; do
   read -r p opt value <<<"$c"

@@ -95,6 +95,23 @@ TEST(UdpLink, TheSimulatorSendsFirstAndTheAutopilotAnswersTheSender) {
   EXPECT_THROW(open_link("udp-bind:127.0.0.1:" + std::to_string(port), 100), LinkError) << "the port is taken";
 }
 
+// A malformed spec is std::invalid_argument, read without opening anything (programs check
+// their --link with it before they start); an unreachable peer is LinkError.
+TEST(OpenLink, SpecsAreReadWithoutOpeningAnything) {
+  EXPECT_THROW(parse_link_spec("bogus:xyz"), std::invalid_argument);
+  EXPECT_THROW(parse_link_spec("tcp:127.0.0.1:0"), std::invalid_argument);
+  EXPECT_THROW(parse_link_spec("tcp:127.0.0.1:12ab"), std::invalid_argument);
+  const LinkSpec s = parse_link_spec("serial:/dev/ttyS99:115200");
+  EXPECT_EQ(s.kind, LinkSpec::Kind::kSerial);
+  EXPECT_EQ(s.path_or_host, "/dev/ttyS99");
+  EXPECT_EQ(s.number, 115200);
+  EXPECT_EQ(parse_link_spec("serial:/dev/ttyS99").number, 921600);
+  const LinkSpec t = parse_link_spec("tcp-listen:127.0.0.1:4560");
+  EXPECT_EQ(t.kind, LinkSpec::Kind::kTcpListen);
+  EXPECT_EQ(t.number, 4560);
+  EXPECT_THROW(open_link("tcp:127.0.0.1:1", 100), LinkError);
+}
+
 TEST(OpenLink, MalformedSpecsAndUnreachablePeersAreRefusedWithTheReason) {
   auto error = [](const std::string& spec) {
     try {
@@ -105,10 +122,13 @@ TEST(OpenLink, MalformedSpecsAndUnreachablePeersAreRefusedWithTheReason) {
     return std::string("no error");
   };
   EXPECT_NE(error("usb0").find("expected serial:DEVICE[:BAUD]"), std::string::npos);
-  EXPECT_NE(error("serial:/dev/ttyS99:abc").find("baud 'abc' is not a number"), std::string::npos);
+  EXPECT_NE(error("serial:/dev/ttyS99:abc").find("baud 'abc' is not a whole number"), std::string::npos);
   EXPECT_NE(error("serial:/nonexistent/tty:921600").find("cannot open"), std::string::npos);
   EXPECT_NE(error("tcp:localhost:4560").find("'localhost' is not an IPv4 address"), std::string::npos);
-  EXPECT_NE(error("tcp:127.0.0.1:99999").find("out of 1..65535"), std::string::npos);
+  EXPECT_NE(error("tcp:127.0.0.1:99999").find("port '99999' is not a whole number in 1..65535"), std::string::npos);
+  EXPECT_NE(error("tcp-listen:127.0.0.1:notaport").find("port 'notaport' is not a whole number"), std::string::npos);
+  EXPECT_NE(error("serial:/dev/ttyS99:12345").find("baud 12345 is not a termios rate"), std::string::npos);
+  EXPECT_NE(error("serial::921600").find("the device is empty"), std::string::npos);
   EXPECT_NE(error("tcp:127.0.0.1:1").find("cannot connect within 100 ms"), std::string::npos);
   EXPECT_NE(error("udpx:127.0.0.1:14550").find("unknown kind 'udpx'"), std::string::npos);
   EXPECT_NE(error("udp:127.0.0.1").find("expected HOST:PORT"), std::string::npos);

@@ -111,8 +111,10 @@ int main(int argc, char** argv) {
       ->type_name("host|device");
   app.add_option("--bitrate", bitrate, "CAN bit rate in bit/s (default 500000)")->transform(cli::integer())->type_name("BPS");
   app.parse_or_exit(argc, argv);
-  if (o.link.rfind("serial:", 0) != 0 && o.link.rfind("pty:", 0) != 0 && o.link.rfind("socketcan:", 0) != 0) {
-    app.fail("--link: expected serial:DEVICE[:BAUD], pty:PATH or socketcan:IFNAME, got '" + o.link + "'");
+  try {
+    evtol::can::check_can_port_spec(o.link, role);
+  } catch (const std::invalid_argument& e) {
+    app.fail(std::string("--link: ") + e.what());
   }
   spdlog::set_pattern("[%H:%M:%S.%e] [can] [%l] %v");
   std::unique_ptr<evtol::can::CanHilLayout> layout;

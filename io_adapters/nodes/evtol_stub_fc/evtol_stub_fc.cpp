@@ -254,6 +254,15 @@ int main(int argc, char** argv) {
   app.parse_or_exit(argc, argv);
   if (o.protocol == "mavlink" && o.channel_map.empty()) app.fail("--channel-map is required with MAVLink");
   if (o.protocol == "can" && o.dbc.empty()) app.fail("--dbc is required with --protocol can");
+  try {
+    if (o.protocol == "can") {
+      evtol::can::check_can_port_spec(o.link, o.role);
+    } else {
+      evtol::io::parse_link_spec(o.link);
+    }
+  } catch (const std::invalid_argument& e) {
+    app.fail(std::string("--link: ") + e.what());
+  }
   spdlog::set_pattern("[%H:%M:%S.%e] [stub-fc] [%l] %v");
   fcs::ControllerConfig config;
   fcs::Mission mission;

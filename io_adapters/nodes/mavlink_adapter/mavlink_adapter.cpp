@@ -78,7 +78,7 @@ constexpr const char* kDescription =
     "frame it answers.";
 
 constexpr const char* kFooter =
-    "SPEC: serial:DEVICE[:BAUD] | pty:PATH | tcp-listen:HOST:PORT | tcp:HOST:PORT\n"
+    "SPEC: serial:DEVICE[:BAUD] | pty:PATH | tcp-listen:HOST:PORT | tcp:HOST:PORT | udp:HOST:PORT | udp-bind:HOST:PORT\n"
     "Exit codes: 0 stopped by a signal or --wall-s; 1 DDS failure; 2 bad input.";
 
 }  // namespace
@@ -98,6 +98,11 @@ int main(int argc, char** argv) {
       ->transform(cli::integer(0))
       ->type_name("N");
   app.parse_or_exit(argc, argv);
+  try {
+    evtol::io::parse_link_spec(o.link);
+  } catch (const std::invalid_argument& e) {
+    app.fail(std::string("--link: ") + e.what());
+  }
   spdlog::set_pattern("[%H:%M:%S.%e] [mavlink] [%l] %v");
   std::unique_ptr<MavlinkWire> wire;
   try {
