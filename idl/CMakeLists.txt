@@ -60,7 +60,7 @@ target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_c
 
 # The contract's plain types (contract/*.h: sensor frame, controls, vehicle truth, loads,
 # actuator layout), shared by the physics, the controller, the codecs and every node; no DDS.
-add_library(evtol_contract contract/actuator_layout.cpp)
+add_library(evtol_contract contract/actuator_layout.cpp contract/command_limits.cpp)
 target_include_directories(evtol_contract PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(evtol_contract PUBLIC evtol_environment evtol_config PRIVATE evtol_warnings)
 set_target_properties(evtol_contract PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -212,42 +212,17 @@ ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std:
 }
 
 bool from_msg(const ActuatorCommand& m, const ActuatorLayout& a, AircraftControls& out, std::string* error) {
-  const std::size_t nr = static_cast<std::size_t>(a.rotor_count());
-  const std::size_t ns = static_cast<std::size_t>(a.control_surface_count());
-  struct Field {
-    const char* name;
-    const std::vector<double>& v;
-    std::size_t want;
-  };
-  const Field fields[] = {{"rotor_speed_radps", m.rotor_speed_radps(), nr},
-                          {"rotor_collective_rad", m.rotor_collective_rad(), nr},
-                          {"tilt_rad", m.tilt_rad(), nr},
-                          {"surface_deflection_rad", m.surface_deflection_rad(), ns}};
-  for (const Field& f : fields) {
-    if (f.v.size() != f.want) {
-      if (error) {
-        *error = std::string("ActuatorCommand.") + f.name + ": " + std::to_string(f.v.size()) +
-                 " entries, the aircraft '" + a.aircraft_name + "' has " + std::to_string(f.want);
-      }
-      return false;
-    }
-    for (std::size_t i = 0; i < f.v.size(); ++i) {
-      if (!std::isfinite(f.v[i])) {
-        if (error) *error = std::string("ActuatorCommand.") + f.name + "[" + std::to_string(i) + "] is not finite";
-        return false;
-      }
-    }
+  AircraftControls c;
+  c.rotor_speed_radps = m.rotor_speed_radps();
+  c.rotor_collective_rad = m.rotor_collective_rad();
+  c.tilt_cmd_rad = m.tilt_rad();
+  c.deflection_rad = m.surface_deflection_rad();
+  const std::string why = a.command_error(c);
+  if (!why.empty()) {
+    if (error) *error = "ActuatorCommand." + why;
+    return false;
   }
-  for (std::size_t i = 0; i < nr; ++i) {
-    if (m.rotor_speed_radps()[i] < 0.0) {
-      if (error) *error = "ActuatorCommand.rotor_speed_radps[" + std::to_string(i) + "] is negative";
-      return false;
-    }
-  }
-  out.rotor_speed_radps = m.rotor_speed_radps();
-  out.rotor_collective_rad = m.rotor_collective_rad();
-  out.tilt_cmd_rad = m.tilt_rad();
-  out.deflection_rad = m.surface_deflection_rad();
+  out = std::move(c);
   if (!m.armed()) std::fill(out.rotor_speed_radps.begin(), out.rotor_speed_radps.end(), 0.0);
   return true;
 }

@@ -30,6 +30,7 @@ add_library(sim_core
   config/sensor_config.cpp
   sensors/gnss.cpp
   sensors/sensor_suite.cpp
+  sim/divergence_guard.cpp
   sim/scenario.cpp
   sim/simulation.cpp
   sim/state_log.cpp

@@ -40,6 +40,7 @@ evtol_gtest(unit_tests
   unit/sensor_suite_test.cpp
   unit/pressure_air_data_gnss_test.cpp
   unit/simulation_test.cpp
+  unit/divergence_guard_test.cpp
   unit/slipstream_test.cpp
   unit/correction_fit_test.cpp
   unit/lockstep_responder_test.cpp

@@ -21,6 +21,16 @@ aircraft:
   name: paper_evtol
   mass_kg: 2000.0
   inertia_kgm2: {xx: 4100.0, yy: 7000.0, zz: 10500.0, xz: 0.0}
+  # What a command may ask (idl/contract/command_limits.h; docs/hardening.md): a command
+  # with any value outside is refused whole and counted against its writer, and the sim's
+  # no-command policy applies; each rotor's tilt command within its joint's range_deg.
+  #   rotor speed: 0..157 rad/s, the motor's 4500 rpm through the 3:1 gearbox (tip speed
+  #   236 m/s, tip Mach 0.69 at sea level);
+  #   collective: -10..50 deg, the stub's envelope (controllers/paper_evtol_stub.yaml) and
+  #   the range the rotor's airfoil tables were read over with their post-stall extension;
+  #   surfaces: +-25 deg, a plain flap's usual travel (our choice; the lattice is linear in
+  #   deflection, so large deflections overstate the flap's lift).
+  command_limits: {rotor_speed_radps: [0.0, 157.0], collective_deg: [-10.0, 50.0], surface_deflection_deg: [-25.0, 25.0]}
   # Tilt versus airspeed (our choice; evtol_analyze trim uses it when --tilt-deg is not
   # given, the flight-control stub flies it). Tilting early makes the forward thrust
   # exceed the drag and the trim pitches the nose up (30 m/s at 10 deg of tilt: +10 deg

@@ -7,6 +7,10 @@ aircraft:
   name: quad_tiltrotor
   mass_kg: 1400.0
   inertia_kgm2: {xx: 2600.0, yy: 3600.0, zz: 5800.0, xz: 0.0}
+  # What a command may ask (idl/contract/command_limits.h; docs/hardening.md), as the paper
+  # aircraft's, whose rotors it has: 0..157 rad/s (tip Mach 0.69), collective -10..50 deg,
+  # surfaces +-25 deg; tilt within each joint's range_deg.
+  command_limits: {rotor_speed_radps: [0.0, 157.0], collective_deg: [-10.0, 50.0], surface_deflection_deg: [-25.0, 25.0]}
   # Tilt versus airspeed (our choice, keeping the trimmed pitch within about 10 deg
   # through the transition; evtol_analyze trim uses it when --tilt-deg is not given).
   tilt_schedule: {speed_mps: [0.0, 20.0, 30.0, 40.0, 50.0], tilt_deg: [0.0, 0.0, 30.0, 60.0, 90.0]}

@@ -5,8 +5,9 @@
 //   evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV]
 //             [--controller-log CSV] [--max-s S] [--interference on|off]
 //             [--pulse-at S --elevator-deg D]
-// Exit 0: the mission finished (landed, or its last leg held); 1: aborted or not
-// finished in --max-s; 2: bad input.
+// Exit 0: the mission finished (landed, or its last leg held); 1: aborted, not
+// finished in --max-s, or the controller commanded what the aircraft refuses; 2: bad
+// input; 4: the physics diverged (the message names the state and its value).
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "flight_control_stub/flight_controller.h"
 #include "common/config_node.h"
 #include "sim_core/math/units.h"
+#include "sim_core/sim/divergence_guard.h"
 #include "sim_core/sim/state_log.h"
 
 namespace {
@@ -30,8 +32,8 @@ constexpr const char* kDescription =
     "changes and any abort.";
 
 constexpr const char* kFooter =
-    "Exit codes: 0 the mission finished (landed, or its last leg held); 1 aborted or not finished in --max-s; "
-    "2 bad input.";
+    "Exit codes: 0 the mission finished (landed, or its last leg held); 1 aborted, not finished in --max-s, or "
+    "a command the aircraft refuses; 2 bad input; 4 the physics diverged.";
 
 struct Options {
   std::string scenario, controller, mission, state_log, controller_log;
@@ -125,9 +127,21 @@ int main(int argc, char** argv) {
         }
       }
     }
-    sim->set_controls(u);
+    try {
+      sim->set_controls(u);
+    } catch (const std::invalid_argument& e) {
+      std::printf("t %7.1f s  the controller's command is refused: %s\n", t, e.what());
+      rc = 1;
+      break;
+    }
     if (ctl_log) evtol::fcs::write_controller_log_row(ctl_log, sim->frame(), *fc);
-    sim->step_frame();
+    try {
+      sim->step_frame();
+    } catch (const evtol::DivergenceError& e) {
+      std::printf("t %7.1f s  %s\n", t, e.what());
+      rc = 4;
+      break;
+    }
     if (state_log) evtol::write_state_log_row(state_log, *sim, u);
     if (out.mode != last_mode) {
       const evtol::VehicleTruth& tr = sim->truth();

@@ -16,6 +16,10 @@ AircraftControls ActuatorLayout::make_controls() const {
   return c;
 }
 
+std::string ActuatorLayout::command_error(const AircraftControls& c) const {
+  return evtol::command_error(c, limits, rotor_names.size(), surface_names.size(), aircraft_name);
+}
+
 ActuatorLayout load_actuator_layout(const std::string& aircraft_file) {
   namespace fs = std::filesystem;
   const ConfigNode root = ConfigNode::load_file(aircraft_file);
@@ -24,12 +28,14 @@ ActuatorLayout load_actuator_layout(const std::string& aircraft_file) {
   ActuatorLayout l;
   MapReader m(aircraft);
   l.aircraft_name = m.required_string("name");
+  l.limits = read_command_limits(m.required("command_limits"));
   const std::string base = fs::path(aircraft_file).parent_path().string();
   for (const ConfigNode& c : m.required("components").elements()) {
     MapReader cm(c);
     const std::string type = cm.required_string("type");
     if (type == "rotor") {
       l.rotor_names.push_back(cm.required_string("name"));
+      l.limits.tilt_rad.push_back(read_tilt_range(MapReader(cm.required("tilt")).required("range_deg")));
     } else if (type == "lifting_surfaces") {
       const ConfigNode f = cm.required("file");
       const std::string file = (fs::path(base) / f.as_string()).string();

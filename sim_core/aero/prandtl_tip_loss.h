@@ -23,9 +23,11 @@ class PrandtlTipLoss {
   static constexpr double kFMax = 12.0;  // F = 1 beyond
 
   // F at f >= 0 (f given as the quotient num / den, den > 0, so that the common
-  // case f >= 12 costs no division).
+  // case f >= 12 costs no division). A NaN argument gives 1, not a table index from a
+  // NaN (undefined behaviour, once a SIGSEGV): the NaN reaches the state through the
+  // other terms and the divergence guard (sim/divergence_guard.h) names it.
   static double factor(double num, double den) noexcept {
-    if (num >= kFMax * den) return 1.0;
+    if (!(num < kFMax * den)) return 1.0;
     const double s = std::sqrt(num / den) * kInvStep;
     int i = static_cast<int>(s);
     if (i > kIntervals - 1) i = kIntervals - 1;

@@ -395,6 +395,7 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
 ActuatorLayout actuator_layout(const AircraftParams& params) {
   ActuatorLayout l;
   l.aircraft_name = params.name;
+  l.limits = params.command_limits;
   for (const RotorMount& m : params.rotors) l.rotor_names.push_back(m.name);
   for (const LiftingSurfaceParams& s : params.surfaces) {
     for (const ControlSurfaceParams& c : s.controls) l.surface_names.push_back(c.name);

@@ -64,6 +64,9 @@ struct AircraftParams {
   double scheduled_tilt_rad(double airspeed_mps) const;
   InterferenceParams interference;  // all classes off unless the config says otherwise
   std::optional<PowertrainParams> powertrain;  // none: every rotor at its commanded speed
+  // What a command may ask (idl/contract/command_limits.h): `command_limits`, and each
+  // rotor's tilt joint range.
+  CommandLimits command_limits;
 };
 
 // The built aircraft's actuators (the contract's ActuatorLayout), in the file's order.

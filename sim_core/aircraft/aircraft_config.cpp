@@ -51,16 +51,14 @@ void read_rotor(MapReader& m, const std::string& base, AircraftParams& a) {
   const auto ax = axis_node.as_doubles();
   if (ax.size() != 3 || Vec3(ax[0], ax[1], ax[2]).norm() < 1e-9) axis_node.fail("expected a non-zero [x, y, z]");
   j.axis_body = Vec3(ax[0], ax[1], ax[2]).normalized();
-  const ConfigNode range = t.required("range_deg");
-  const auto r = range.as_doubles();
-  if (r.size() != 2 || !(r[0] <= r[1])) range.fail("expected [min, max] with min <= max");
-  j.tilt = {deg_to_rad(r[0]), deg_to_rad(r[1]), deg_to_rad(t.positive("rate_limit_deg_s")),
-            t.positive("time_constant_s")};
+  const CommandRange range = read_tilt_range(t.required("range_deg"));
+  j.tilt = {range.min, range.max, deg_to_rad(t.positive("rate_limit_deg_s")), t.positive("time_constant_s")};
   j.slide = {0.0, 0.0, 1.0, 1.0};  // no prismatic travel unless a later key adds it
   t.finish();
   j.hub_pos_body_m_at_zero = mount.rotor.hub_pos_body_m;
   j.q_body_hub_at_zero = mount.rotor.q_body_hub;
   a.rotors.push_back(std::move(mount));
+  a.command_limits.tilt_rad.push_back(range);
 }
 
 void read_surfaces(MapReader& m, const std::string& base, AircraftParams& a) {
@@ -104,6 +102,7 @@ AircraftParams load_aircraft_file(const std::string& path) {
   const std::string base = fs::path(path).parent_path().string();
   AircraftParams a;
   a.name = m.required_string("name");
+  a.command_limits = read_command_limits(m.required("command_limits"));
   a.body.mass_kg = m.positive("mass_kg");
   {
     MapReader in(m.required("inertia_kgm2"));

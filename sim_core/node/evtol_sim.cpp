@@ -3,7 +3,8 @@
 // the options (--scenario FILE, --mode, --domain, --frames, --wall-s, --rt-priority, ...).
 //
 // Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments,
-// 3 stopped by the lockstep timeout policy "stop".
+// 3 stopped by the lockstep timeout policy "stop", 4 the physics diverged (the log names
+// the state and its value; the state log ends with the last full frame).
 
 #include <sched.h>
 #include <sys/mman.h>
@@ -32,7 +33,7 @@ constexpr const char* kDescription =
 
 constexpr const char* kFooter =
     "Exit codes: 0 done, 1 error (the log says which file/key), 2 bad arguments, 3 stopped by the lockstep "
-    "timeout policy \"stop\".";
+    "timeout policy \"stop\", 4 the physics diverged (the log names the state and its value).";
 
 }  // namespace
 

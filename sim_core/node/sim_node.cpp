@@ -26,6 +26,7 @@
 #include "sim_core/node/frame_stats.h"
 #include "sim_core/node/part_timer.h"
 #include "sim_core/node/peer_list.h"
+#include "sim_core/sim/divergence_guard.h"
 #include "sim_core/node/rejection_table.h"
 #include "sim_core/node/sim_control_handler.h"
 #include "sim_core/sim/simulation.h"
@@ -115,11 +116,18 @@ class SimNode {
       const FrameAction action = policy_.next(state_readers_ready(), commands_.present());
       drain_transitions();
       bool ran = false;
-      switch (action) {
-        case FrameAction::kIdle: idle_frame(); break;
-        case FrameAction::kFreeRun: free_run_frame(), ran = true; break;
-        case FrameAction::kLockstep: ran = lockstep_frame(); break;
-        case FrameAction::kRealtime: ran = realtime_frame(); break;
+      try {
+        switch (action) {
+          case FrameAction::kIdle: idle_frame(); break;
+          case FrameAction::kFreeRun: free_run_frame(), ran = true; break;
+          case FrameAction::kLockstep: ran = lockstep_frame(); break;
+          case FrameAction::kRealtime: ran = realtime_frame(); break;
+        }
+      } catch (const DivergenceError& e) {
+        spdlog::error("{}", e.what());
+        diverged_ = true;
+        policy_.stop(e.what());
+        break;
       }
       if (ran) {
         const bool limit = policy_.frame_ran();
@@ -138,6 +146,7 @@ class SimNode {
     status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(3, 0));
     stats_.report(policy_.frames_run(), sim_.time_ns(), commands_.late());
     if (log_) std::fflush(log_);
+    if (diverged_) return kSimExitDiverged;
     return policy_.exit_on_timeout() ? kSimExitTimeoutStop : kSimExitOk;
   }
 
@@ -535,6 +544,7 @@ class SimNode {
   FrameStats stats_;
   bool on_fallback_ = false, rt_round_trip_done_ = false;
   bool readers_reached_ = false;
+  bool diverged_ = false;
   std::uint64_t seen_ = 0, idle_count_ = 0, rt_frame_ = 0;
   std::uint32_t last_request_ = 0;
   std::int64_t next_frame_ns_ = 0, last_start_ns_ = 0, last_command_ns_ = 0, t_pub_ = 0;

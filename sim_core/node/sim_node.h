@@ -45,9 +45,12 @@ struct SimNodeOptions {
 inline constexpr int kSimExitOk = 0;
 inline constexpr int kSimExitError = 1;          // bad configuration or a DDS failure
 inline constexpr int kSimExitTimeoutStop = 3;    // lockstep timeout with policy "stop"
+inline constexpr int kSimExitDiverged = 4;       // the physics diverged (sim_core/sim/divergence_guard.h)
 
-// Runs until `stop` becomes true (signals), a SimControl STOP, max_frames or the
-// timeout policy "stop". Never throws: errors are logged and give kSimExitError.
+// Runs until `stop` becomes true (signals), a SimControl STOP, max_frames, the timeout
+// policy "stop" or a divergence of the physics (logged with the state and value that
+// diverged; the state log ends with the last full frame, the final status says why).
+// Never throws: errors are logged and give kSimExitError.
 int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace evtol

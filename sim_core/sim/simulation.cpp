@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <span>
 #include <stdexcept>
 
@@ -9,6 +10,7 @@
 #include "sim_core/analysis/trim.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
+#include "sim_core/sim/divergence_guard.h"
 
 namespace evtol {
 namespace {
@@ -21,11 +23,20 @@ AircraftParams aircraft_params(const Scenario& s) {
   return p;
 }
 
-void check_size(const char* what, std::size_t got, std::size_t want) {
-  if (got != want) {
-    throw std::invalid_argument(std::string("controls: ") + what + " has " + std::to_string(got) +
-                                " entries, the aircraft has " + std::to_string(want));
-  }
+// The controls in one line, for the divergence error: what was being flown.
+std::string describe_controls(const AircraftControls& c) {
+  auto list = [](const std::vector<double>& v, double scale) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.4g", i ? " " : "", v[i] * scale);
+      s += buf;
+    }
+    return s + "]";
+  };
+  return "speed " + list(c.rotor_speed_radps, 1.0) + " rad/s, collective " + list(c.rotor_collective_rad, kDegPerRad) +
+         " deg, tilt " + list(c.tilt_cmd_rad, kDegPerRad) + " deg, surfaces " + list(c.deflection_rad, kDegPerRad) +
+         " deg";
 }
 
 }  // namespace
@@ -37,6 +48,7 @@ Simulation::Simulation(const Scenario& scenario)
       ws_(aircraft_.make_workspace()),
       truth_ws_(aircraft_.make_workspace()),
       x_(StateVector::Zero(aircraft_.state_size())),
+      x_before_(StateVector::Zero(aircraft_.state_size())),
       xdot_(StateVector::Zero(aircraft_.state_size())),
       rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
   step_ns_ = std::llround(scenario.frame_s * 1e9 / scenario.steps_per_frame);
@@ -71,7 +83,14 @@ Simulation::Simulation(const Scenario& scenario)
     settle_powertrain(c, x);
     AircraftSystem sys{aircraft_, c, environment(), ws_};
     const int n = static_cast<int>(std::lround(3.0 / step_s()));
-    for (int k = 0; k < n; ++k) rk4_.step(sys, 0.0, step_s(), x);
+    for (int k = 0; k < n; ++k) {
+      rk4_.step(sys, 0.0, step_s(), x);
+      const std::string why = divergence(aircraft_.layout(), aircraft_.body_slice(), x);
+      if (!why.empty()) {
+        throw DivergenceError("scenario '" + scenario_.name + "': the physics diverged settling the aircraft on its " +
+                              "gear (step " + std::to_string(k) + " of " + std::to_string(n) + "): " + why);
+      }
+    }
     // The settling is how the rest state is found, not part of the flight: the pack starts
     // the flight at its initial charge, with no energy spent.
     if (const Powertrain* pt = aircraft_.powertrain()) {
@@ -150,20 +169,11 @@ std::int64_t Simulation::time_ns() const {
 }
 
 void Simulation::set_controls(const AircraftControls& c) {
-  const std::size_t nr = static_cast<std::size_t>(aircraft_.rotor_count());
-  check_size("rotor_speed_radps", c.rotor_speed_radps.size(), nr);
-  check_size("rotor_collective_rad", c.rotor_collective_rad.size(), nr);
-  check_size("tilt_rad", c.tilt_cmd_rad.size(), nr);
-  check_size("surface_deflection_rad", c.deflection_rad.size(),
-             static_cast<std::size_t>(aircraft_.control_surface_count()));
-  for (double v : c.rotor_speed_radps) {
-    if (!std::isfinite(v) || v < 0.0) throw std::invalid_argument("controls: rotor speed must be finite and >= 0");
-  }
-  for (const auto* vec : {&c.rotor_collective_rad, &c.tilt_cmd_rad, &c.deflection_rad}) {
-    for (double v : *vec) {
-      if (!std::isfinite(v)) throw std::invalid_argument("controls: a collective, tilt or deflection is not finite");
-    }
-  }
+  const std::string why = command_error(c, aircraft_.params().command_limits,
+                                        static_cast<std::size_t>(aircraft_.rotor_count()),
+                                        static_cast<std::size_t>(aircraft_.control_surface_count()),
+                                        aircraft_.params().name);
+  if (!why.empty()) throw std::invalid_argument("controls: " + why);
   controls_ = c;
   apply_effective_controls();
 }
@@ -186,8 +196,19 @@ void Simulation::apply_effective_controls() {
 void Simulation::step() {
   AircraftSystem sys{aircraft_, effective_, environment(), ws_};
   sys.frame_start = step_ == 0;
+  x_before_ = x_;  // same size: no allocation
   rk4_.step(sys, static_cast<double>(time_ns()) * 1e-9, step_s(), x_);
   truth_valid_ = false;
+  const std::string why = divergence(aircraft_.layout(), aircraft_.body_slice(), x_);
+  if (!why.empty()) {
+    // Back to the last good state: what the caller logs and publishes stays the last good one.
+    x_ = x_before_;
+    char at[96];
+    std::snprintf(at, sizeof at, "frame %llu, step %d (t = %.3f s)", static_cast<unsigned long long>(frame_), step_,
+                  static_cast<double>(time_ns()) * 1e-9);
+    throw DivergenceError(std::string("the physics diverged in ") + at + ": " + why + "; controls " +
+                          describe_controls(effective_));
+  }
   if (++step_ == scenario_.steps_per_frame) {
     step_ = 0;
     ++frame_;

@@ -40,7 +40,8 @@ class Simulation {
   // The controls of the current initial condition (trim, or idle on the ground).
   const AircraftControls& initial_controls() const { return initial_controls_; }
   const AircraftControls& controls() const { return controls_; }
-  // Throws std::invalid_argument naming the field if the sizes do not match the aircraft.
+  // Throws std::invalid_argument naming the field, index and range when `c` is not a command
+  // the aircraft takes (command_limits.h: sizes, finite, within the aircraft file's limits).
   void set_controls(const AircraftControls& c);
 
   std::uint64_t frame() const { return frame_; }
@@ -49,7 +50,10 @@ class Simulation {
   std::int64_t frame_ns() const { return step_ns_ * scenario_.steps_per_frame; }
   double step_s() const { return static_cast<double>(step_ns_) * 1e-9; }
 
-  void step();        // one RK4 step
+  // One RK4 step. Throws DivergenceError (divergence_guard.h) naming the state and value
+  // when the step's result is not a state to go on from; the state is then the one before
+  // the step, and the simulation should not be stepped again before a reset.
+  void step();
   void step_frame();  // the remaining steps of the current frame
 
   // Sensors at the start of the current frame (sampled once; later calls in the same
@@ -100,7 +104,7 @@ class Simulation {
   Rk4 rk4_;
   Aircraft::Workspace ws_;        // stepping (holds the wake field)
   Aircraft::Workspace truth_ws_;  // compute_truth() only
-  StateVector x_, x0_, xdot_, scenario_x0_;
+  StateVector x_, x_before_, x0_, xdot_, scenario_x0_;
   AircraftControls scenario_controls_;
   AircraftControls initial_controls_, controls_, effective_;
   std::vector<bool> rotor_failed_;

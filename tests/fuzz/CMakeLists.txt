@@ -48,6 +48,7 @@ foreach(name common sensor_sample actuator_command vehicle_state sim_control sim
   list(APPEND gen_sources ${gen}/evtol_msgs/${name}.cxx ${gen}/evtol_msgs/${name}PubSubTypes.cxx)
 endforeach()
 evtol_fuzzer(cdr_parser_fuzz cdr_parser_fuzz.cpp ${gen_sources} ${root}/idl/sample_guard.cpp
-             ${root}/idl/conversions.cpp ${root}/idl/contract/actuator_layout.cpp ${root}/common/config_node.cpp)
+             ${root}/idl/conversions.cpp ${root}/idl/contract/actuator_layout.cpp ${root}/idl/contract/command_limits.cpp
+             ${root}/common/config_node.cpp)
 target_include_directories(cdr_parser_fuzz SYSTEM PRIVATE ${gen})
 target_link_libraries(cdr_parser_fuzz PRIVATE fastrtps fastcdr yaml-cpp spdlog::spdlog Eigen3::Eigen)

@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as the serialized payload of each topic's sample, through the
 // path every node's reader takes (idl/sample_guard.h: refuse or read), and for what is read,
-// the contract's conversions and the command check (idl/conversions.h). Nothing may crash,
+// the contract's conversions and the command check (idl/conversions.h, against the paper
+// aircraft's command_limits: what it accepts lies within them). Nothing may crash,
 // throw, or read outside the payload; a refused payload leaves nothing half-applied.
 #include <cstdint>
 #include <cstring>
@@ -38,6 +39,12 @@ const evtol::ActuatorLayout& layout() {  // the paper aircraft's actuators
     a.aircraft_name = "fuzz";
     for (int i = 0; i < 6; ++i) a.rotor_names.push_back("r" + std::to_string(i));
     for (int i = 0; i < 4; ++i) a.surface_names.push_back("s" + std::to_string(i));
+    // The paper aircraft's command_limits (config/aircraft/paper_evtol.yaml).
+    constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+    a.limits.rotor_speed_radps = {0.0, 157.0};
+    a.limits.collective_rad = {-10.0 * kRadPerDeg, 50.0 * kRadPerDeg};
+    a.limits.deflection_rad = {-25.0 * kRadPerDeg, 25.0 * kRadPerDeg};
+    a.limits.tilt_rad.assign(6, {-10.0 * kRadPerDeg, 95.0 * kRadPerDeg});
     return a;
   }();
   return l;
@@ -54,6 +61,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string error;
     if (!evtol::from_msg(command, layout(), u, &error)) {
       if (error.empty() || u.rotor_speed_radps != before.rotor_speed_radps) __builtin_trap();  // said why, applied nothing
+    } else {
+      // What is accepted lies within the aircraft's limits (idl/contract/command_limits.h).
+      const evtol::CommandLimits& l = layout().limits;
+      for (std::size_t i = 0; i < u.rotor_speed_radps.size(); ++i) {
+        if (!l.rotor_speed_radps.contains(u.rotor_speed_radps[i]) || !l.collective_rad.contains(u.rotor_collective_rad[i]) ||
+            !l.tilt_rad[i].contains(u.tilt_cmd_rad[i])) {
+          __builtin_trap();
+        }
+      }
+      for (double d : u.deflection_rad) {
+        if (!l.deflection_rad.contains(d)) __builtin_trap();
+      }
     }
   }
   msg::SensorSample sensors;

@@ -240,6 +240,105 @@ TEST(MalformedSamples, AreRefusedCountedAndTheSimFliesOn) {
   fs::remove_all(dir);
 }
 
+// Issue 21's reproduction: an echo controller commanding 600 rad/s (finite, non-negative, 3.8
+// times the aircraft's 157 rad/s) once drove the sim into NaN and a SIGSEGV inside the tip-loss
+// factor, the state log ending in a partial row. Every such command is now refused whole against
+// the aircraft file's command_limits, named and counted; the frame it answered runs on the last
+// good controls (as for any wrong command), and the sim ends its run cleanly with a complete log.
+TEST(MalformedSamples, FiniteCommandsBeyondTheAircraftsLimitsAreRefusedAndTheRunEndsCleanly) {
+  const fs::path dir = fs::temp_directory_path() / ("evtol_limits_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string log_csv = (dir / "s.csv").string();
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", write_scenario(dir, 0.05), "--domain",
+                     std::to_string(test::test_domain()), "--frames", "20", "--state-log", log_csv},
+                    (dir / "sim.log").string());
+  test::Process echo({EVTOL_ECHO_EXE, "--aircraft", kSource + "/config/aircraft/paper_evtol.yaml", "--domain",
+                      std::to_string(test::test_domain()), "--rotor-speed", "600", "--collective-deg", "9.7",
+                      "--wall-s", "60"},
+                     (dir / "echo.log").string());
+  EXPECT_EQ(sim.wait(60.0), 0) << sim.log();
+  const std::string log = sim.log();
+  EXPECT_NE(log.find("rejected command from 'echo_controller': ActuatorCommand.rotor_speed_radps[0] = 600 outside "
+                     "0..157, the aircraft file's command_limits.rotor_speed_radps"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("frames run 20"), std::string::npos) << log;
+  // The log is whole: a header and a row for each of the 20 frames run, each with the header's columns.
+  std::ifstream in(log_csv);
+  std::string header, row;
+  ASSERT_TRUE(std::getline(in, header));
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(in, row)) {
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns) << "row " << rows;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 20);
+  fs::remove_all(dir);
+}
+
+// The divergence guard (sim_core/sim/divergence_guard.h) end to end: the paper aircraft with
+// its inertia cut to 20 kg m^2 (200 times too small) is numerically unstable at RK4's 5 ms,
+// and a minute of frames on the echo controller's constant commands runs away. The sim stops
+// at the step that diverged, names the state and value, exits 4, and its state log holds
+// every frame before it whole.
+TEST(DivergenceGuard, ARunawayStateStopsTheSimWithExit4AndACompleteLog) {
+  const fs::path dir = fs::temp_directory_path() / ("evtol_diverge_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ifstream paper(kSource + "/config/aircraft/paper_evtol.yaml");
+  std::string text((std::istreambuf_iterator<char>(paper)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = text.find("../")) != std::string::npos;) text.replace(at, 3, kSource + "/config/");
+  const std::string inertia = "inertia_kgm2: {xx: 4100.0, yy: 7000.0, zz: 10500.0, xz: 0.0}";
+  ASSERT_NE(text.find(inertia), std::string::npos);
+  text.replace(text.find(inertia), inertia.size(), "inertia_kgm2: {xx: 20.0, yy: 20.0, zz: 20.0, xz: 0.0}");
+  const std::string aircraft = (dir / "soft.yaml").string();
+  std::ofstream(aircraft) << text;
+  std::string scenario_text;
+  {
+    std::ifstream f(write_scenario(dir, 1.0));
+    scenario_text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  const std::string paper_file = kSource + "/config/aircraft/paper_evtol.yaml";
+  scenario_text.replace(scenario_text.find(paper_file), paper_file.size(), aircraft);
+  const std::string hover = "initial: {kind: ground, heading_deg: 0, rotor_speed_radps: 100, collective_deg: 0}";
+  scenario_text.replace(scenario_text.find(hover), hover.size(),
+                        "initial: {kind: trim, airspeed_mps: 0, altitude_m: 100, heading_deg: 0, rotor_speed_radps: 100}");
+  const std::string scenario = (dir / "soft_scenario.yaml").string();
+  std::ofstream(scenario) << scenario_text;
+
+  const std::string log_csv = (dir / "s.csv").string();
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", scenario, "--domain", std::to_string(test::test_domain()), "--frames",
+                     "3000", "--state-log", log_csv},
+                    (dir / "sim.log").string());
+  test::Process echo({EVTOL_ECHO_EXE, "--aircraft", aircraft, "--domain", std::to_string(test::test_domain()),
+                      "--collective-deg", "9.7", "--wall-s", "60"},
+                     (dir / "echo.log").string());
+  EXPECT_EQ(sim.wait(60.0), 4) << sim.log();
+  const std::string log = sim.log();
+  const auto at = log.find("the physics diverged in frame ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const unsigned long frame = std::stoul(log.substr(at + 30));
+  EXPECT_GT(frame, 0u) << log;
+  // The state and value are named, and the controls being flown.
+  EXPECT_TRUE(log.find("above 50 rad/s", at) != std::string::npos || log.find("above 500 m/s", at) != std::string::npos ||
+              log.find("is nan", at) != std::string::npos)
+      << log;
+  EXPECT_NE(log.find("controls speed [100 100 100 100 100 100] rad/s", at), std::string::npos) << log;
+  EXPECT_EQ(log.find("terminate called"), std::string::npos) << log;
+  std::ifstream in(log_csv);
+  std::string header, row;
+  ASSERT_TRUE(std::getline(in, header));
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  unsigned long rows = 0;
+  while (std::getline(in, row)) {
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns) << "row " << rows;
+    EXPECT_EQ(row.find("nan"), std::string::npos) << "row " << rows << " holds a diverged value";
+    ++rows;
+  }
+  EXPECT_EQ(rows, frame) << "a row for each frame before the one that diverged";
+  fs::remove_all(dir);
+}
+
 // Realtime applies the newest command at each step; one that answers a frame the sim has not
 // published (frame + 1e9) or one older than the command timeout (1 s: 50 frames) is refused
 // with the frames named, never applied, and does not count as heard: a writer that sends only

@@ -129,6 +129,7 @@ TEST(Aircraft, TiltCommandMovesAllNacelles) {
 TEST(Aircraft, UnknownComponentTypeIsNamed) {
   const auto path = std::filesystem::temp_directory_path() / "evtol_aircraft_bad.yaml";
   std::ofstream(path) << "aircraft:\n  name: x\n  mass_kg: 1\n  inertia_kgm2: {xx: 1, yy: 1, zz: 1, xz: 0}\n"
+                         "  command_limits: {rotor_speed_radps: [0, 1], collective_deg: [0, 1], surface_deflection_deg: [0, 1]}\n"
                          "  tilt_schedule: {speed_mps: [0, 50], tilt_deg: [0, 90]}\n"
                          "  components:\n    - type: jet_engine\n";
   EXPECT_NE(test::config_error_of([&] { load_aircraft_file(path.string()); })

@@ -28,6 +28,8 @@ namespace evtol {
 namespace {
 
 namespace msg = evtol_msgs::msg;
+
+double deg_to_rad(double deg) { return deg * (3.14159265358979323846 / 180.0); }
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
 template <class PubSub, class T>
@@ -231,8 +233,49 @@ TEST_F(CommandTest, MalformedCommandsAreRejectedWithTheFieldNamed) {
   m = to_msg(good, 1, 0, 0, true, "x");
   m.rotor_speed_radps()[4] = -1.0;
   EXPECT_FALSE(from_msg(m, aircraft, out, &error));
-  EXPECT_EQ(error, "ActuatorCommand.rotor_speed_radps[4] is negative");
+  EXPECT_EQ(error,
+            "ActuatorCommand.rotor_speed_radps[4] = -1 outside 0..157, the aircraft file's "
+            "command_limits.rotor_speed_radps");
   EXPECT_EQ(out.rotor_speed_radps, before.rotor_speed_radps);  // nothing applied
+}
+
+// Finite commands beyond what the aircraft file allows (the echo controller at 600 rad/s once
+// crashed the sim inside the tip-loss factor; collective 1e6 deg was applied as a wrapped
+// angle): refused whole, naming the field, its value and the limit with its key.
+TEST_F(CommandTest, CommandsOutsideTheAircraftsLimitsAreRefusedNamingTheLimit) {
+  const AircraftControls good = controls();
+  AircraftControls out = aircraft.make_controls();
+  const AircraftControls before = out;
+  std::string error;
+  msg::ActuatorCommand m = to_msg(good, 1, 0, 0, true, "x");
+  m.rotor_speed_radps()[0] = 600.0;
+  EXPECT_FALSE(from_msg(m, aircraft, out, &error));
+  EXPECT_EQ(error,
+            "ActuatorCommand.rotor_speed_radps[0] = 600 outside 0..157, the aircraft file's "
+            "command_limits.rotor_speed_radps");
+  m = to_msg(good, 1, 0, 0, true, "x");
+  m.rotor_collective_rad()[5] = deg_to_rad(1e6);
+  EXPECT_FALSE(from_msg(m, aircraft, out, &error));
+  EXPECT_EQ(error,
+            "ActuatorCommand.rotor_collective_rad[5] = 17453.3 (1e+06 deg) outside -10..50 deg, the aircraft "
+            "file's command_limits.collective_deg");
+  m = to_msg(good, 1, 0, 0, true, "x");
+  m.tilt_rad()[2] = deg_to_rad(96.0);
+  EXPECT_FALSE(from_msg(m, aircraft, out, &error));
+  EXPECT_EQ(error, "ActuatorCommand.tilt_rad[2] = 1.67552 (96 deg) outside -10..95 deg, the aircraft file's the "
+                   "rotor's tilt.range_deg");
+  m = to_msg(good, 1, 0, 0, true, "x");
+  m.surface_deflection_rad()[1] = -1e6;
+  EXPECT_FALSE(from_msg(m, aircraft, out, &error));
+  EXPECT_NE(error.find("ActuatorCommand.surface_deflection_rad[1] = -1e+06"), std::string::npos) << error;
+  EXPECT_EQ(out.rotor_speed_radps, before.rotor_speed_radps);  // nothing applied
+  // The ends themselves are commands the aircraft takes, also as the degrees a wire carries.
+  m = to_msg(good, 1, 0, 0, true, "x");
+  m.rotor_speed_radps()[0] = 157.0;
+  m.rotor_collective_rad()[0] = deg_to_rad(50.0);
+  m.tilt_rad()[0] = deg_to_rad(-10.0);
+  m.surface_deflection_rad()[0] = deg_to_rad(25.0);
+  EXPECT_TRUE(from_msg(m, aircraft, out, &error)) << error;
 }
 
 // The registered names are the IDL's scoped names, what any conforming IDL compiler (Cyclone's

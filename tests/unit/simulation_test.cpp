@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_core/math/units.h"
+#include "sim_core/sim/divergence_guard.h"
 #include "support/config_error.h"
 
 namespace evtol {
@@ -112,7 +113,7 @@ TEST_F(GroundSim, ControlsOfTheWrongSizeAreRefused) {
     sim.set_controls(c);
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "controls: tilt_rad has 5 entries, the aircraft has 6");
+    EXPECT_STREQ(e.what(), "controls: tilt_rad: 5 entries, the aircraft 'paper_evtol' has 6");
   }
   c = sim.aircraft().make_controls();
   c.rotor_speed_radps[0] = -1.0;
@@ -184,6 +185,52 @@ TEST(HoverSim, TheTrimmedInitialConditionHolds) {
   EXPECT_FALSE(t.loads.weight_on_wheels);
   // Hover: the rotors carry the weight, about 3.27 kN each (DESIGN.md: ~3.3 kN).
   for (double T : t.rotor_thrust_n) EXPECT_NEAR(T, 2000.0 * kGravity_mps2 / 6.0, 300.0);
+}
+
+// No command the aircraft accepts crashes the physics (issue 21: 600 rad/s, then finite and
+// non-negative, once ended in a SIGSEGV). From hover, each of 12 seeded commands with every
+// value drawn from the ends and the inside of its command_limits range flies 25 frames (0.5 s):
+// the steps either go on with a finite state or stop with DivergenceError; nothing else.
+// Both shipped aircraft: the paper's (with its powertrain) and the quad (rotor speed as commanded).
+TEST(CommandEnvelope, EveryCommandWithinTheLimitsFliesOrStopsCleanly) {
+  for (const char* aircraft : {"paper_evtol.yaml", "quad_tiltrotor.yaml"}) {
+    Scenario sc = load_scenario_file(kScenarios + "paper_hover.yaml");
+    sc.aircraft_file = std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/" + aircraft;
+    Simulation sim(sc);
+    const CommandLimits& l = sim.aircraft().params().command_limits;
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;  // SplitMix64 (Steele et al. 2014): seeded, portable
+    auto uniform = [&] {
+      state += 0x9E3779B97F4A7C15ull;
+      std::uint64_t z = state;
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    auto pick = [&](const CommandRange& r) {  // an end a third of the time each, else inside
+      const double u = uniform();
+      return u < 1.0 / 3.0 ? r.min : u < 2.0 / 3.0 ? r.max : r.min + uniform() * (r.max - r.min);
+    };
+    int diverged = 0;
+    for (int k = 0; k < 12; ++k) {
+      sim.reset();
+      AircraftControls c = sim.initial_controls();
+      for (std::size_t i = 0; i < c.rotor_speed_radps.size(); ++i) {
+        c.rotor_speed_radps[i] = pick(l.rotor_speed_radps);
+        c.rotor_collective_rad[i] = pick(l.collective_rad);
+        c.tilt_cmd_rad[i] = pick(l.tilt_rad[i]);
+      }
+      for (double& d : c.deflection_rad) d = pick(l.deflection_rad);
+      ASSERT_NO_THROW(sim.set_controls(c));
+      try {
+        for (int f = 0; f < 25; ++f) sim.step_frame();
+        EXPECT_TRUE(sim.state().allFinite()) << aircraft << " command " << k;
+      } catch (const DivergenceError& e) {
+        ++diverged;
+        EXPECT_TRUE(sim.state().allFinite()) << "the state kept is the last good one: " << e.what();
+      }
+    }
+    RecordProperty(std::string(aircraft) + "_diverged", diverged);
+  }
 }
 
 }  // namespace
