@@ -44,6 +44,7 @@ EstimatorParams read_estimator(const ConfigNode& n) {
   p.height_gain_per_s = r.positive("height_gain_per_s");
   p.climb_gain_per_s2 = r.positive("climb_gain_per_s2");
   p.gnss_latency_s = r.non_negative("gnss_latency_s");
+  p.gnss_height_on_ground_m = r.non_negative("gnss_height_on_ground_m");
   p.acceleration_filter_s = r.positive("acceleration_filter_s");
   const ConfigNode field = r.required("magnetic_field_ned_gauss");
   const std::vector<double> m = field.as_doubles();

@@ -18,7 +18,12 @@ double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 }  // namespace
 
-Estimator::Estimator(const EstimatorParams& p, double initial_height_m) : p_(p), initial_height_m_(initial_height_m) {}
+Estimator::Estimator(const EstimatorParams& p, double initial_height_m, std::optional<double> home_altitude_msl_m)
+    : p_(p), initial_height_m_(initial_height_m), home_altitude_msl_m_(home_altitude_msl_m) {}
+
+double Estimator::gnss_height_above_home(const SensorFrame& s) const {
+  return s.gnss.position.altitude_msl_m - *home_altitude_msl_m_ - p_.gnss_height_on_ground_m;
+}
 
 void Estimator::initialise(const SensorFrame& s) {
   // Level from the specific force (steady at the first sample: on the ground or in
@@ -44,11 +49,24 @@ void Estimator::initialise(const SensorFrame& s) {
   }
   vel_history_.fill(e_.vel_ned_mps);
   history_count_ = kHistory;
+  if (home_altitude_msl_m_ && s.gnss.fix_type >= 3) {
+    const double h = gnss_height_above_home(s);
+    if (h > kJoinHeight_m || s.gnss.vel_ned_mps.head<2>().norm() > kJoinSpeed_mps) {
+      e_.joined_in_air = true;
+      e_.height_m = h;
+      baro_reference_m_ = s.baro.pressure_altitude_m - h;
+      reference_sum_m_ = baro_reference_m_;
+      reference_fixes_ = 1;
+      gnss_vertical_sigma_m_ = s.gnss.vertical_accuracy_m;
+      e_.height_reference_sigma_m = gnss_vertical_sigma_m_;
+    }
+  }
   initialised_ = true;
 }
 
 void Estimator::update(const SensorFrame& s) {
-  if (!initialised_) {
+  const bool first_update = !initialised_;
+  if (first_update) {
     last_time_ns_ = s.time_ns;
     initialise(s);
   }
@@ -115,6 +133,15 @@ void Estimator::update(const SensorFrame& s) {
   }
   history_head_ = (history_head_ + 1) % kHistory;
   vel_history_[static_cast<std::size_t>(history_head_)] = e_.vel_ned_mps;
+
+  // Joined in the air: each fix refines the barometer's reference (see the header).
+  if (e_.joined_in_air && new_fix && reference_fixes_ > 0 && !first_update) {
+    const double h_now = gnss_height_above_home(s) + e_.climb_rate_mps * p_.gnss_latency_s;
+    reference_sum_m_ += s.baro.pressure_altitude_m - h_now;
+    ++reference_fixes_;
+    baro_reference_m_ = reference_sum_m_ / reference_fixes_;
+    e_.height_reference_sigma_m = gnss_vertical_sigma_m_ / std::sqrt(static_cast<double>(reference_fixes_));
+  }
 
   // Height and climb rate: vertical acceleration, baro height, GNSS climb rate (in vel).
   const double h_baro = s.baro.pressure_altitude_m - baro_reference_m_ + initial_height_m_;

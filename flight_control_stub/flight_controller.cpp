@@ -50,7 +50,9 @@ const char* to_string(Mode m) {
 }
 
 FlightController::FlightController(ControllerConfig config, Mission mission)
-    : c_(std::move(config)), mission_(std::move(mission)), est_(c_.estimator, mission_.start_height_m) {
+    : c_(std::move(config)),
+      mission_(std::move(mission)),
+      est_(c_.estimator, mission_.start_height_m, mission_.home_altitude_msl_m) {
   validate_mission(mission_, c_);
   out_.controls.rotor_speed_radps.assign(static_cast<std::size_t>(c_.rotor_count()), 0.0);
   out_.controls.rotor_collective_rad.assign(static_cast<std::size_t>(c_.rotor_count()), c_.landing.idle_collective_rad);
@@ -82,6 +84,83 @@ void FlightController::abort(const std::string& reason) {
   reached_ = false;
 }
 
+namespace {
+
+// Distance of `v` from the interval between a and b.
+double outside(double v, double a, double b) { return std::max({0.0, std::min(a, b) - v, v - std::max(a, b)}); }
+
+// Distance of heading `psi` from the turn the ramp makes from `from` to `to` (the shorter way).
+double outside_turn(double psi, double from, double to) {
+  const double turn = wrap_pi(to - from), off = wrap_pi(psi - from);
+  if (turn >= 0.0 ? (off >= 0.0 && off <= turn) : (off <= 0.0 && off >= turn)) return 0.0;
+  return std::min(std::abs(wrap_pi(psi - from)), std::abs(wrap_pi(psi - to)));
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+void FlightController::first_sample(const Estimate& e) {
+  const std::string name = "mission " + mission_.name;
+  if (!e.joined_in_air) {
+    if (!mission_.home_altitude_msl_m) {
+      tel_.join_message = name + " states no home_altitude_msl_m: heights are above this first sample, which is "
+                                 "taken to be on the ground (a controller started in the air cannot tell a hover from "
+                                 "the ground without it)";
+    }
+    return;
+  }
+  airborne_ = true;
+  double psi = wrap_pi(e.euler.yaw_rad);
+  if (psi < 0.0) psi += 2.0 * kPi;
+  const double w0 = c_.max_tilt_rad > 0.0 ? c_.scheduled_tilt_rad(e.airspeed_mps) / c_.max_tilt_rad : 0.0;
+  const double v_fwd = e.vel_ned_mps.x() * std::cos(psi) + e.vel_ned_mps.y() * std::sin(psi);
+  const double speed = (1.0 - w0) * v_fwd + w0 * e.airspeed_mps;
+  const std::string state = "joined in the air at " + fixed(e.height_m, 1) + " m above home (+-" +
+                            fixed(e.height_reference_sigma_m, 1) + " m), " + fixed(speed, 1) + " m/s, heading " +
+                            fixed(std::fmod(std::round(rad_to_deg(psi)), 360.0), 0) + " deg";
+  // The leg that fits: the one whose ramp, from the previous leg's targets to its own, passes
+  // closest to the state (in units of twice the profile's tolerances); the later one of equals,
+  // as the mission moves forward. Never a take-off.
+  const Profile& p = c_.profile;
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_leg = mission_.legs.size();
+  double prev_speed = 0.0, prev_height = 0.0, prev_heading = psi;
+  for (std::size_t i = 0; i < mission_.legs.size(); ++i) {
+    const Leg& l = mission_.legs[i];
+    const double to_speed = l.kind == LegKind::kLand ? 0.0 : l.speed_mps;
+    const double to_height = l.kind == LegKind::kLand ? 0.0 : l.height_m;
+    const double to_heading = l.kind == LegKind::kLand ? prev_heading : l.heading_rad;
+    if (l.kind != LegKind::kTakeoff) {
+      const double ds = outside(speed, prev_speed, to_speed) / (2.0 * p.speed_tolerance_mps);
+      const double dh = outside(e.height_m, prev_height, to_height) / (2.0 * p.height_tolerance_m);
+      const double dpsi = outside_turn(psi, i == 0 ? to_heading : prev_heading, to_heading) / (2.0 * p.heading_tolerance_rad);
+      const double d = std::sqrt(ds * ds + dh * dh + dpsi * dpsi);
+      if (d <= best + 1e-9) best = d, best_leg = i;
+    }
+    prev_speed = to_speed, prev_height = to_height, prev_heading = to_heading;
+  }
+  speed_ref_ = std::max(speed, 0.0);
+  height_ref_ = e.height_m;
+  heading_ref_ = wrap_pi(psi);
+  tilt_cmd_ = c_.scheduled_tilt_rad(speed_ref_);
+  if (best_leg < mission_.legs.size() && best <= 3.0) {
+    leg_ = best_leg;
+    const Leg& l = mission_.legs[leg_];
+    tel_.join_message = state + ": resuming " + name + " at leg " + std::to_string(leg_) + " (" + to_string(l.kind) +
+                        ", line " + std::to_string(l.line) + ")";
+  } else {
+    tel_.join_message = state + ": no leg of " + name + " fits the state";
+    abort(state + ", no leg of the mission fits");
+  }
+}
+
 const ControllerOutput& FlightController::step(const SensorFrame& s) {
   est_.update(s);
   const Estimate& e = est_.estimate();
@@ -91,6 +170,7 @@ const ControllerOutput& FlightController::step(const SensorFrame& s) {
     height_ref_ = e.height_m;
     heading_ref_ = mission_.starts_on_ground ? e.euler.yaw_rad : mission_.start_heading_rad;
     tilt_cmd_ = c_.scheduled_tilt_rad(speed_ref_);
+    if (mission_.starts_on_ground) first_sample(e);
   } else {
     dt = std::clamp(e.time_s - last_time_s_, 0.0, 0.1);
   }
@@ -181,7 +261,9 @@ void FlightController::advance_leg(const Estimate& e, double dt) {
       } else {
         out_.mode = Mode::kDeceleration;
       }
-      if (e.height_m < c_.landing.touchdown_height_m && std::abs(e.climb_rate_mps) < 0.3) {
+      // Joined in the air, the height above home carries the GNSS reference's error: 3 sigma more.
+      const double touchdown_m = c_.landing.touchdown_height_m + 3.0 * e.height_reference_sigma_m;
+      if (e.height_m < touchdown_m && std::abs(e.climb_rate_mps) < 0.3) {
         touchdown_time_s_ += dt;
       } else {
         touchdown_time_s_ = 0.0;

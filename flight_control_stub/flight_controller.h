@@ -22,6 +22,14 @@
 // and turn limits), takes off, lands (touchdown by the estimated height and climb
 // rate, then spool-down and disarm) and aborts to a hover at the current height when
 // a leg overruns max_leg_s or the attitude leaves the envelope; the reason is kept.
+//
+// Joining in the air: a controller whose first sample is airborne (Estimator: GNSS height
+// above the mission's home, or ground speed) never takes off. It holds the state it found
+// (speed, height, heading as references, the tilt of the schedule at that speed) and
+// resumes the mission at the leg whose ramp, from the previous leg's targets to its own,
+// passes closest to that state; if none is within 3 units (twice the profile's
+// tolerances), it aborts to a hover at the current height. Telemetry::join_message says
+// which.
 
 #include <optional>
 #include <string>
@@ -53,6 +61,9 @@ struct Telemetry {
   double speed_mps = 0.0;  // the blended speed the laws hold
   bool finished = false;  // landed and disarmed, or the last (fly) leg held
   std::optional<std::string> abort_reason;
+  // Set at the first sample: where a controller that joined in the air resumed the mission
+  // (or why it holds a hover), or why it cannot know it is on the ground.
+  std::optional<std::string> join_message;
 };
 
 class FlightController {
@@ -74,6 +85,7 @@ class FlightController {
     double mr_speed = 0, mr_climb = 0, mr_pitch = 0, mr_roll = 0, mr_yaw = 0;
     double fw_speed = 0, fw_climb = 0, fw_pitch = 0, fw_roll = 0;
   };
+  void first_sample(const Estimate& e);
   void advance_leg(const Estimate& e, double dt);
   void compute_controls(const Estimate& e, double dt);
   double ff(const std::vector<double>& table, double speed) const;

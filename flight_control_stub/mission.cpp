@@ -46,6 +46,11 @@ Mission load_mission_file(const std::string& path) {
     m.start_heading_rad = heading_deg(s.required("heading_deg"));
     s.finish();
   }
+  if (auto h = r.optional("home_altitude_msl_m")) {
+    m.home_altitude_msl_m = h->as_double();
+    if (!(*m.home_altitude_msl_m > -500.0 && *m.home_altitude_msl_m < 9000.0)) h->fail("expected an altitude in (-500, 9000) m");
+    if (!m.starts_on_ground) h->fail("a mission that starts in the air has no take-off point (start: ground only)");
+  }
   const ConfigNode legs = r.required("legs");
   if (!legs.is_sequence() || legs.elements().empty()) legs.fail("expected a non-empty list of legs");
   double speed = m.start_speed_mps, height = m.start_height_m, heading = m.start_heading_rad;

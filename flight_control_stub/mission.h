@@ -4,6 +4,7 @@
 //   mission:
 //     name: paper_profile
 //     start: ground                 # or {height_m: H, speed_mps: V, heading_deg: PSI}
+//     home_altitude_msl_m: 520      # optional: the take-off point's ground altitude
 //     legs:
 //       - {takeoff: {height_m: 30}}
 //       - {fly: {speed_mps: 0, height_m: 100, hold_s: 5}}
@@ -17,7 +18,13 @@
 // while the nacelles are up). Heights are above the take-off point.
 // validate_mission() refuses, before take-off, what the configured aircraft cannot
 // fly, naming the leg and the key.
+// home_altitude_msl_m lets a controller that starts while the vehicle flies (a restart, a
+// standby taking over) know its height above the take-off point from GNSS, and resume the
+// mission at the leg that fits the state instead of taking off in the air
+// (FlightController, "Joining in the air"). Without it such a controller cannot tell a
+// hover from the ground and says so.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +44,7 @@ struct Mission {
   std::string name, file;
   bool starts_on_ground = true;
   double start_height_m = 0.0, start_speed_mps = 0.0, start_heading_rad = 0.0;
+  std::optional<double> home_altitude_msl_m;
   std::vector<Leg> legs;
 };
 

@@ -9,6 +9,10 @@ namespace evtol::fcs {
 void ProgressLog::report(const FlightController& fc, const ControllerOutput& out, const std::string& mission_name) {
   const Estimate& e = fc.estimate();
   const Telemetry& t = fc.telemetry();
+  if (t.join_message && !join_) {
+    spdlog::warn("t {:7.1f} s  {}", e.time_s, *t.join_message);
+    join_ = true;
+  }
   if (!mode_ || *mode_ != out.mode) {
     spdlog::info("t {:7.1f} s  {:<15}  leg {}  height {:6.1f} m  airspeed {:5.1f} m/s  pitch {:5.1f} deg  tilt {:4.1f} deg",
                  e.time_s, to_string(out.mode), t.leg, e.height_m, e.airspeed_mps, rad_to_deg(e.euler.pitch_rad),

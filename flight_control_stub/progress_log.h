@@ -1,7 +1,7 @@
 #pragma once
 // The runners' progress lines (evtol_stub, evtol_stub_fc): one when the mode changes
-// (sim time, mode, leg, estimated height, airspeed, pitch, tilt command), the abort reason
-// once, the end of the mission once.
+// (sim time, mode, leg, estimated height, airspeed, pitch, tilt command), the join message,
+// the abort reason and the end of the mission once each.
 
 #include <optional>
 #include <string>
@@ -17,7 +17,7 @@ class ProgressLog {
 
  private:
   std::optional<Mode> mode_;
-  bool abort_ = false, finish_ = false;
+  bool abort_ = false, finish_ = false, join_ = false;
 };
 
 }  // namespace evtol::fcs

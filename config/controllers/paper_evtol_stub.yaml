@@ -37,6 +37,10 @@ controller:
     height_gain_per_s: 1.0
     climb_gain_per_s2: 0.3
     gnss_latency_s: 0.1            # as config/sensors/hil_default.yaml
+    # The GNSS antenna (at the CG in the sensor model) above the ground with the aircraft on
+    # its gear: the contacts 1.1 m below the CG less the 4.9 cm static sink (aircraft file).
+    # For a controller that joins in the air (estimator.h): heights above home.
+    gnss_height_on_ground_m: 1.05
     acceleration_filter_s: 0.3
     magnetic_field_ned_gauss: [0.213, 0.015, 0.436]   # the world model at the field
   multirotor:

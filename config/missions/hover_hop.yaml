@@ -3,6 +3,7 @@
 mission:
   name: hover_hop
   start: ground
+  home_altitude_msl_m: 520   # the take-off point: the scenarios' origin (scenarios/paper_ground.yaml)
   legs:
     - {takeoff: {height_m: 20}}
     - {fly: {hold_s: 3}}

@@ -4,6 +4,7 @@
 mission:
   name: paper_profile
   start: ground
+  home_altitude_msl_m: 520   # the take-off point: the scenarios' origin (scenarios/paper_ground.yaml)
   legs:
     - {takeoff: {height_m: 30}}
     - {fly: {speed_mps: 0, height_m: 100, hold_s: 5}}

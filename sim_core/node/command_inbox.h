@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <iterator>
 #include <mutex>
+#include <utility>
 #include <optional>
 #include <set>
 
@@ -50,8 +51,13 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
                              const std::string& why) { rejections_.add(topic, writer, n, why); };
     while (dds::take_next_sample_noting_refusals(reader, &c, &info, refused) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || c.vehicle_id() != vehicle_) continue;
+      if (!info.valid_data) continue;
       std::lock_guard<std::mutex> lock(mutex_);
+      if (c.vehicle_id() != vehicle_) {  // another vehicle's: not ours, counted for the sim's messages
+        ++other_vehicle_;
+        last_other_vehicle_ = c.vehicle_id();
+        continue;
+      }
       if (ours_.insert(info.publication_handle).second) recount();
       // Late: the first answer to a frame that is already over. Repeated answers to a frame
       // (a controller answers each republished frame while the sim holds) are not late.
@@ -137,6 +143,11 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     return late_;
   }
+  // Commands seen for other vehicles (ignored), and the last one's vehicle_id.
+  std::pair<std::uint64_t, std::uint32_t> other_vehicle() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return {other_vehicle_, last_other_vehicle_};
+  }
 
  private:
   static constexpr std::size_t kAnsweredRing = 64;
@@ -149,6 +160,8 @@ class CommandInbox : public eprosima::fastdds::dds::DataReaderListener {
   std::uint64_t answered_[kAnsweredRing] = {};
   std::set<eprosima::fastrtps::rtps::InstanceHandle_t> alive_writers_, ours_;
   int alive_ = 0;  // alive writers that have commanded this vehicle
+  std::uint64_t other_vehicle_ = 0;
+  std::uint32_t last_other_vehicle_ = 0;
 
   void recount() {  // under mutex_
     int n = 0;

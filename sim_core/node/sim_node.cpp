@@ -84,6 +84,12 @@ class SimNode {
          {dds_->reader(dds_->topic<msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsReader, &commands_),
           dds_->reader(dds_->topic<msg::SimControlPubSubType>(dds::kSimControlTopic), dds::kControlReader, &controls_in_)}) {
       peers_.watch(r->get_topicdescription()->get_name(), r->get_topicdescription()->get_type_name(), r->get_qos());
+      if (r->get_topicdescription()->get_name() == dds::kActuatorsTopic) {
+        const auto lease = r->get_qos().liveliness().lease_duration;
+        verdict_ns_ = lease == eprosima::fastrtps::c_TimeInfinite
+                          ? 0
+                          : static_cast<std::int64_t>(lease.seconds) * 1000000000 + lease.nanosec;
+      }
     }
     sim_.set_profiler(&timer_);
     last_good_ = sim_.initial_controls();
@@ -235,8 +241,29 @@ class SimNode {
     last_start_ns_ = 0;
     last_command_ns_ = 0;
     const std::int64_t t_pub = publish_frame_start();
-    const std::int64_t timeout_at = t_pub + static_cast<std::int64_t>(sim_.scenario().command_timeout_s * 1e9);
+    std::int64_t timeout_at = t_pub + static_cast<std::int64_t>(sim_.scenario().command_timeout_s * 1e9);
+    bool verdict_waited = false;
     std::int64_t republish_at = t_pub + sim_.frame_ns();
+    // What arrived while waiting and was not an answer, for the timeout's message.
+    const auto other0 = commands_.other_vehicle();
+    const std::uint64_t refused0 = stats_.bad_commands;
+    std::uint64_t earlier = 0, last_earlier = 0;
+    const auto received = [&] {
+      const auto other = commands_.other_vehicle();
+      std::string r;
+      const auto add = [&](const std::string& part) { r += (r.empty() ? "" : "; ") + part; };
+      if (other.first > other0.first) {
+        add(std::to_string(other.first - other0.first) + " command(s) for another vehicle (last: vehicle " +
+            std::to_string(other.second) + "; this sim is vehicle " + std::to_string(sim_.scenario().vehicle_id) + ")");
+      }
+      if (earlier > 0) {
+        add(std::to_string(earlier) + " answer(s) to earlier frames (last: frame " + std::to_string(last_earlier) + ")");
+      }
+      if (stats_.bad_commands > refused0) {
+        add(std::to_string(stats_.bad_commands - refused0) + " refused (last: " + last_rejection_ + ")");
+      }
+      return r.empty() ? std::string(", nothing received") : ", received and ignored: " + r;
+    };
     for (;;) {
       const auto c = commands_.wait_newer(seen_, std::min(timeout_at, republish_at));
       if (c) {
@@ -258,16 +285,30 @@ class SimNode {
           run_steps(last_good_, nullptr);
           return true;
         }
-        continue;  // an answer to an earlier frame
+        ++earlier;  // an answer to an earlier frame
+        last_earlier = c->command.answers_frame();
+        continue;
       }
       if (controls_in_.pending() || stop_->load()) return false;
       if (!commands_.present()) return false;  // back to holding
       const std::int64_t now = monotonic_ns();
+      if (now >= timeout_at && !verdict_waited && verdict_ns_ > 0 && !on_fallback_) {
+        // The controller is still alive to DDS but silent: it may have died within its
+        // liveliness lease. Wait one lease for DDS's verdict before the timeout policy, so
+        // that a controller that died leaves the frame held for the next one (which then
+        // continues exactly where it answered) and only one alive but silent meets the policy.
+        // Once on the fallback, the next frames' timeouts are the plain ones.
+        verdict_waited = true;
+        timeout_at = now + verdict_ns_;
+        continue;
+      }
       if (now >= timeout_at) {
         ++stats_.timeouts;
         ++stats_.missed;
-        const std::string within = "lockstep: no command for frame " + std::to_string(k) + " within " +
-                                   std::to_string(sim_.scenario().command_timeout_s) + " s: ";
+        char limit[96];
+        std::snprintf(limit, sizeof limit, " within %g s%s", sim_.scenario().command_timeout_s,
+                      verdict_waited ? " and one liveliness lease more (the controller stays alive to DDS)" : "");
+        const std::string within = "lockstep: no command for frame " + std::to_string(k) + limit + received() + ": ";
         switch (policy_.lockstep_timeout(k)) {
           case TimeoutPolicyKind::kHoldLast:
             note_fallback(within + "holding the last command");
@@ -278,8 +319,7 @@ class SimNode {
             run_steps(sim_.initial_controls(), nullptr);
             return true;
           case TimeoutPolicyKind::kStop:
-            spdlog::error("lockstep: no command for frame {} within {} s: stopping (timeout policy 'stop')", k,
-                          sim_.scenario().command_timeout_s);
+            spdlog::error("{}stopping (timeout policy 'stop')", within);
             drain_transitions();
             return false;
         }
@@ -545,6 +585,7 @@ class SimNode {
   bool on_fallback_ = false, rt_round_trip_done_ = false;
   bool readers_reached_ = false;
   bool diverged_ = false;
+  std::int64_t verdict_ns_ = 0;  // the command reader's liveliness lease (0: infinite)
   std::uint64_t seen_ = 0, idle_count_ = 0, rt_frame_ = 0;
   std::uint32_t last_request_ = 0;
   std::int64_t next_frame_ns_ = 0, last_start_ns_ = 0, last_command_ns_ = 0, t_pub_ = 0;

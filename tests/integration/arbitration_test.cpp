@@ -1,4 +1,4 @@
-// Two controllers of one vehicle: a primary and a standby evtol_stub fly the hover hop with
+// Controllers that come and go. Two controllers of one vehicle: a primary and a standby evtol_stub fly the hover hop with
 // exclusive ownership of the command topic (strengths 20 and 10). The sim applies only the
 // primary's commands; when the primary dies in the air (SIGKILL, no goodbye), it misses the
 // command topic's deadline, the standby owns the topic within it and the hop lands. Judged by what the sim reports: the
@@ -108,6 +108,47 @@ TEST(Arbitration, TheStandbyTakesOverWhenThePrimaryDiesAndTheHopLands) {
   // Back on the ground: the standby flew the rest of the hop.
   EXPECT_LT(last_height_m(test::read_file((dir / "state.csv").string())), 1.6) << log;  // the CG at rest: 1.1 m
   EXPECT_NE(standby->log().find("mission hover_hop finished"), std::string::npos) << standby->log();
+  fs::remove_all(dir);
+}
+
+// Issue 21's reproduction: the only controller is killed in the air and a new stub is started
+// with the same mission. The sim holds the frame (the dead controller's liveliness goes before
+// the command timeout's verdict wait ends: no frame runs on the fallback); the new stub finds
+// itself in the air (GNSS height above the mission's home), never takes off, resumes the hop at
+// the leg that fits (its landing) and lands.
+TEST(Arbitration, AControllerStartedInTheAirResumesTheMissionInsteadOfTakingOff) {
+  const fs::path dir = fs::temp_directory_path() / ("evtol_rejoin_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  dds::Participant probe(dds::default_profiles_file(), test::test_domain(), "rejoin_probe");
+  test::Latest<msg::SimStatus> status;
+  probe.reader(probe.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
+  auto first = stub(dir, "first", 0);
+  test::Process sim({EVTOL_SIM_EXE, "--scenario", kSource + "/config/scenarios/paper_ground.yaml", "--mode", "lockstep",
+                     "--domain", std::to_string(test::test_domain()), "--state-log", (dir / "state.csv").string(),
+                     "--frames", "4000"},
+                    (dir / "sim.log").string());
+  const auto until = [&](auto pred, double s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
+    while (std::chrono::steady_clock::now() < end) {
+      if (auto st = status.last(); st && pred(*st)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  };
+  // 20 s into the hop: hovering at its 20 m.
+  ASSERT_TRUE(until([](const msg::SimStatus& s) { return s.frame() >= 1000; }, 90.0)) << sim.log();
+  first->signal(SIGKILL);
+  ASSERT_TRUE(until([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_HOLDING; }, 30.0)) << sim.log();
+  auto second = stub(dir, "second", 0);
+  EXPECT_EQ(sim.wait(120.0), 0) << sim.log();
+  const std::string log = sim.log();
+  EXPECT_EQ(log.find("no command for frame"), std::string::npos) << "a frame ran on the fallback:\n" << log;
+  const std::string second_log = second->log();
+  EXPECT_NE(second_log.find("joined in the air at"), std::string::npos) << second_log;
+  EXPECT_NE(second_log.find("resuming mission hover_hop at leg 2 (land"), std::string::npos) << second_log;
+  EXPECT_EQ(second_log.find("takeoff"), std::string::npos) << "a take-off in the air:\n" << second_log;
+  EXPECT_NE(second_log.find("mission hover_hop finished"), std::string::npos) << second_log;
+  EXPECT_LT(last_height_m(test::read_file((dir / "state.csv").string())), 1.6) << log;  // the CG at rest: 1.1 m
   fs::remove_all(dir);
 }
 

@@ -302,7 +302,13 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
   auto echo = start_echo("silent", {"--silent-after", "50"});
   EXPECT_EQ(sim->wait(30.0), 3) << sim->log();
   // 50 answers; one or two may have gone to frame 0 while the sim was holding it.
-  EXPECT_NE(sim->log().find("within 0.3 s: stopping (timeout policy 'stop')"), std::string::npos) << sim->log();
+  // The first silent frame waits one liveliness lease more for DDS's verdict (the echo stays
+  // alive), and says what it received meanwhile.
+  EXPECT_NE(sim->log().find("no command for frame"), std::string::npos) << sim->log();
+  EXPECT_NE(sim->log().find("within 0.3 s and one liveliness lease more (the controller stays alive to DDS), nothing "
+                            "received: stopping (timeout policy 'stop')"),
+            std::string::npos)
+      << sim->log();
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 20.0));
   EXPECT_NEAR(static_cast<double>(probe.status.last()->frame()), 50.0, 2.0);
   EXPECT_NE(probe.status.last()->message().find("command timeout"), std::string::npos);

@@ -241,5 +241,75 @@ TEST(FlightController, ALegThatOverrunsAbortsToAHoverWithTheReason) {
   EXPECT_TRUE(f.fc.output().armed);
 }
 
+// Joining in the air (issue 21): the stub flying the paper profile is replaced at `join_s` by
+// a new controller with the same mission, as a killed and restarted process would be. The
+// new one never takes off in the air: it finds its height above home from GNSS, resumes the
+// leg that fits, and lands the aircraft within the whole flight's acceptance (touchdown sink
+// under 1 m/s, at rest near home, mission finished without an abort).
+struct JoinCase {
+  double join_s;
+  const char* phase;
+  int resumed_leg;
+};
+
+void PrintTo(const JoinCase& c, std::ostream* os) { *os << c.phase << " at " << c.join_s << " s"; }
+
+class JoinInTheAir : public ::testing::TestWithParam<JoinCase> {};
+
+TEST_P(JoinInTheAir, TheReplacementResumesTheMissionAndLands) {
+  const JoinCase jc = GetParam();
+  InProcess f("config/scenarios/paper_ground.yaml", paper_config(), "config/missions/paper_profile.yaml");
+  f.run(jc.join_s);
+  const double true_height = -f.sim.truth().pos_ned_m.z() - 1.05;  // above the ground, as the stub counts
+  FlightController joined(paper_config(), load_mission_file(test::source_path("config/missions/paper_profile.yaml")));
+  double max_sink = 0.0, min_height = 1e9;
+  bool finished = false, took_off = false;
+  for (long k = 0; k < std::lround(600.0 / 0.02) && !finished; ++k) {
+    const ControllerOutput& out = joined.step(f.sim.sensors());
+    if (out.mode == Mode::kTakeoff) took_off = true;
+    AircraftControls u = out.controls;
+    if (!out.armed) std::fill(u.rotor_speed_radps.begin(), u.rotor_speed_radps.end(), 0.0);
+    f.sim.set_controls(u);
+    f.sim.step_frame();
+    const VehicleTruth& t = f.sim.truth();
+    min_height = std::min(min_height, -t.pos_ned_m.z());
+    if (-t.pos_ned_m.z() < 1.3) max_sink = std::max(max_sink, t.vel_ned_mps.z());
+    finished = joined.telemetry().finished;
+  }
+  const Telemetry& tel = joined.telemetry();
+  ASSERT_TRUE(tel.join_message.has_value());
+  std::printf("  %s at %.0f s (true height %.1f m): %s\n", jc.phase, jc.join_s, true_height, tel.join_message->c_str());
+  EXPECT_NE(tel.join_message->find("resuming mission paper_profile at leg " + std::to_string(jc.resumed_leg)),
+            std::string::npos)
+      << *tel.join_message;
+  EXPECT_TRUE(joined.estimate().joined_in_air);
+  EXPECT_FALSE(took_off) << "a take-off in the air";
+  EXPECT_FALSE(tel.abort_reason.has_value()) << *tel.abort_reason;
+  EXPECT_TRUE(finished) << "the mission did not finish in 600 s";
+  EXPECT_FALSE(joined.output().armed);
+  EXPECT_GT(min_height, 0.5) << "the aircraft went into the ground";
+  EXPECT_LT(max_sink, 1.0) << "touchdown sink";
+  const VehicleTruth& t = f.sim.truth();
+  EXPECT_LT(t.vel_ned_mps.norm(), 0.1) << "at rest";
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperProfile, JoinInTheAir,
+                         ::testing::Values(JoinCase{47.0, "hover", 2}, JoinCase{90.0, "transition", 2},
+                                           JoinCase{150.0, "cruise", 3}),
+                         [](const ::testing::TestParamInfo<JoinCase>& i) { return std::string(i.param.phase); });
+
+// Without the mission's home altitude a controller cannot tell a hover from the ground: it
+// says so at its first sample (and keeps today's take-off point: the first sample).
+TEST(JoinInTheAir, AMissionWithoutHomeSaysWhatTheControllerCannotKnow) {
+  Mission m = load_mission_file(test::source_path("config/missions/hover_hop.yaml"));
+  m.home_altitude_msl_m.reset();
+  InProcess f("config/scenarios/paper_ground.yaml", paper_config(), "config/missions/hover_hop.yaml");
+  FlightController fc(paper_config(), m);
+  fc.step(f.sim.sensors());
+  ASSERT_TRUE(fc.telemetry().join_message.has_value());
+  EXPECT_NE(fc.telemetry().join_message->find("states no home_altitude_msl_m"), std::string::npos);
+  EXPECT_FALSE(fc.estimate().joined_in_air);
+}
+
 }  // namespace
 }  // namespace evtol::fcs
