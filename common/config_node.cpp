@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace evtol {
@@ -15,6 +16,32 @@ std::string format_number(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+int line_of(const YAML::Node& n) { return n.Mark().is_null() ? 0 : n.Mark().line + 1; }
+
+// YAML 1.2 (3.2.1.1) requires a mapping's keys to be unique; yaml-cpp keeps every pair and
+// answers a lookup with the first, so a key given twice would be read silently as its first
+// value. Each map of the document is checked, with the path and both lines in the error.
+void check_unique_keys(const YAML::Node& n, const std::string& file, const std::string& path, int depth) {
+  if (depth > 64) throw ConfigError(file + ": " + path + ": nested more than 64 levels deep");
+  if (n.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(a non-scalar key)";
+      const auto [it, fresh] = seen.emplace(key, line_of(kv.first));
+      if (!fresh) {
+        throw ConfigError(file + ": " + join_path(path, key) + ": the key is given twice (lines " +
+                          std::to_string(it->second) + " and " + std::to_string(line_of(kv.first)) +
+                          "); each key may appear once");
+      }
+      check_unique_keys(kv.second, file, join_path(path, key), depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      check_unique_keys(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+    }
+  }
 }
 
 }  // namespace
@@ -33,7 +60,9 @@ ConfigNode ConfigNode::load_file(const std::string& path) {
 ConfigNode ConfigNode::from_string(const std::string& text, const std::string& file_label) {
   auto file = std::make_shared<const std::string>(file_label);
   try {
-    return ConfigNode(YAML::Load(text), file, "");
+    YAML::Node root = YAML::Load(text);
+    check_unique_keys(root, file_label, "", 0);
+    return ConfigNode(std::move(root), file, "");
   } catch (const YAML::Exception& e) {
     throw ConfigError(file_label + ": line " + std::to_string(e.mark.line + 1) +
                       ": YAML syntax error: " + e.msg);

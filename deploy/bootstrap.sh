@@ -12,7 +12,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libwebsocketpp-dev libasio-dev libssl-dev zlib1g-dev
   cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libfastrtps-dev libfastcdr-dev libtinyxml2-dev fastddsgen fastdds-tools
   valgrind xfoil python3 python3-matplotlib
   python3-can python3-canmatrix python3-serial
   chromium chromium-driver python3-selenium openssl

@@ -54,9 +54,12 @@ file(CONFIGURE OUTPUT ${gen_dir}/evtol_msgs/idl_text.h CONTENT "${idl_text}" @ON
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_files})
 
 # Participant, topic and QoS helper (our code, warnings on).
+# tinyxml2 (Fast DDS's own XML parser, libtinyxml2-dev): the profiles file is read once with it
+# first, so that malformed XML is refused naming its line (Fast DDS's loader does not say).
+find_package(tinyxml2 REQUIRED CONFIG)
 add_library(evtol_dds dds_context.cpp sample_guard.cpp qos_contract.cpp)
 target_include_directories(evtol_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_common evtol_warnings)
+target_link_libraries(evtol_dds PUBLIC evtol_msgs spdlog::spdlog PRIVATE evtol_common tinyxml2::tinyxml2 evtol_warnings)
 
 # The contract's plain types (contract/*.h: sensor frame, controls, vehicle truth, loads,
 # actuator layout), shared by the physics, the controller, the codecs and every node; no DDS.

@@ -5,6 +5,8 @@
 #include <mutex>
 #include <set>
 
+#include <tinyxml2.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
@@ -27,6 +29,10 @@ void load_profiles_once(const std::string& file) {
   std::lock_guard<std::mutex> lock(mutex);
   if (loaded.count(file)) return;
   if (!std::filesystem::exists(file)) throw DdsError("DDS profiles file not found: " + file);
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw DdsError(file + ": line " + std::to_string(doc.ErrorLineNum()) + ": not well-formed XML: " + doc.ErrorStr());
+  }
   if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(file + ": Fast DDS could not load this XML profiles file (see the Fast DDS log above)");
   }

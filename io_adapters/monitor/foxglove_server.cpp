@@ -157,9 +157,35 @@ void FoxgloveServer::Impl::accept_later(std::chrono::milliseconds delay) {
   });
 }
 
+namespace {
+
+// The request's head as it came (request line, headers, blank line), in bytes. websocketpp
+// checks its 16000-byte limit (http/constants.hpp, max_header_size) only while the head is
+// still incomplete, so a longer head that arrives whole in one read got through; the limit is
+// checked again here on the whole head.
+std::size_t head_bytes(const WsServer::connection_type& con) {
+  const auto& r = con.get_request();
+  std::size_t n = r.get_method().size() + 1 + r.get_uri().size() + 1 + r.get_version().size() + 2 + 2;
+  for (const auto& [name, value] : r.get_headers()) n += name.size() + 2 + value.size() + 2;
+  return n;
+}
+
+bool head_too_large(WsServer::connection_type& con) {
+  if (head_bytes(con) <= websocketpp::http::max_header_size) return false;
+  con.set_status(status::request_header_fields_too_large);  // RFC 6585, 5
+  con.replace_header("Content-Type", "text/plain");
+  con.replace_header("Connection", "close");
+  con.set_body("the request's head is " + std::to_string(head_bytes(con)) + " bytes, more than " +
+               std::to_string(websocketpp::http::max_header_size) + "\n");
+  return true;
+}
+
+}  // namespace
+
 bool FoxgloveServer::Impl::on_validate(Hdl h) {
   const Connection con = connection(std::move(h));
   if (!con) return false;
+  if (head_too_large(*con)) return false;
   const auto refuse = [&](const std::string& expected) {
     con->set_status(status::bad_request);
     con->replace_header("Content-Type", "text/plain");
@@ -211,7 +237,9 @@ void FoxgloveServer::Impl::on_http(Hdl h) {
     con->set_body(body);
   };
   const std::string resource = con->get_resource();
-  if (con->get_request().get_method() != "GET") {
+  if (head_too_large(*con)) {
+    count(&FoxgloveStats::protocol_errors);
+  } else if (con->get_request().get_method() != "GET") {
     con->replace_header("Allow", "GET");
     reply(status::method_not_allowed, "text/plain", "only GET\n");
   } else if (resource == "/" || resource == "/index.html") {

@@ -80,11 +80,23 @@ class Parser {
     bool first = true, data_end = false;
     std::uint32_t crc = mcap_crc32(0, b_.data(), 8);
     while (i < b_.size()) {
-      if (b_.size() - i < 9) break;  // a record header cut off: truncated
+      if (b_.size() - i < 9) {  // a record header cut off: truncated
+        c_.stopped = "byte " + std::to_string(i) + ": a record header (9 bytes) cut off, " +
+                     std::to_string(b_.size() - i) + " left";
+        break;
+      }
       const std::uint8_t op = b_[i];
       std::uint64_t len = 0;
       for (int k = 0; k < 8; ++k) len |= static_cast<std::uint64_t>(b_[i + 1 + k]) << (8 * k);
-      if (len > b_.size() - i - 9) break;  // content cut off: truncated
+      if (len > b_.size() - i - 9) {  // content cut off: truncated, or not a record at all
+        c_.stopped = "byte " + std::to_string(i) + ": a record (opcode " + std::to_string(op) + ") of " +
+                     std::to_string(len) + " bytes runs past the end of the file, " + std::to_string(b_.size() - i - 9) +
+                     " left: truncated or corrupt";
+        if (first && op != static_cast<std::uint8_t>(McapOp::kHeader)) {
+          throw McapError(name_ + ": " + c_.stopped + "; the first record after the magic must be the header (opcode 0x01)");
+        }
+        break;
+      }
       if (first && op != static_cast<std::uint8_t>(McapOp::kHeader)) {
         throw McapError(name_ + ": byte 8: expected the header record (opcode 0x01), found opcode " + std::to_string(op));
       }
@@ -102,6 +114,7 @@ class Parser {
       record(op, f, /*in_chunk=*/false);
       i += 9 + len;
     }
+    if (!data_end && c_.stopped.empty()) c_.stopped = "byte " + std::to_string(i) + ": the file ends without a DataEnd record";
     if (data_end) {
       // The summary and footer are not needed to read the data; a file is complete when
       // it ends in the magic.

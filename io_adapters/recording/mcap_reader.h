@@ -39,6 +39,10 @@ struct McapContents {
   std::map<std::uint16_t, McapChannel> channels;
   std::vector<McapMessage> messages;  // file order (within a chunk, record order)
   bool complete = false;              // the data section ended with DataEnd and the file with the magic
+  // Where reading stopped before DataEnd, and why ("byte 1234: a record of 99 bytes runs past the
+  // end of the file, 12 left"): a recording cut off by its recorder's end, or corrupt bytes.
+  // Everything before it was read; empty when the data section ended properly.
+  std::string stopped;
 
   // The channel of a topic, or nullptr.
   const McapChannel* channel(const std::string& topic) const;

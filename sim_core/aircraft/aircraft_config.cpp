@@ -5,6 +5,8 @@
 #include <functional>
 #include <map>
 
+#include <Eigen/Eigenvalues>
+
 #include "common/config_node.h"
 #include "sim_core/config/fuselage_config.h"
 #include "sim_core/config/lifting_surface_config.h"
@@ -105,11 +107,23 @@ AircraftParams load_aircraft_file(const std::string& path) {
   a.command_limits = read_command_limits(m.required("command_limits"));
   a.body.mass_kg = m.positive("mass_kg");
   {
-    MapReader in(m.required("inertia_kgm2"));
+    const ConfigNode node = m.required("inertia_kgm2");
+    MapReader in(node);
     const double xx = in.positive("xx"), yy = in.positive("yy"), zz = in.positive("zz");
     const double xz = in.required_double("xz");
     in.finish();
     a.body.inertia_body_kgm2 << xx, 0.0, -xz, 0.0, yy, 0.0, -xz, 0.0, zz;
+    // A rigid body's inertia is positive definite (here: xx zz > xz^2) and its principal
+    // moments obey the triangle inequality (each at most the sum of the other two).
+    if (!(xx * zz > xz * xz)) {
+      node.fail("not positive definite: xx zz = " + std::to_string(xx * zz) + " must exceed xz^2 = " +
+                std::to_string(xz * xz));
+    }
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Mat3>(a.body.inertia_body_kgm2).eigenvalues();
+    if (p[0] + p[1] < p[2] * (1.0 - 1e-12)) {
+      node.fail("no rigid body has these moments: the principal moments " + std::to_string(p[0]) + ", " +
+                std::to_string(p[1]) + ", " + std::to_string(p[2]) + " kg m^2 break the triangle inequality");
+    }
   }
   {
     MapReader ts(m.required("tilt_schedule"));

@@ -323,6 +323,15 @@ TEST(LiveMonitor, BadRequestsGetClearAnswersAndABusyPortIsRefused) {
   EXPECT_NE(no_protocol.find("expected Sec-WebSocket-Protocol: foxglove.websocket.v1"), std::string::npos);
   const std::string huge = http(port, "GET / HTTP/1.1\r\nX: " + std::string(20000, 'a'));
   EXPECT_EQ(huge.rfind("HTTP/1.1 431", 0), 0u) << huge.substr(0, 100);
+  // The same head complete, in one write (websocketpp checked its limit only on a head that
+  // had not ended yet: this one got 200), for the page and for a WebSocket upgrade.
+  const std::string whole = http(port, "GET / HTTP/1.1\r\nHost: x\r\nX: " + std::string(20000, 'a') + "\r\n\r\n");
+  EXPECT_EQ(whole.rfind("HTTP/1.1 431", 0), 0u) << whole.substr(0, 100);
+  const std::string whole_ws =
+      http(port, "GET / HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                 "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+                 "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\nX: " + std::string(20000, 'a') + "\r\n\r\n");
+  EXPECT_EQ(whole_ws.rfind("HTTP/1.1 431", 0), 0u) << whole_ws.substr(0, 100);
   // The same port again: refused at start, naming it.
   test::Process second({EVTOL_MONITOR_EXE, "--port", std::to_string(port)}, d / "second.log");
   EXPECT_EQ(second.wait(30.0), 2);

@@ -7,11 +7,14 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/components/rotor_steady.h"
+#include "sim_core/config/rotor_config.h"
 #include "sim_core/dynamics/rk4.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/math/units.h"
@@ -147,7 +150,7 @@ std::string error_with_replaced(const std::string& key, const std::string& bad) 
                     ("evtol_bad_aircraft_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root / "aircraft");
-  for (const char* d : {"rotors", "wings", "fuselages", "airfoils", "interference"}) {
+  for (const char* d : {"rotors", "wings", "fuselages", "airfoils", "interference", "motors", "batteries"}) {
     std::filesystem::create_directory_symlink(src / d, root / d);
   }
   std::ifstream in(src / "aircraft/paper_evtol.yaml");
@@ -287,6 +290,36 @@ TEST(ActuatorLayout, ABadAircraftFileIsRefusedNamingIt) {
   const std::string e = test::config_error_of(
       [] { load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/no_such_aircraft.yaml"); });
   EXPECT_NE(e.find("no_such_aircraft.yaml"), std::string::npos) << e;
+}
+
+// Issue 21: the answers a wrong file gets name the file, the key and what was expected.
+TEST(Aircraft, AnInertiaNoRigidBodyHasIsNamed) {
+  const std::string pd = error_with_replaced("xz: 0.0}", "xz: 7000.0}");
+  EXPECT_NE(pd.find("aircraft.inertia_kgm2: not positive definite: xx zz = 43050000.000000 must exceed xz^2 = "
+                    "49000000.000000"),
+            std::string::npos)
+      << pd;
+  const std::string triangle = error_with_replaced("{xx: 4100.0,", "{xx: 100.0,");
+  EXPECT_NE(triangle.find("aircraft.inertia_kgm2: no rigid body has these moments"), std::string::npos) << triangle;
+}
+
+TEST(Aircraft, AKeyGivenTwiceIsAnErrorNotTheFirstValue) {
+  const std::string e = error_with_replaced("  mass_kg: 2000.0\n", "  mass_kg: 2000.0\n  mass_kg: 20.0\n");
+  EXPECT_NE(e.find("aircraft.mass_kg: the key is given twice (lines "), std::string::npos) << e;
+  // The issue's case: a rotor file with radius_m twice.
+  const auto dir = std::filesystem::temp_directory_path() / ("evtol_dup_rotor_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::filesystem::path(EVTOL_SOURCE_DIR) / "config/rotors/paper_rotor.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "  radius_m: 1.5\n";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), key + "  radius_m: 3.0\n");
+  std::ofstream((dir / "rotor.yaml").string()) << text;
+  const std::string r = test::config_error_of([&] { load_rotor_file((dir / "rotor.yaml").string()); });
+  std::filesystem::remove_all(dir);
+  EXPECT_NE(r.find("rotor.yaml: rotor.radius_m: the key is given twice (lines 9 and 10); each key may appear once"),
+            std::string::npos)
+      << r;
 }
 
 }  // namespace

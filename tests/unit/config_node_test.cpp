@@ -51,5 +51,15 @@ TEST(ConfigNode, NonFiniteNumbersAreRejected) {
   EXPECT_NE(test::config_error_of([&] { m.required_double("x"); }).find("expected a finite number"), std::string::npos);
 }
 
+// YAML 1.2 3.2.1.1: keys are unique; yaml-cpp would answer with the first of two.
+TEST(ConfigNode, AKeyGivenTwiceIsAnErrorAnywhereInTheDocument) {
+  EXPECT_EQ(test::config_error_of([] { ConfigNode::from_string("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml: a: the key is given twice (lines 1 and 3); each key may appear once");
+  EXPECT_EQ(test::config_error_of(
+                [] { ConfigNode::from_string("top:\n  list:\n    - {x: 1, y: 2}\n    - {x: 1, x: 2}\n", "d.yaml"); }),
+            "d.yaml: top.list[1].x: the key is given twice (lines 4 and 4); each key may appear once");
+  EXPECT_NO_THROW(ConfigNode::from_string("a: {x: 1}\nb: {x: 1}\n", "ok.yaml"));  // the same key in two maps
+}
+
 }  // namespace
 }  // namespace evtol

@@ -94,6 +94,23 @@ TEST(Mcap, ACutFileReadsUpToItsLastWholeRecordAtEveryLength) {
     previous = c.messages.size();
   }
   EXPECT_EQ(previous, 40u);  // the summary is all that the last cut lost
+  // Where it stopped is said (evtol_replay reports it).
+  const std::vector<std::uint8_t> half(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() / 2));
+  EXPECT_NE(parse_mcap(half, "cut").stopped.find("runs past the end of the file"), std::string::npos);
+}
+
+// Issue 21: the magic followed by garbage was read as an empty recording ("no channel for topic
+// rt/evtol/actuators"); it is corrupt at byte 8, and said so.
+TEST(Mcap, TheMagicThenGarbageIsCorruptAtByte8) {
+  std::vector<std::uint8_t> b = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
+  for (int i = 0; i < 300; ++i) b.push_back(static_cast<std::uint8_t>(i * 37 + 11));
+  try {
+    parse_mcap(b, "g.mcap");
+    FAIL();
+  } catch (const McapError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("g.mcap: byte 8: a record (opcode 11) of ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated or corrupt"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Mcap, DamageIsReportedWithFileAndByte) {

@@ -1,6 +1,12 @@
 // The request-offered checks of idl/qos_contract.h against the sim's own reader profiles.
 #include "idl/qos_contract.h"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastrtps/attributes/SubscriberAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
@@ -75,6 +81,22 @@ TEST(QosContract, DurabilityAndDeadlineAreRequestOffered) {
   ASSERT_EQ(why.size(), 2u);
   EXPECT_EQ(why[0], "durability VOLATILE, needs TRANSIENT_LOCAL or stronger");
   EXPECT_EQ(why[1], "deadline infinite, needs 0.100 s or shorter");
+}
+
+// A profiles file that is not well-formed XML is refused naming its line (Fast DDS's loader
+// says only that it failed).
+TEST(DdsProfiles, MalformedXmlIsRefusedNamingTheLine) {
+  const std::string file = ::testing::TempDir() + "evtol_bad_profiles_" + std::to_string(::getpid()) + ".xml";
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<dds>\n <profiles>\n  <participant profile_name=\"x\">\n"
+                         " </profiles>\n</dds>\n";
+  std::string what;
+  try {
+    dds::Participant p(file, 0, "bad_profiles");
+  } catch (const dds::DdsError& e) {
+    what = e.what();
+  }
+  std::remove(file.c_str());
+  EXPECT_EQ(what.rfind(file + ": line 4: not well-formed XML: ", 0), 0u) << what;
 }
 
 }  // namespace

@@ -60,12 +60,16 @@ struct Recording {
   std::map<std::uint64_t, ActuatorCommand> commands;         // frame -> first answer
   std::map<std::uint64_t, std::vector<std::uint8_t>> states;  // frame -> first state's bytes
   bool complete = false;
+  std::string stopped;  // McapContents::stopped
 };
 
 const evtol::recording::McapChannel& cdr_channel(const evtol::recording::McapContents& c, const std::string& file,
                                                  const char* topic) {
   const auto* ch = c.channel(topic);
-  if (!ch) throw evtol::recording::McapError(file + ": no channel for topic " + topic);
+  if (!ch) {
+    throw evtol::recording::McapError(file + ": no channel for topic " + topic +
+                                      (c.stopped.empty() ? "" : " (reading stopped at " + c.stopped + ")"));
+  }
   if (ch->message_encoding != evtol::recording::kMessageEncoding) {
     throw evtol::recording::McapError(file + ": channel " + topic + " has message encoding '" + ch->message_encoding +
                                       "', expected 'cdr'");
@@ -79,6 +83,7 @@ Recording load(const std::string& file, std::uint32_t vehicle) {
   const auto& state_ch = cdr_channel(c, file, evtol::dds::kStateTopic);
   Recording r;
   r.complete = c.complete;
+  r.stopped = c.stopped;
   std::size_t index = 0;
   for (const auto& m : c.messages) {
     ++index;
@@ -217,7 +222,10 @@ int main(int argc, char** argv) {
     std::cerr << "evtol_replay: " << e.what() << "\n";
     return 2;
   }
-  if (!rec.complete) spdlog::warn("{}: the recording ends early (its recorder did not finish it); replaying what is there", o.in);
+  if (!rec.complete) {
+    spdlog::warn("{}: the recording ends early ({}); replaying what is there", o.in,
+                 rec.stopped.empty() ? "no closing magic" : rec.stopped);
+  }
   evtol::node::stop_on_signals(g_stop);
   auto replayer = std::make_unique<Replayer>(rec, o.vehicle);
   bool timed_out = false;
