@@ -22,6 +22,14 @@ else()
 endif()
 option(EVTOL_WERROR "Treat warnings in project code as errors" ${evtol_werror_default})
 
+# A sanitizer build (tools/soak/soak.sh asan): -DEVTOL_SANITIZE=address (or address,undefined)
+# instruments every target of the project; tests then run under it.
+set(EVTOL_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address or address,undefined (empty: none)")
+if(EVTOL_SANITIZE)
+  add_compile_options(-fsanitize=${EVTOL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${EVTOL_SANITIZE})
+endif()
+
 # Warnings apply to our targets only (through this interface library), never to
 # third-party headers, which are included as system headers.
 add_library(evtol_warnings INTERFACE)

@@ -20,7 +20,7 @@ target_link_libraries(evtol_mavlink_hil PUBLIC evtol_mavlink evtol_contract PRIV
 # Byte links to a flight controller: raw serial ports (termios), the board end of a
 # pseudo-terminal, TCP (PX4's simulator convention).
 add_library(evtol_serial link/serial_port.cpp link/pty_link.cpp link/tcp_link.cpp link/udp_link.cpp
-            link/open_link.cpp)
+            link/open_link.cpp link/impaired_link.cpp)
 target_include_directories(evtol_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(evtol_serial PRIVATE evtol_warnings)
 

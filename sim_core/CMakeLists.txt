@@ -29,8 +29,11 @@ add_library(sim_core
   analysis/modes.cpp
   config/sensor_config.cpp
   sensors/gnss.cpp
+  sensors/sensor_faults.cpp
   sensors/sensor_suite.cpp
+  sim/actuator_faults.cpp
   sim/divergence_guard.cpp
+  sim/fault_script.cpp
   sim/scenario.cpp
   sim/simulation.cpp
   sim/state_log.cpp

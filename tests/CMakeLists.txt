@@ -83,7 +83,7 @@ target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 
 # Protocol codecs (io_adapters, no DDS).
 add_executable(codec_tests unit/mavlink_codec_test.cpp unit/mavlink_hil_test.cpp unit/mavlink_channel_map_test.cpp
-  unit/serial_port_test.cpp unit/byte_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
+  unit/serial_port_test.cpp unit/byte_link_test.cpp unit/impaired_link_test.cpp unit/hil_session_test.cpp unit/can_codec_test.cpp
   unit/socketcan_test.cpp unit/net_fdm_test.cpp unit/mcap_test.cpp
   unit/websocket_test.cpp unit/foxglove_protocol_test.cpp)
 target_include_directories(codec_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -122,7 +122,7 @@ add_dependencies(integration_tests evtol_sim evtol_echo_controller)
 
 # The whole flight: evtol_sim and evtol_stub over loopback DDS (each test its own domain).
 evtol_node_gtest(flight_tests integration/flight_test.cpp integration/services_test.cpp
-  integration/two_vehicles_test.cpp integration/arbitration_test.cpp)
+  integration/two_vehicles_test.cpp integration/arbitration_test.cpp integration/soak_test.cpp)
 target_link_libraries(flight_tests PRIVATE evtol_recording)
 target_compile_definitions(flight_tests PRIVATE EVTOL_STUB_EXE="$<TARGET_FILE:evtol_stub>"
     EVTOL_STUB_FC_EXE="$<TARGET_FILE:evtol_stub_fc>" EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"

@@ -22,12 +22,14 @@ void check_can_port_spec(const std::string& spec, const std::string& role) {
   io::parse_link_spec(spec);
 }
 
-std::unique_ptr<CanPort> open_can_port(const std::string& spec, const std::string& role, int bitrate, int timeout_ms) {
+std::unique_ptr<CanPort> open_can_port(const std::string& spec, const std::string& role, int bitrate, int timeout_ms,
+                                       const ByteLinkWrap& wrap) {
   check_can_port_spec(spec, role);
   if (spec.rfind("socketcan:", 0) == 0) return std::make_unique<SocketCanPort>(spec.substr(10));
   const bool device = role.empty() ? spec.rfind("pty:", 0) == 0 : role == "device";
-  return std::make_unique<SlcanPort>(io::open_link(spec, timeout_ms), device ? SlcanRole::kDevice : SlcanRole::kHost,
-                                     bitrate);
+  std::unique_ptr<io::ByteLink> link = io::open_link(spec, timeout_ms);
+  if (wrap) link = wrap(std::move(link));
+  return std::make_unique<SlcanPort>(std::move(link), device ? SlcanRole::kDevice : SlcanRole::kHost, bitrate);
 }
 
 }  // namespace evtol::can

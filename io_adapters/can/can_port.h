@@ -6,11 +6,13 @@
 // Throws io::LinkError when it cannot be opened, std::invalid_argument for a bad spec.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "io_adapters/can/can_frame.h"
+#include "io_adapters/link/byte_link.h"
 
 namespace evtol::can {
 
@@ -34,7 +36,10 @@ enum class SlcanRole { kHost, kDevice };
 void check_can_port_spec(const std::string& spec, const std::string& role_override);
 
 // role_override "host" / "device" / "" (SLCAN only: device on a pty, host on a serial port).
+// `wrap` (optional) is given SLCAN's byte link and returns the link to use (a bad wire on
+// purpose: io_adapters/link/impaired_link.h).
+using ByteLinkWrap = std::function<std::unique_ptr<io::ByteLink>(std::unique_ptr<io::ByteLink>)>;
 std::unique_ptr<CanPort> open_can_port(const std::string& spec, const std::string& role_override, int bitrate,
-                                       int timeout_ms);
+                                       int timeout_ms, const ByteLinkWrap& wrap = {});
 
 }  // namespace evtol::can

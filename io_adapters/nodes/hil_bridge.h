@@ -43,6 +43,7 @@
 #include "common/cli.h"
 #include "idl/dds_context.h"
 #include "io_adapters/link/byte_link.h"
+#include "io_adapters/link/impaired_link.h"
 #include "io_adapters/nodes/client_args.h"
 #include "idl/conversions.h"
 #include "common/latency_stats.h"
@@ -55,6 +56,14 @@ struct BridgeOptions : node::ClientOptions {
   std::string link, aircraft;
   int resend_ms = 500, reconnect_ms = 500;
   std::uint32_t vehicle = 1;
+  // A bad wire on purpose (--impair-*: io_adapters/link/impaired_link.h), and what it did.
+  io::LinkImpairment impair;
+  std::shared_ptr<io::ImpairmentCounters> impaired = std::make_shared<io::ImpairmentCounters>();
+  // The link as the wire opened it, behind the impairment when one is set.
+  std::unique_ptr<io::ByteLink> wrap(std::unique_ptr<io::ByteLink> opened) const {
+    if (!impair.any()) return opened;
+    return std::make_unique<io::ImpairedLink>(std::move(opened), impair, impaired);
+  }
 };
 
 struct BridgeAnswer {
@@ -84,7 +93,31 @@ inline void add_bridge_options(cli::App& app, BridgeOptions& o) {
   app.add_option("--reconnect-ms", o.reconnect_ms, "try to reopen a lost link every MS (default 500)")
       ->transform(cli::integer(1))
       ->type_name("MS");
+  app.add_option("--impair-latency-ms", o.impair.latency_ms, "test a bad wire: delay every write by MS (default 0)")
+      ->transform(cli::number(0.0, 60000.0))
+      ->type_name("MS");
+  app.add_option("--impair-jitter-ms", o.impair.jitter_ms, "... plus or minus up to MS, in order (default 0; <= latency)")
+      ->transform(cli::number(0.0, 60000.0))
+      ->type_name("MS");
+  app.add_option("--impair-drop", o.impair.drop, "... drop each write with probability P (default 0)")
+      ->transform(cli::number(0.0, 1.0))
+      ->type_name("P");
+  app.add_option("--impair-corrupt", o.impair.corrupt, "... flip a bit of each byte, both ways, with probability P (default 0)")
+      ->transform(cli::number(0.0, 1.0))
+      ->type_name("P");
+  app.add_option("--impair-seed", o.impair.seed, "... the impairments' random seed (default 1)")
+      ->transform(cli::integer<std::uint64_t>())
+      ->type_name("N");
   node::add_client_options(app, o);
+}
+
+// After parsing: the impairment's settings together (the jitter within the latency).
+inline void check_bridge_options(cli::App& app, const BridgeOptions& o) {
+  try {
+    io::check_impairment(o.impair);
+  } catch (const std::invalid_argument& e) {
+    app.fail(e.what());
+  }
 }
 
 template <class Wire>
@@ -158,7 +191,8 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     spdlog::info("{}: {} samples sent, {} commands published, round trip p50 {:.3f} ms p99 {:.3f} ms; {}, link "
                  "reconnects {}, write failures {}",
-                 when, samples_, commands_, rtt_ms_.percentile(0.5), rtt_ms_.percentile(0.99), wire_.status(),
+                 when, samples_, commands_, rtt_ms_.percentile(0.5), rtt_ms_.percentile(0.99),
+                 wire_.status() + (o_.impair.any() ? "; " + o_.impaired->describe() : std::string()),
                  reconnects_, write_failures_);
   }
 

@@ -1,5 +1,6 @@
 #include "sim_core/node/sim_control_handler.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <spdlog/spdlog.h>
@@ -50,9 +51,11 @@ ControlEffect apply_sim_control(const msg::SimControl& c, Simulation& sim, Frame
       if (!std::isfinite(c.fault_value())) throw std::invalid_argument("INJECT_FAULT: fault_value is not finite");
       switch (c.fault()) {
         case msg::FAULT_ROTOR_FAILURE: sim.fail_rotor(static_cast<int>(c.fault_index())); break;
-        case msg::FAULT_GNSS_OUTAGE: sim.sensor_faults().gnss_outage = true; break;
-        case msg::FAULT_AIR_DATA_BLOCKED: sim.sensor_faults().air_data_blocked = true; break;
-        case msg::FAULT_GYRO_BIAS: sim.sensor_faults().gyro_bias_radps = c.fault_value(); break;
+        case msg::FAULT_GNSS_OUTAGE: sim.set_sensor_fault(SensorChannel::kGnss, SensorFaultMode::kDropout, 0.0); break;
+        case msg::FAULT_AIR_DATA_BLOCKED:
+          sim.set_sensor_fault(SensorChannel::kAirspeed, SensorFaultMode::kFreeze, 0.0);
+          break;
+        case msg::FAULT_GYRO_BIAS: sim.set_sensor_fault(SensorChannel::kGyro, SensorFaultMode::kBias, c.fault_value()); break;
         case msg::FAULT_MOTOR_FAILURE: sim.fail_motor(static_cast<int>(c.fault_index())); break;
         case msg::FAULT_DRIVE_CURRENT_LIMIT:
           sim.limit_drive_current(static_cast<int>(c.fault_index()), c.fault_value());
@@ -66,6 +69,30 @@ ControlEffect apply_sim_control(const msg::SimControl& c, Simulation& sim, Frame
           sim.lose_cell_strings(static_cast<int>(n));
           break;
         }
+        case msg::FAULT_SENSOR_FREEZE:
+        case msg::FAULT_SENSOR_BIAS:
+        case msg::FAULT_SENSOR_DRIFT:
+        case msg::FAULT_SENSOR_NOISE_SCALE:
+        case msg::FAULT_SENSOR_SPIKES:
+        case msg::FAULT_SENSOR_DROPOUT: {
+          if (c.fault_index() >= static_cast<std::uint32_t>(kSensorChannels)) {
+            throw std::invalid_argument("INJECT_FAULT: sensor channel " + std::to_string(c.fault_index()) +
+                                        " out of 0..5 (accel, gyro, magnetometer, barometer, airspeed, gnss)");
+          }
+          const auto mode = static_cast<SensorFaultMode>(c.fault() - msg::FAULT_SENSOR_FREEZE);
+          sim.set_sensor_fault(static_cast<SensorChannel>(c.fault_index()), mode, c.fault_value(),
+                               mode == SensorFaultMode::kSpikes ? kSimControlSpikeProbability : 0.0);
+          break;
+        }
+        case msg::FAULT_ACTUATOR_STUCK:
+        case msg::FAULT_ACTUATOR_RATE_LIMIT:
+        case msg::FAULT_ACTUATOR_EFFECTIVENESS:
+        case msg::FAULT_ACTUATOR_HARD_OVER:
+        case msg::FAULT_ACTUATOR_REVERSED:
+          sim.set_actuator_fault(static_cast<int>(std::min<std::uint32_t>(c.fault_index(), 1u << 30)),
+                                 static_cast<ActuatorFaultMode>(c.fault() - msg::FAULT_ACTUATOR_STUCK + 1),
+                                 c.fault_value());
+          break;
         default: throw std::invalid_argument("INJECT_FAULT: unknown fault kind " + std::to_string(c.fault()));
       }
       e.message = "fault injected";

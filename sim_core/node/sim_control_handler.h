@@ -23,6 +23,10 @@ struct ControlEffect {
 
 // Throws (std::invalid_argument, or std::out_of_range for a rotor index the aircraft does
 // not have), naming the field, for a request it refuses; the simulation is then unchanged.
+// FAULT_SENSOR_SPIKES over SimControl (which carries one value, the amplitude): the share of
+// a channel's samples that get a spike. A scenario's scripted fault states its own.
+inline constexpr double kSimControlSpikeProbability = 0.05;
+
 ControlEffect apply_sim_control(const evtol_msgs::msg::SimControl& c, Simulation& sim, FramePolicy& policy);
 
 }  // namespace evtol

@@ -36,20 +36,19 @@ SensorSuite::SensorSuite(const SensorSuiteParams& p, const GeodeticOrigin& origi
       mag_(p.magnetometer, stream_seed(seed, 1)),
       baro_(p.barometer, stream_seed(seed, 2)),
       air_(p.air_data, stream_seed(seed, 3)),
-      gnss_(p.gnss, origin, frame_s, stream_seed(seed, 4)) {
+      gnss_(p.gnss, origin, frame_s, stream_seed(seed, 4)),
+      faults_(p, stream_seed(seed, 5)) {
   out_.vanes_present = p.air_data.vanes;
 }
 
 const SensorFrame& SensorSuite::sample(std::uint64_t frame, const SensorTruth& truth) {
   const double dt = first_ ? 0.0 : frame_s_;
   first_ = false;
+  if (faults_.any()) previous_ = out_;
   out_.frame = frame;
   out_.time_ns = truth.time_ns;
   out_.new_mask = kSensorImu;
   out_.imu = imu_.measure(truth, dt);
-  if (faults_.gyro_bias_radps != 0.0) {
-    out_.imu.angular_rate_body_radps.array() += faults_.gyro_bias_radps;
-  }
   gnss_.record(truth);
   auto due = [frame](int period) { return frame % static_cast<std::uint64_t>(period) == 0; };
   if (due(mag_period_)) {
@@ -61,26 +60,14 @@ const SensorFrame& SensorSuite::sample(std::uint64_t frame, const SensorTruth& t
     out_.new_mask |= kSensorBaro;
   }
   if (due(air_period_)) {
-    const AirDataMeasurement m = air_.measure(truth);
-    if (faults_.air_data_blocked) {  // blocked pitot: pressure frozen, vanes still read
-      const AirDataMeasurement frozen = out_.air;
-      out_.air = m;
-      out_.air.differential_pressure_pa = frozen.differential_pressure_pa;
-      out_.air.indicated_airspeed_mps = frozen.indicated_airspeed_mps;
-      out_.air.true_airspeed_mps = frozen.true_airspeed_mps;
-    } else {
-      out_.air = m;
-    }
+    out_.air = air_.measure(truth);
     out_.new_mask |= kSensorAirData;
   }
   if (due(gnss_period_)) {
     out_.gnss = gnss_.measure();
-    if (faults_.gnss_outage) {
-      out_.gnss.fix_type = 0;
-      out_.gnss.satellites = 0;
-    }
     out_.new_mask |= kSensorGnss;
   }
+  faults_.apply(out_, previous_, truth);
   return out_;
 }
 

@@ -3,7 +3,8 @@
 // has a rate that divides the frame rate (checked); a sensor whose period has not
 // come keeps its last value and its bit stays clear in new_mask. Every sensor has its
 // own random stream derived from one seed, so adding or retuning one sensor does not
-// change the noise of the others. Faults (SimControl INJECT_FAULT) act here.
+// change the noise of the others. Faults (sensor_faults.h: SimControl INJECT_FAULT and a
+// scenario's scripted faults) act on each sample after the models.
 
 #include <cstdint>
 
@@ -13,6 +14,7 @@
 #include "sim_core/sensors/gnss.h"
 #include "sim_core/sensors/imu.h"
 #include "sim_core/sensors/magnetometer.h"
+#include "sim_core/sensors/sensor_faults.h"
 
 namespace evtol {
 
@@ -27,12 +29,6 @@ struct SensorSuiteParams {
   GnssParams gnss;
 };
 
-struct SensorFaults {
-  bool gnss_outage = false;
-  bool air_data_blocked = false;
-  double gyro_bias_radps = 0.0;
-};
-
 class SensorSuite {
  public:
   SensorSuite(const SensorSuiteParams& p, const GeodeticOrigin& origin, double frame_s, std::uint64_t seed);
@@ -41,7 +37,8 @@ class SensorSuite {
   const SensorFrame& sample(std::uint64_t frame, const SensorTruth& truth);
 
   const SensorFrame& last() const { return out_; }
-  SensorFaults& faults() { return faults_; }
+  SensorFaultStage& faults() { return faults_; }
+  const SensorFaultStage& faults() const { return faults_; }
   const SensorSuiteParams& params() const { return p_; }
 
  private:
@@ -53,8 +50,8 @@ class SensorSuite {
   Barometer baro_;
   AirData air_;
   Gnss gnss_;
-  SensorFaults faults_;
-  SensorFrame out_;
+  SensorFaultStage faults_;
+  SensorFrame out_, previous_;  // previous_: the last sample, kept while a fault is set
   bool first_ = true;
 };
 

@@ -105,6 +105,7 @@ Scenario load_scenario_file(const std::string& path) {
   s.no_controller = m.choice("no_controller", {"hold", "free_run"}) == "hold" ? NoControllerPolicy::kHold
                                                                             : NoControllerPolicy::kFreeRun;
   s.status_period_frames = m.positive_int("status_period_frames");
+  if (const auto f = m.optional("faults")) s.faults = read_fault_script(*f, s.frame_s);
   m.finish();
   top.finish();
   try {  // the sensor rates must divide this scenario's frame rate

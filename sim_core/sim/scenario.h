@@ -22,12 +22,15 @@
 //     lockstep: {command_timeout_s: 1.0, timeout_policy: hold_last}  # | hold_trim | stop
 //     no_controller: hold            # | free_run (integrate on the initial controls)
 //     status_period_frames: 10
+//     faults: [...]                  # optional: faults at set times (sim/fault_script.h)
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim_core/math/frames.h"
 #include "sim_core/sensors/sensor_suite.h"
+#include "sim_core/sim/fault_script.h"
 
 namespace evtol {
 
@@ -61,6 +64,7 @@ struct Scenario {
   TimeoutPolicyKind timeout_policy = TimeoutPolicyKind::kHoldLast;
   NoControllerPolicy no_controller = NoControllerPolicy::kHold;
   int status_period_frames = 10;
+  std::vector<ScriptedFault> faults;  // in the file's order
   // A run option, not a scenario key (evtol_sim / evtol_fly --interference off): every
   // interference class off whatever the aircraft file says (the paper's 5.3 comparisons).
   bool interference_off = false;

@@ -50,8 +50,11 @@ Simulation::Simulation(const Scenario& scenario)
       x_(StateVector::Zero(aircraft_.state_size())),
       x_before_(StateVector::Zero(aircraft_.state_size())),
       xdot_(StateVector::Zero(aircraft_.state_size())),
+      actuator_faults_(actuator_layout(aircraft_.params()).rotor_names, actuator_layout(aircraft_.params()).surface_names,
+                       aircraft_.params().command_limits),
       rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
   step_ns_ = std::llround(scenario.frame_s * 1e9 / scenario.steps_per_frame);
+  check_fault_script();
   // The simulation flies the powertrain's dynamics (aircraft.h, "Rotor speed").
   ws_.ideal_governor = truth_ws_.ideal_governor = false;
   const std::size_t nr = static_cast<std::size_t>(aircraft_.rotor_count());
@@ -120,10 +123,13 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   initial_controls_ = u0;
   std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
   powertrain_faults_ = PowertrainFaults{};
+  actuator_faults_.clear();
+  effective_ = {};
   x_ = x0_;
   controls_ = initial_controls_;
   frame_ = 0;
   step_ = 0;
+  next_script_event_ = 0;
   sensors_frame_ = ~0ULL;
   truth_valid_ = false;
   sensors_ = std::make_unique<SensorSuite>(scenario_.sensors, scenario_.origin, scenario_.frame_s, scenario_.seed);
@@ -179,21 +185,37 @@ void Simulation::set_controls(const AircraftControls& c) {
 }
 
 void Simulation::apply_effective_controls() {
-  effective_ = controls_;
+  actuator_faults_.target(controls_, actuator_target_);
+  if (effective_.rotor_speed_radps.size() != controls_.rotor_speed_radps.size()) effective_ = controls_;
+  actuator_faults_.merge(actuator_target_, effective_);
   if (aircraft_.powertrain()) {
     powertrain_faults_.rotor_stuck = rotor_failed_;
     ws_.powertrain_faults = truth_ws_.powertrain_faults = powertrain_faults_;
   }
-  for (std::size_t i = 0; i < rotor_failed_.size(); ++i) {
-    if (rotor_failed_[i]) {
-      effective_.rotor_speed_radps[i] = 0.0;
-      effective_.rotor_collective_rad[i] = 0.0;
-    }
-  }
+  override_failed_rotors(effective_);
   truth_valid_ = false;
 }
 
+void Simulation::override_failed_rotors(AircraftControls& c) const {
+  for (std::size_t i = 0; i < rotor_failed_.size(); ++i) {
+    if (rotor_failed_[i]) {
+      c.rotor_speed_radps[i] = 0.0;
+      c.rotor_collective_rad[i] = 0.0;
+    }
+  }
+}
+
+void Simulation::set_actuator_fault(int channel, ActuatorFaultMode m, double value) {
+  actuator_faults_.set(channel, m, value);
+  apply_effective_controls();
+}
+
 void Simulation::step() {
+  if (step_ == 0) run_fault_script();
+  if (actuator_faults_.rate_limited()) {  // rate-limited actuators move a step's worth
+    actuator_faults_.step(actuator_target_, effective_, step_s());
+    override_failed_rotors(effective_);
+  }
   AircraftSystem sys{aircraft_, effective_, environment(), ws_};
   sys.frame_start = step_ == 0;
   x_before_ = x_;  // same size: no allocation
@@ -295,6 +317,7 @@ const VehicleTruth& Simulation::truth() {
 const SensorFrame& Simulation::sensors() {
   if (sensors_frame_ == frame_) return sensors_->last();
   if (step_ != 0) throw std::logic_error("sensors are sampled at a frame start");
+  run_fault_script();  // a fault set at this frame acts on its sample
   const VehicleTruth& t = truth();
   SensorTruth s;
   s.time_ns = t.time_ns;
@@ -371,8 +394,103 @@ void Simulation::check_drive_index(const Powertrain& pt, int index) const {
 void Simulation::clear_faults() {
   std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
   powertrain_faults_ = PowertrainFaults{};
-  sensors_->faults() = SensorFaults{};
+  sensors_->faults().clear();
+  actuator_faults_.clear();
   apply_effective_controls();
+}
+
+void Simulation::check_fault_script() {
+  const ActuatorLayout layout = actuator_layout(aircraft_.params());
+  script_.clear();
+  script_targets_.clear();
+  for (std::size_t i = 0; i < scenario_.faults.size(); ++i) {
+    const ScriptedFault& f = scenario_.faults[i];
+    int target = -1;
+    try {
+      switch (f.kind) {
+        case ScriptedFault::Kind::kSensor: {
+          SensorFaultStage scratch(scenario_.sensors, 0);
+          scratch.set(f.sensor, f.sensor_mode, f.value, f.probability, 0, SensorFrame{});
+          break;
+        }
+        case ScriptedFault::Kind::kActuator: {
+          const auto c = actuator_faults_.channel_named(f.target);
+          if (!c) {
+            std::string names;
+            for (int k = 0; k < actuator_faults_.channel_count(); ++k) {
+              names += (k ? ", " : "") + actuator_faults_.channel_name(k);
+            }
+            throw std::invalid_argument("no actuator '" + f.target + "' on aircraft '" + layout.aircraft_name +
+                                        "' (its actuators: " + names + ")");
+          }
+          ActuatorFaultStage scratch = actuator_faults_;
+          scratch.set(*c, f.actuator_mode, f.value);
+          target = *c;
+          break;
+        }
+        case ScriptedFault::Kind::kRotorFailure:
+        case ScriptedFault::Kind::kMotorFailure:
+        case ScriptedFault::Kind::kDriveCurrentLimit: {
+          const auto it = std::find(layout.rotor_names.begin(), layout.rotor_names.end(), f.target);
+          if (it == layout.rotor_names.end()) {
+            throw std::invalid_argument("no rotor '" + f.target + "' on aircraft '" + layout.aircraft_name + "'");
+          }
+          target = static_cast<int>(it - layout.rotor_names.begin());
+          if (f.kind != ScriptedFault::Kind::kRotorFailure && !aircraft_.powertrain()) {
+            throw std::invalid_argument("aircraft '" + layout.aircraft_name + "' has no powertrain");
+          }
+          if (f.kind == ScriptedFault::Kind::kDriveCurrentLimit && !(f.value >= 0.0 && f.value <= 1.0)) {
+            throw std::invalid_argument("the current limit's scale must be in 0..1");
+          }
+          break;
+        }
+        case ScriptedFault::Kind::kCellStringsLost:
+          if (!aircraft_.powertrain()) throw std::invalid_argument("aircraft '" + layout.aircraft_name + "' has no powertrain");
+          break;
+      }
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(f.where + ": " + e.what());
+    }
+    script_targets_.push_back(target);
+    script_.push_back({f.frame, i, false});
+    if (f.until_frame) script_.push_back({*f.until_frame, i, true});
+  }
+  std::stable_sort(script_.begin(), script_.end(), [](const ScriptEvent& a, const ScriptEvent& b) { return a.frame < b.frame; });
+}
+
+void Simulation::run_fault_script() {
+  while (next_script_event_ < script_.size() && script_[next_script_event_].frame <= frame_) {
+    const ScriptEvent& e = script_[next_script_event_++];
+    apply_scripted(scenario_.faults[e.fault], script_targets_[e.fault], e.clear);
+  }
+}
+
+void Simulation::apply_scripted(const ScriptedFault& f, int target, bool clear) {
+  switch (f.kind) {
+    case ScriptedFault::Kind::kSensor:
+      if (clear) {
+        sensors_->faults().clear(f.sensor, f.sensor_mode);
+      } else {
+        set_sensor_fault(f.sensor, f.sensor_mode, f.value, f.probability);
+      }
+      break;
+    case ScriptedFault::Kind::kActuator:
+      if (clear) {
+        actuator_faults_.clear(target);
+        apply_effective_controls();
+      } else {
+        set_actuator_fault(target, f.actuator_mode, f.value);
+      }
+      break;
+    case ScriptedFault::Kind::kRotorFailure: fail_rotor(target); break;
+    case ScriptedFault::Kind::kMotorFailure: fail_motor(target); break;
+    case ScriptedFault::Kind::kDriveCurrentLimit: limit_drive_current(target, f.value); break;
+    case ScriptedFault::Kind::kCellStringsLost: lose_cell_strings(static_cast<int>(f.value)); break;
+  }
+}
+
+void Simulation::set_sensor_fault(SensorChannel c, SensorFaultMode m, double value, double probability) {
+  sensors_->faults().set(c, m, value, probability, time_ns(), sensors_->last());
 }
 
 std::vector<std::string> Simulation::active_faults() const {
@@ -390,10 +508,8 @@ std::vector<std::string> Simulation::active_faults() const {
     }
   }
   if (p.strings_lost > 0) f.push_back("cell_strings_lost:" + std::to_string(p.strings_lost));
-  const SensorFaults& s = sensors_->faults();
-  if (s.gnss_outage) f.push_back("gnss_outage");
-  if (s.air_data_blocked) f.push_back("air_data_blocked");
-  if (s.gyro_bias_radps != 0.0) f.push_back("gyro_bias:" + std::to_string(s.gyro_bias_radps));
+  for (std::string& s : sensors_->faults().active()) f.push_back(std::move(s));
+  for (std::string& s : actuator_faults_.active()) f.push_back(std::move(s));
   return f;
 }
 

@@ -15,6 +15,7 @@
 
 #include "sim_core/aircraft/aircraft.h"
 #include "sim_core/dynamics/rk4.h"
+#include "sim_core/sim/actuator_faults.h"
 #include "sim_core/sensors/sensor_suite.h"
 #include "sim_core/sim/scenario.h"
 #include "idl/contract/powertrain_truth.h"
@@ -73,8 +74,14 @@ class Simulation {
   void fail_motor(int index);
   void limit_drive_current(int index, double scale);
   void lose_cell_strings(int count);
+  // An actuator fault from the next step on (sim/actuator_faults.h; channel_named() finds a
+  // channel by name); std::invalid_argument for a channel or value out of range.
+  void set_actuator_fault(int channel, ActuatorFaultMode m, double value);
+  const ActuatorFaultStage& actuator_faults() const { return actuator_faults_; }
   void clear_faults();
-  SensorFaults& sensor_faults() { return sensors_->faults(); }
+  // A sensor fault from the next sample on (sensors/sensor_faults.h); std::invalid_argument
+  // for a value out of range.
+  void set_sensor_fault(SensorChannel c, SensorFaultMode m, double value, double probability = 0.0);
   std::vector<std::string> active_faults() const;
 
   const StateVector& state() const { return x_; }
@@ -91,6 +98,12 @@ class Simulation {
 
  private:
   void apply_effective_controls();
+  void override_failed_rotors(AircraftControls& c) const;
+  // The scenario's fault script: checked when built (errors name the scenario file and key),
+  // run at each frame's start.
+  void check_fault_script();
+  void run_fault_script();
+  void apply_scripted(const ScriptedFault& f, int target, bool clear);
   void restart(const StateVector& x0, const AircraftControls& u0);
   void compute_truth();
   // With a powertrain: its drives at the controls' rotor speeds, speed loops settled.
@@ -107,6 +120,16 @@ class Simulation {
   StateVector x_, x_before_, x0_, xdot_, scenario_x0_;
   AircraftControls scenario_controls_;
   AircraftControls initial_controls_, controls_, effective_;
+  ActuatorFaultStage actuator_faults_;
+  AircraftControls actuator_target_;  // what the actuators aim for (the faults' target())
+  struct ScriptEvent {
+    std::uint64_t frame;
+    std::size_t fault;
+    bool clear;
+  };
+  std::vector<ScriptEvent> script_;   // by frame, then file order
+  std::vector<int> script_targets_;   // per scripted fault: actuator channel or rotor index (-1)
+  std::size_t next_script_event_ = 0;
   std::vector<bool> rotor_failed_;
   PowertrainFaults powertrain_faults_;  // besides rotor_failed_ (their rotor_stuck)
   std::unique_ptr<SensorSuite> sensors_;

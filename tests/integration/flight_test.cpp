@@ -139,7 +139,8 @@ struct Flight {
 enum class Chain { kDds, kMavlinkPty, kMavlinkTcp, kMavlinkUdp, kCanPty };
 
 Flight fly(const std::string& tag, bool interference, const std::string& mode = "lockstep",
-           const std::string& mission = "config/missions/paper_profile.yaml", Chain chain = Chain::kDds) {
+           const std::string& mission = "config/missions/paper_profile.yaml", Chain chain = Chain::kDds,
+           const std::vector<std::string>& adapter_extra = {}) {
   const std::string dir = std::filesystem::temp_directory_path() / ("evtol_flight_" + tag + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string domain = std::to_string(test_domain());
@@ -159,11 +160,10 @@ Flight fly(const std::string& tag, bool interference, const std::string& mode = 
                                  "--protocol", "can", "--dbc", dbc, "--link", "pty:" + pty, "--log",
                                  dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
         dir + "/stub.log");
-    adapter = std::make_unique<test::Process>(
-        std::vector<std::string>{EVTOL_CAN_ADAPTER_EXE, "--link", "serial:" + pty + ":921600", "--dbc", dbc,
-                                 "--aircraft", test::source_path("config/aircraft/paper_evtol.yaml"), "--domain",
-                                 domain},
-        dir + "/adapter.log");
+    std::vector<std::string> args{EVTOL_CAN_ADAPTER_EXE, "--link", "serial:" + pty + ":921600", "--dbc", dbc,
+                                  "--aircraft", test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", domain};
+    args.insert(args.end(), adapter_extra.begin(), adapter_extra.end());
+    adapter = std::make_unique<test::Process>(args, dir + "/adapter.log");
   } else {
     // A port of our own for TCP (PX4's 4560 may be taken on a shared machine).
     const std::string tcp = "127.0.0.1:" + std::to_string(test::test_port(0));
@@ -179,10 +179,10 @@ Flight fly(const std::string& tag, bool interference, const std::string& mode = 
                                  "--channel-map", channels, "--link", fc_link, "--log",
                                  dir + "/controller.csv", "--exit-when-done", "--wall-s", "400"},
         dir + "/stub.log");
-    adapter = std::make_unique<test::Process>(
-        std::vector<std::string>{EVTOL_ADAPTER_EXE, "--link", sim_link, "--channel-map", channels, "--aircraft",
-                                 test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", domain},
-        dir + "/adapter.log");
+    std::vector<std::string> args{EVTOL_ADAPTER_EXE, "--link", sim_link, "--channel-map", channels, "--aircraft",
+                                  test::source_path("config/aircraft/paper_evtol.yaml"), "--domain", domain};
+    args.insert(args.end(), adapter_extra.begin(), adapter_extra.end());
+    adapter = std::make_unique<test::Process>(args, dir + "/adapter.log");
   }
   test::Process sim({EVTOL_SIM_EXE, "--scenario", test::source_path("config/scenarios/paper_ground.yaml"), "--mode",
                      mode, "--domain", domain, "--interference", interference ? "on" : "off", "--state-log",
@@ -334,6 +334,27 @@ TEST(WholeFlight, AHopThroughMavlinkOverTcpInARealtimeSim) {
 // PX4's UDP mode (the autopilot binds, the simulator sends first), a hop in lockstep.
 TEST(WholeFlight, AHopThroughMavlinkOverUdpInLockstep) {
   check_hop(fly("udp", true, "lockstep", "config/missions/hover_hop.yaml", Chain::kMavlinkUdp));
+}
+
+// A bad wire on purpose (issue 21's link impairments, io_adapters/link/impaired_link.h): the
+// adapter delays each write by 2 +- 1 ms, drops 3 % of them and flips a bit in one byte in
+// 10^4 both ways. The MAVLink CRC catches every flipped frame (counted by both ends), the
+// lockstep resend (50 ms here) makes up for what was lost, and the hop lands.
+std::uint64_t counter_after(const std::string& log, const std::string& label) {
+  const auto at = log.rfind(label);
+  return at == std::string::npos ? 0 : std::stoull(log.substr(at + label.size()));
+}
+
+TEST(WholeFlight, AHopThroughAnImpairedMavlinkWireLands) {
+  const Flight f = fly("impaired", true, "lockstep", "config/missions/hover_hop.yaml", Chain::kMavlinkPty,
+                       {"--resend-ms", "50", "--impair-latency-ms", "2", "--impair-jitter-ms", "1", "--impair-drop",
+                        "0.03", "--impair-corrupt", "1e-4", "--impair-seed", "7"});
+  check_hop(f);
+  std::printf("  adapter: %s\n", f.adapter_log.substr(f.adapter_log.rfind("impaired link:")).c_str());
+  EXPECT_GT(counter_after(f.adapter_log, "writes, "), 20u) << "dropped:\n" << f.adapter_log;
+  EXPECT_GT(counter_after(f.adapter_log, "delayed, "), 10u) << "corrupted out:\n" << f.adapter_log;
+  EXPECT_GT(counter_after(f.adapter_log, "crc errors "), 0u) << f.adapter_log;
+  EXPECT_GT(counter_after(f.stub_log, "crc errors "), 0u) << f.stub_log;
 }
 
 TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {

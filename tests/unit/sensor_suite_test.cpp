@@ -212,7 +212,7 @@ TEST(SensorSuite, GnssOutageClearsTheFix) {
   std::uint64_t k = 0;
   for (; k < 10; ++k) suite.sample(k, flight_truth(k));
   EXPECT_EQ(suite.last().gnss.fix_type, 3);
-  suite.faults().gnss_outage = true;
+  suite.faults().set(SensorChannel::kGnss, SensorFaultMode::kDropout, 0.0, 0.0, 0, suite.last());
   for (; k < 20; ++k) {
     const SensorFrame& f = suite.sample(k, flight_truth(k));
     if (f.new_mask & kSensorGnss) {
@@ -220,7 +220,7 @@ TEST(SensorSuite, GnssOutageClearsTheFix) {
       EXPECT_EQ(f.gnss.satellites, 0);
     }
   }
-  suite.faults().gnss_outage = false;
+  suite.faults().clear(SensorChannel::kGnss, SensorFaultMode::kDropout);
   for (; k < 30; ++k) suite.sample(k, flight_truth(k));
   EXPECT_EQ(suite.last().gnss.fix_type, 3);
   EXPECT_EQ(suite.last().gnss.satellites, 12);
@@ -228,7 +228,7 @@ TEST(SensorSuite, GnssOutageClearsTheFix) {
 
 TEST(SensorSuite, GyroBiasFaultAddsToTheRate) {
   SensorSuite clean(suite_params(), kOrigin, kFrame_s, 3), faulty(suite_params(), kOrigin, kFrame_s, 3);
-  faulty.faults().gyro_bias_radps = 0.01;
+  faulty.faults().set(SensorChannel::kGyro, SensorFaultMode::kBias, 0.01, 0.0, 0, faulty.last());
   for (std::uint64_t k = 0; k < 50; ++k) {
     const SensorTruth t = flight_truth(k);
     const SensorFrame fc = clean.sample(k, t), ff = faulty.sample(k, t);
@@ -252,17 +252,131 @@ TEST(SensorSuite, BlockedPitotFreezesPressureButVanesStillRead) {
                                                       fast.air.temperature_k);
   std::uint64_t k = 0;
   for (; k < 5; ++k) suite.sample(k, slow);
-  suite.faults().air_data_blocked = true;
+  suite.faults().set(SensorChannel::kAirspeed, SensorFaultMode::kFreeze, 0.0, 0.0, 0, suite.last());
   for (; k < 10; ++k) {
     const SensorFrame& f = suite.sample(k, fast);
     EXPECT_EQ(f.air.differential_pressure_pa, qc_slow);
     EXPECT_NEAR(f.air.indicated_airspeed_mps, 40.0, 1e-9);  // sea-level ISA: IAS = TAS
     EXPECT_NEAR(f.air.angle_of_attack_rad, std::atan2(5.0, 60.0), 1e-15);
   }
-  suite.faults().air_data_blocked = false;
+  suite.faults().clear(SensorChannel::kAirspeed, SensorFaultMode::kFreeze);
   const SensorFrame& f = suite.sample(k, fast);
   EXPECT_EQ(f.air.differential_pressure_pa, qc_fast);
   EXPECT_NEAR(f.air.true_airspeed_mps, fast.vel_air_body_mps.norm(), 1e-9);
+}
+
+// The fault catalogue's sensor modes (sensor_faults.h), each on every channel, against a
+// twin suite with the same seed and no fault: what each mode adds is exactly what it says.
+// The quantity a channel's fault moves, per axis (gnss: north, east, down in metres).
+Vec3 faulted_quantity(SensorChannel c, const SensorFrame& f) {
+  switch (c) {
+    case SensorChannel::kAccel: return f.imu.specific_force_body_mps2;
+    case SensorChannel::kGyro: return f.imu.angular_rate_body_radps;
+    case SensorChannel::kMagnetometer: return f.magnetic_field_body_gauss;
+    case SensorChannel::kBarometer: return Vec3::Constant(f.baro.pressure_pa);
+    case SensorChannel::kAirspeed: return Vec3::Constant(f.air.differential_pressure_pa);
+    case SensorChannel::kGnss: {
+      const double m_per_deg = deg_to_rad(1.0) * 6.37e6;  // near enough for differences of metres
+      return {f.gnss.position.latitude_deg * m_per_deg,
+              f.gnss.position.longitude_deg * m_per_deg * std::cos(deg_to_rad(kOrigin.latitude_deg)),
+              -f.gnss.position.altitude_msl_m};
+    }
+  }
+  return Vec3::Zero();
+}
+
+std::uint32_t bit_of(SensorChannel c) {
+  switch (c) {
+    case SensorChannel::kAccel:
+    case SensorChannel::kGyro: return kSensorImu;
+    case SensorChannel::kMagnetometer: return kSensorMag;
+    case SensorChannel::kBarometer: return kSensorBaro;
+    case SensorChannel::kAirspeed: return kSensorAirData;
+    case SensorChannel::kGnss: return kSensorGnss;
+  }
+  return 0;
+}
+
+class SensorFaultModes : public ::testing::TestWithParam<SensorChannel> {};
+
+TEST_P(SensorFaultModes, EachModeDoesWhatItSays) {
+  const SensorChannel c = GetParam();
+  const bool gnss = c == SensorChannel::kGnss;
+  const double tol = gnss ? 0.05 : 1e-9;  // gnss: metres through degrees
+  const auto twins = [&](SensorFaultMode m, double value, double probability, int frames, auto check) {
+    SensorSuite clean(suite_params(), kOrigin, kFrame_s, 9), faulty(suite_params(), kOrigin, kFrame_s, 9);
+    std::uint64_t k = 0;
+    for (; k < 10; ++k) clean.sample(k, flight_truth(k)), faulty.sample(k, flight_truth(k));
+    const SensorFrame before = faulty.last();
+    faulty.faults().set(c, m, value, probability, flight_truth(k).time_ns, faulty.last());
+    for (int n = 0; n < frames; ++n, ++k) {
+      const SensorFrame& fc = clean.sample(k, flight_truth(k));
+      const SensorFrame& ff = faulty.sample(k, flight_truth(k));
+      check(fc, ff, before, static_cast<double>(n) * kFrame_s);
+    }
+  };
+  const double v = gnss ? 7.0 : 0.5;
+  twins(SensorFaultMode::kBias, v, 0.0, 20, [&](const SensorFrame& fc, const SensorFrame& ff, const SensorFrame&, double) {
+    const Vec3 d = faulted_quantity(c, ff) - faulted_quantity(c, fc);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(d[a], v, tol) << to_string(c) << " bias axis " << a;
+  });
+  twins(SensorFaultMode::kDrift, v, 0.0, 50, [&](const SensorFrame& fc, const SensorFrame& ff, const SensorFrame&, double t) {
+    if (!(ff.new_mask & bit_of(c))) return;  // drift shows in new samples
+    const Vec3 d = faulted_quantity(c, ff) - faulted_quantity(c, fc);
+    EXPECT_NEAR(d.x(), v * t, tol) << to_string(c) << " drift at " << t << " s";
+  });
+  twins(SensorFaultMode::kFreeze, 0.0, 0.0, 20, [&](const SensorFrame&, const SensorFrame& ff, const SensorFrame& b, double) {
+    EXPECT_EQ(faulted_quantity(c, ff), faulted_quantity(c, b)) << to_string(c) << " freeze";
+  });
+  twins(SensorFaultMode::kDropout, 0.0, 0.0, 20, [&](const SensorFrame&, const SensorFrame& ff, const SensorFrame& b, double) {
+    if (gnss) {
+      EXPECT_EQ(ff.gnss.fix_type, 0);
+    } else {
+      EXPECT_EQ(faulted_quantity(c, ff), faulted_quantity(c, b)) << to_string(c) << " dropout holds";
+      if (c != SensorChannel::kAccel && c != SensorChannel::kGyro) {
+        EXPECT_EQ(ff.new_mask & bit_of(c), 0u);
+      }
+    }
+  });
+  // Spikes: on about `probability` of the new samples, +-value on each axis.
+  int spikes = 0, samples = 0;
+  twins(SensorFaultMode::kSpikes, 50.0, 0.2, 1500, [&](const SensorFrame& fc, const SensorFrame& ff, const SensorFrame&, double) {
+    if (!(ff.new_mask & bit_of(c))) return;
+    ++samples;
+    const double d = faulted_quantity(c, ff).x() - faulted_quantity(c, fc).x();
+    if (std::abs(d) > 1.0) {
+      ++spikes;
+      EXPECT_NEAR(std::abs(d), 50.0, gnss ? 0.5 : 1e-9);
+    }
+  });
+  EXPECT_NEAR(static_cast<double>(spikes) / samples, 0.2, 4.0 * std::sqrt(0.2 * 0.8 / samples)) << to_string(c);
+  // Noise scale 3: the difference has the model's sigma times sqrt(9 - 1).
+  test::Stats extra;
+  twins(SensorFaultMode::kNoiseScale, 3.0, 0.0, 3000, [&](const SensorFrame& fc, const SensorFrame& ff, const SensorFrame&, double) {
+    if (ff.new_mask & bit_of(c)) extra.add(faulted_quantity(c, ff).x() - faulted_quantity(c, fc).x());
+  });
+  const SensorSuiteParams p = suite_params();
+  const double sigma[] = {p.imu.accel_noise_mps2,      p.imu.gyro_noise_radps,
+                          p.magnetometer.noise_gauss,  p.barometer.pressure_noise_pa,
+                          p.air_data.differential_pressure_noise_pa,
+                          std::max(p.gnss.horizontal_noise_m, p.gnss.vertical_noise_m)};
+  const double want = sigma[static_cast<int>(c)] * std::sqrt(8.0);
+  EXPECT_NEAR(extra.stddev(), want, 5.0 * want / std::sqrt(2.0 * static_cast<double>(extra.count())) + (gnss ? 0.05 : 0.0)) << to_string(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryChannel, SensorFaultModes,
+                         ::testing::Values(SensorChannel::kAccel, SensorChannel::kGyro, SensorChannel::kMagnetometer,
+                                           SensorChannel::kBarometer, SensorChannel::kAirspeed, SensorChannel::kGnss),
+                         [](const ::testing::TestParamInfo<SensorChannel>& i) { return std::string(to_string(i.param)); });
+
+TEST(SensorFaults, ValuesOutOfRangeAreRefusedNamingThem) {
+  SensorSuite s(suite_params(), kOrigin, kFrame_s, 1);
+  EXPECT_THROW(s.faults().set(SensorChannel::kGyro, SensorFaultMode::kNoiseScale, 0.5, 0.0, 0, s.last()),
+               std::invalid_argument);
+  EXPECT_THROW(s.faults().set(SensorChannel::kGyro, SensorFaultMode::kSpikes, 1.0, 0.0, 0, s.last()), std::invalid_argument);
+  EXPECT_THROW(s.faults().set(SensorChannel::kGyro, SensorFaultMode::kBias, std::nan(""), 0.0, 0, s.last()),
+               std::invalid_argument);
+  EXPECT_FALSE(s.faults().any());
 }
 
 // ---------------------------------------------------------------- Sensor YAML

@@ -81,7 +81,8 @@ TEST_F(SimControlHandler, FaultsAreInjectedAndCleared) {
   msg::SimControl f = request(msg::SIM_COMMAND_INJECT_FAULT);
   f.fault(msg::FAULT_GNSS_OUTAGE);
   apply_sim_control(f, sim_, policy_);
-  EXPECT_TRUE(sim_.sensor_faults().gnss_outage);
+  ASSERT_EQ(sim_.active_faults().size(), 1u);
+  EXPECT_EQ(sim_.active_faults()[0], "gnss:dropout");
   EXPECT_FALSE(sim_.active_faults().empty());
   f.fault(msg::FAULT_ROTOR_FAILURE);
   f.fault_index(99);  // the aircraft has 6
@@ -92,6 +93,34 @@ TEST_F(SimControlHandler, FaultsAreInjectedAndCleared) {
   f.fault_value(std::numeric_limits<double>::infinity());
   EXPECT_THROW(apply_sim_control(f, sim_, policy_), std::invalid_argument);
   EXPECT_EQ(apply_sim_control(request(msg::SIM_COMMAND_CLEAR_FAULTS), sim_, policy_).message, "faults cleared");
+  EXPECT_TRUE(sim_.active_faults().empty());
+}
+
+// The catalogue's sensor and actuator kinds: fault_index the channel, fault_value the value.
+TEST_F(SimControlHandler, CatalogueFaultsAreInjectedByChannel) {
+  msg::SimControl f = request(msg::SIM_COMMAND_INJECT_FAULT);
+  f.fault(msg::FAULT_SENSOR_DRIFT);
+  f.fault_index(3);  // barometer
+  f.fault_value(2.5);
+  apply_sim_control(f, sim_, policy_);
+  f.fault(msg::FAULT_SENSOR_SPIKES);
+  f.fault_index(5);  // gnss
+  f.fault_value(30.0);
+  apply_sim_control(f, sim_, policy_);
+  f.fault(msg::FAULT_ACTUATOR_HARD_OVER);
+  f.fault_index(3 * 6 + 2);  // ruddervator_right
+  f.fault_value(1.0);
+  apply_sim_control(f, sim_, policy_);
+  EXPECT_EQ(sim_.active_faults(), (std::vector<std::string>{"barometer:drift:2.5", "gnss:spikes:30@0.05",
+                                                            "surface:ruddervator_right:hard_over:1"}));
+  f.fault_index(6);  // a sensor channel that is not there
+  f.fault(msg::FAULT_SENSOR_BIAS);
+  EXPECT_THROW(apply_sim_control(f, sim_, policy_), std::invalid_argument);
+  f.fault(msg::FAULT_ACTUATOR_EFFECTIVENESS);
+  f.fault_index(0);
+  f.fault_value(2.0);  // not in 0..1
+  EXPECT_THROW(apply_sim_control(f, sim_, policy_), std::invalid_argument);
+  apply_sim_control(request(msg::SIM_COMMAND_CLEAR_FAULTS), sim_, policy_);
   EXPECT_TRUE(sim_.active_faults().empty());
 }
 

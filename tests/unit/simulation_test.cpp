@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -231,6 +232,123 @@ TEST(CommandEnvelope, EveryCommandWithinTheLimitsFliesOrStopsCleanly) {
     }
     RecordProperty(std::string(aircraft) + "_diverged", diverged);
   }
+}
+
+// The fault catalogue's actuator modes (sim/actuator_faults.h), each on a ruddervator and a
+// rotor's collective of the hovering paper aircraft: what the actuator does is what the mode
+// says, whatever is commanded, and it shows in the truth (the surface's deflection, the rotor's
+// thrust).
+TEST(ActuatorFaults, EachModeDoesWhatItSays) {
+  Simulation sim(load_scenario_file(kScenarios + "paper_hover.yaml"));
+  const ActuatorFaultStage& stage = sim.actuator_faults();
+  const int surface = *stage.channel_named("surface:ruddervator_left");
+  const int collective = *stage.channel_named("collective:rear_left");
+  ASSERT_EQ(surface, 3 * 6 + 3);
+  ASSERT_EQ(collective, 6 + 5);
+  AircraftControls cmd = sim.initial_controls();
+  cmd.deflection_rad[3] = deg_to_rad(10.0);
+  sim.set_controls(cmd);
+  const auto deflection = [&] { return sim.truth().surface_deflection_rad[3]; };
+  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(10.0));
+
+  sim.set_actuator_fault(surface, ActuatorFaultMode::kStuck, deg_to_rad(-3.0));
+  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-3.0));
+  cmd.deflection_rad[3] = deg_to_rad(12.0);
+  sim.set_controls(cmd);
+  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-3.0)) << "stuck whatever is commanded";
+
+  sim.set_actuator_fault(surface, ActuatorFaultMode::kEffectiveness, 0.25);
+  EXPECT_DOUBLE_EQ(deflection(), 0.25 * deg_to_rad(12.0));
+  sim.set_actuator_fault(surface, ActuatorFaultMode::kReversed, 0.0);
+  EXPECT_DOUBLE_EQ(deflection(), -deg_to_rad(12.0));
+  sim.set_actuator_fault(surface, ActuatorFaultMode::kHardOver, -1.0);
+  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-25.0)) << "the command_limits' minimum";
+
+  // Rate limit 20 deg/s, from -25 deg (where it is) to the 12 deg commanded: 37 deg in 1.85 s.
+  sim.set_actuator_fault(surface, ActuatorFaultMode::kRateLimit, deg_to_rad(20.0));
+  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-25.0));
+  for (int k = 0; k < 50; ++k) sim.step_frame();  // 1 s
+  EXPECT_NEAR(deflection(), deg_to_rad(-5.0), 1e-12);
+  for (int k = 0; k < 50; ++k) sim.step_frame();
+  EXPECT_NEAR(deflection(), deg_to_rad(12.0), 1e-12) << "arrived, and holds the command";
+
+  // A collective stuck at 0 deg: that rotor's thrust goes, the others' stay.
+  sim.clear_faults();
+  const double before = sim.truth().rotor_thrust_n[5], other = sim.truth().rotor_thrust_n[4];
+  sim.set_actuator_fault(collective, ActuatorFaultMode::kStuck, 0.0);
+  for (int k = 0; k < 5; ++k) sim.step_frame();
+  EXPECT_LT(sim.truth().rotor_thrust_n[5], 0.5 * before);
+  EXPECT_GT(sim.truth().rotor_thrust_n[4], 0.8 * other);
+  EXPECT_EQ(sim.active_faults(), std::vector<std::string>{"collective:rear_left:stuck:0"});
+
+  EXPECT_THROW(sim.set_actuator_fault(0, ActuatorFaultMode::kReversed, 0.0), std::invalid_argument);  // a speed
+  EXPECT_THROW(sim.set_actuator_fault(surface, ActuatorFaultMode::kEffectiveness, 1.5), std::invalid_argument);
+  EXPECT_THROW(sim.set_actuator_fault(99, ActuatorFaultMode::kStuck, 0.0), std::invalid_argument);
+  sim.reset();
+  EXPECT_TRUE(sim.active_faults().empty()) << "a reset clears every fault";
+}
+
+// Faults scripted in the scenario act at their frame's start (a sensor fault on that frame's
+// sample, not before), clear at `until`, and two runs are bit-identical.
+TEST(FaultScript, ScriptedFaultsActAtTheirFrameAndRunsAreBitIdentical) {
+  const std::string file = variant("  status_period_frames: 10\n",
+                                   "  status_period_frames: 10\n"
+                                   "  faults:\n"
+                                   "    - {at_s: 0.2, sensor: gyro, mode: bias, value: 0.05, until_frame: 20}\n"
+                                   "    - {at_frame: 25, actuator: \"surface:aileron_right\", mode: stuck, value: 0.1}\n"
+                                   "    - {at_s: 0.3, sensor: gnss, mode: dropout}\n");
+  const auto run = [&] {
+    Simulation sim(load_scenario_file(file));
+    std::vector<SensorFrame> samples;
+    std::vector<StateVector> states;
+    for (int k = 0; k < 30; ++k) {
+      samples.push_back(sim.sensors());
+      states.push_back(sim.state());
+      sim.step_frame();
+    }
+    return std::make_tuple(samples, states, sim.active_faults(), sim.truth().surface_deflection_rad[0]);
+  };
+  const auto [a, sa, faults, aileron] = run();
+  const auto [b, sb, faults_b, aileron_b] = run();
+  for (std::size_t k = 0; k < sa.size(); ++k) EXPECT_EQ(sa[k], sb[k]) << "frame " << k;
+  // Until the aileron sticks (frame 25) the physics is the clean run's: the gyro shows the bias.
+  Simulation clean(load_scenario_file(kScenarios + "paper_ground.yaml"));
+  for (int k = 0; k < 25; ++k) {
+    const SensorFrame& c = clean.sensors();
+    const double d = a[static_cast<std::size_t>(k)].imu.angular_rate_body_radps.x() - c.imu.angular_rate_body_radps.x();
+    if (k >= 10 && k < 20) {
+      EXPECT_NEAR(d, 0.05, 1e-12) << "frame " << k;
+    } else {
+      EXPECT_EQ(d, 0.0) << "frame " << k;
+    }
+    if (k >= 15 && (a[static_cast<std::size_t>(k)].new_mask & kSensorGnss)) {
+      EXPECT_EQ(a[static_cast<std::size_t>(k)].gnss.fix_type, 0) << "frame " << k;
+    }
+    clean.step_frame();
+  }
+  EXPECT_EQ(aileron, 0.1);
+  EXPECT_EQ(faults, (std::vector<std::string>{"gnss:dropout", "surface:aileron_right:stuck:0.1"}));
+}
+
+TEST(FaultScript, AScriptTheAircraftCannotHaveIsRefusedNamingFileAndKey) {
+  const std::string file = variant("  status_period_frames: 10\n",
+                                   "  status_period_frames: 10\n"
+                                   "  faults:\n"
+                                   "    - {at_s: 1, actuator: \"surface:flap\", mode: stuck, value: 0.1}\n");
+  std::string e;
+  try {
+    Simulation sim(load_scenario_file(file));
+  } catch (const std::invalid_argument& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find(": scenario.faults[0] (line 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("no actuator 'surface:flap' on aircraft 'paper_evtol' (its actuators: speed:outer_front_right"),
+            std::string::npos)
+      << e;
+  const std::string bad_mode = variant("  status_period_frames: 10\n",
+                                       "  status_period_frames: 10\n  faults:\n    - {at_s: 1, sensor: gyro, mode: wobble, value: 1}\n");
+  EXPECT_NE(test::config_error_of([&] { load_scenario_file(bad_mode); }).find("unknown sensor fault mode 'wobble'"),
+            std::string::npos);
 }
 
 }  // namespace

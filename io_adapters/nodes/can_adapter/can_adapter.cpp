@@ -39,11 +39,14 @@ struct CanWire {
   using Payload = std::vector<evtol::can::CanFrame>;
   using Received = std::vector<evtol::can::CanFrame>;
 
-  CanWire(std::string spec, std::string role, int bitrate, const evtol::can::CanHilLayout& layout,
+  CanWire(const evtol::adapters::BridgeOptions& o, std::string role, int bitrate, const evtol::can::CanHilLayout& layout,
           evtol::ActuatorLayout actuators)
-      : spec_(std::move(spec)), role_(std::move(role)), bitrate_(bitrate), session_(layout, std::move(actuators)) {}
+      : o_(o), spec_(o.link), role_(std::move(role)), bitrate_(bitrate), session_(layout, std::move(actuators)) {}
 
-  std::shared_ptr<Link> open(int timeout_ms) { return evtol::can::open_can_port(spec_, role_, bitrate_, timeout_ms); }
+  std::shared_ptr<Link> open(int timeout_ms) {
+    return evtol::can::open_can_port(spec_, role_, bitrate_, timeout_ms,
+                                     [this](std::unique_ptr<evtol::io::ByteLink> l) { return o_.wrap(std::move(l)); });
+  }
   Payload encode(const evtol::SensorFrame& s) { return session_.encode_sample(s); }
   std::vector<BridgeAnswer> decode(const Received& frames) {
     std::vector<BridgeAnswer> out;
@@ -76,6 +79,7 @@ struct CanWire {
   void on_state(const evtol::VehicleTruth&) {}
 
  private:
+  const evtol::adapters::BridgeOptions& o_;
   std::string spec_, role_;
   int bitrate_;
   evtol::can::CanSimSession session_;
@@ -116,6 +120,10 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     app.fail(std::string("--link: ") + e.what());
   }
+  evtol::adapters::check_bridge_options(app, o);
+  if (o.impair.any() && o.link.rfind("socketcan:", 0) == 0) {
+    app.fail("--impair-*: a bad wire is made on SLCAN's bytes; a SocketCAN interface has none (use serial: or pty:)");
+  }
   spdlog::set_pattern("[%H:%M:%S.%e] [can] [%l] %v");
   std::unique_ptr<evtol::can::CanHilLayout> layout;
   std::unique_ptr<CanWire> wire;
@@ -125,7 +133,7 @@ int main(int argc, char** argv) {
     layout = std::make_unique<evtol::can::CanHilLayout>(evtol::can::load_dbc(dbc), actuators.rotor_count(),
                                                          actuators.control_surface_count());
     evtol::can::slcan_bitrate_command(bitrate);
-    wire = std::make_unique<CanWire>(o.link, role, bitrate, *layout, std::move(actuators));
+    wire = std::make_unique<CanWire>(o, role, bitrate, *layout, std::move(actuators));
   } catch (const std::exception& e) {
     std::cerr << "can_adapter: " << e.what() << "\n";
     return 2;

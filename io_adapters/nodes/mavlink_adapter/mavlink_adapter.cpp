@@ -34,10 +34,11 @@ struct MavlinkWire {
   using Payload = std::vector<std::uint8_t>;
   using Received = std::vector<std::uint8_t>;
 
-  MavlinkWire(std::string spec, evtol::mavlink::ChannelMap map, evtol::ActuatorLayout actuators, int state_every)
-      : spec_(std::move(spec)), session_(std::move(map), std::move(actuators), {state_every, 1.0, 1, 51}) {}
+  MavlinkWire(const evtol::adapters::BridgeOptions& o, evtol::mavlink::ChannelMap map, evtol::ActuatorLayout actuators,
+              int state_every)
+      : o_(o), session_(std::move(map), std::move(actuators), {state_every, 1.0, 1, 51}) {}
 
-  std::shared_ptr<Link> open(int timeout_ms) { return evtol::io::open_link(spec_, timeout_ms); }
+  std::shared_ptr<Link> open(int timeout_ms) { return o_.wrap(evtol::io::open_link(o_.link, timeout_ms)); }
   Payload encode(const evtol::SensorFrame& s) { return session_.encode_sample(s, truth_ ? &*truth_ : nullptr); }
   std::vector<BridgeAnswer> decode(const Received& bytes) {
     std::vector<BridgeAnswer> out;
@@ -66,7 +67,7 @@ struct MavlinkWire {
   void on_state(const evtol::VehicleTruth& t) { truth_ = t; }
 
  private:
-  std::string spec_;
+  const evtol::adapters::BridgeOptions& o_;
   evtol::mavlink::HilSimSession session_;
   std::optional<evtol::VehicleTruth> truth_;
 };
@@ -103,11 +104,12 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     app.fail(std::string("--link: ") + e.what());
   }
+  evtol::adapters::check_bridge_options(app, o);
   spdlog::set_pattern("[%H:%M:%S.%e] [mavlink] [%l] %v");
   std::unique_ptr<MavlinkWire> wire;
   try {
     // The aircraft's actuators only: the adapter never builds the physics.
-    wire = std::make_unique<MavlinkWire>(o.link, evtol::mavlink::load_channel_map(channel_map),
+    wire = std::make_unique<MavlinkWire>(o, evtol::mavlink::load_channel_map(channel_map),
                                          evtol::load_actuator_layout(o.aircraft), state_every);
   } catch (const std::exception& e) {
     std::cerr << "mavlink_serial_adapter: " << e.what() << "\n";
