@@ -357,6 +357,20 @@ TEST(WholeFlight, AHopThroughAnImpairedMavlinkWireLands) {
   EXPECT_GT(counter_after(f.stub_log, "crc errors "), 0u) << f.stub_log;
 }
 
+// A busy CAN bus (--bus-load-fps): 2000 foreign frames a second among ours (at 500 kbit/s
+// about half the bus); the flight controller counts them as unknown ids and ignores them, and
+// the hop lands.
+TEST(WholeFlight, AHopThroughABusyCanBusLands) {
+  const Flight f =
+      fly("busload", true, "lockstep", "config/missions/hover_hop.yaml", Chain::kCanPty, {"--bus-load-fps", "2000"});
+  check_hop(f);
+  std::printf("  %llu foreign frames sent, %llu unknown ids at the flight controller\n",
+              static_cast<unsigned long long>(counter_after(f.adapter_log, "bus load: ")),
+              static_cast<unsigned long long>(counter_after(f.stub_log, "unknown ids ")));
+  EXPECT_GT(counter_after(f.adapter_log, "bus load: "), 100u) << f.adapter_log;
+  EXPECT_GT(counter_after(f.stub_log, "unknown ids "), 100u) << f.stub_log;
+}
+
 TEST(WholeFlight, SameFlightWithoutInterferenceCompletes) {
   const Flight f = fly("off", false);
   ASSERT_EQ(f.stub_rc, 0) << f.stub_log;

@@ -16,6 +16,7 @@
 // names the file and line).
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -60,7 +61,8 @@ struct CanWire {
                        "saturated {}, bad lines {}, BEL errors {}",
                        s.frames_sent, s.frames_received, s.stale_answers, s.incomplete_answers, s.unknown_ids,
                        s.wrong_lengths, s.saturated, lost_.bad_input + current_bad_.load(),
-                       lost_.errors_received + current_errors_.load());
+                       lost_.errors_received + current_errors_.load()) +
+           (bus_load_fps_ > 0.0 ? fmt::format("; bus load: {} foreign frames", load_frames_.load()) : std::string());
   }
   Received read(Link& link, int timeout_ms) {
     Received got = link.receive(timeout_ms);
@@ -68,7 +70,28 @@ struct CanWire {
     current_errors_ = link.port_stats().errors_received;
     return got;
   }
-  void write(Link& link, const Payload& p) { link.send(p); }
+  void write(Link& link, const Payload& p) {
+    if (bus_load_fps_ <= 0.0) return link.send(p);
+    // Foreign traffic on the bus (--bus-load-fps): frames of an extended id no DBC of ours
+    // uses, at the rate asked in wall time, sent with the sample's frames.
+    const auto now = std::chrono::steady_clock::now();
+    if (last_load_ == std::chrono::steady_clock::time_point{}) last_load_ = now;
+    load_due_ += bus_load_fps_ * std::chrono::duration<double>(now - last_load_).count();
+    last_load_ = now;
+    Payload out = p;
+    for (; load_due_ >= 1.0; load_due_ -= 1.0) {
+      evtol::can::CanFrame f;
+      f.id = kBusLoadId;
+      f.extended = true;
+      f.len = 8;
+      for (int i = 0; i < 8; ++i) f.data[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(load_frames_ >> (8 * i));
+      ++load_frames_;
+      out.push_back(f);
+    }
+    link.send(out);
+  }
+  void set_bus_load(double fps) { bus_load_fps_ = fps; }
+  std::uint64_t bus_load_frames() const { return load_frames_; }
   void lost(Link&) {  // may run on the DDS thread: the atomics, not the port
     lost_.bad_input += current_bad_.load();
     lost_.errors_received += current_errors_.load();
@@ -85,6 +108,10 @@ struct CanWire {
   evtol::can::CanSimSession session_;
   evtol::can::CanPortStats lost_;
   std::atomic<std::uint64_t> current_bad_{0}, current_errors_{0};
+  static constexpr std::uint32_t kBusLoadId = 0x1FFFFF00;
+  double bus_load_fps_ = 0.0, load_due_ = 0.0;
+  std::chrono::steady_clock::time_point last_load_{};
+  std::atomic<std::uint64_t> load_frames_{0};
 };
 
 constexpr const char* kDescription =
@@ -114,6 +141,11 @@ int main(int argc, char** argv) {
       ->check(cli::one_of({"host", "device"}))
       ->type_name("host|device");
   app.add_option("--bitrate", bitrate, "CAN bit rate in bit/s (default 500000)")->transform(cli::integer())->type_name("BPS");
+  double bus_load_fps = 0.0;
+  app.add_option("--bus-load-fps", bus_load_fps,
+                 "test a busy bus: add N foreign frames a second (extended id 0x1FFFFF00) to the traffic (default 0)")
+      ->transform(cli::number(0.0, 100000.0))
+      ->type_name("N");
   app.parse_or_exit(argc, argv);
   try {
     evtol::can::check_can_port_spec(o.link, role);
@@ -134,6 +166,7 @@ int main(int argc, char** argv) {
                                                          actuators.control_surface_count());
     evtol::can::slcan_bitrate_command(bitrate);
     wire = std::make_unique<CanWire>(o, role, bitrate, *layout, std::move(actuators));
+    wire->set_bus_load(bus_load_fps);
   } catch (const std::exception& e) {
     std::cerr << "can_adapter: " << e.what() << "\n";
     return 2;
