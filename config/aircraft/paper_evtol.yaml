@@ -31,6 +31,11 @@ aircraft:
   #   surfaces: +-25 deg, a plain flap's usual travel (our choice; the lattice is linear in
   #   deflection, so large deflections overstate the flap's lift).
   command_limits: {rotor_speed_radps: [0.0, 157.0], collective_deg: [-10.0, 50.0], surface_deflection_deg: [-25.0, 25.0]}
+  # How fast the actuators follow their commands (our choice, as electromechanical actuators
+  # of this class are specified; sim/actuator_faults.h): blade pitch 40 deg/s (the stub asks
+  # up to 38 deg/s in the paper profile), control surfaces 80 deg/s. Rotor speed: the drives'
+  # dynamics (powertrain below); tilt: each joint's rate_limit_deg_s.
+  actuator_rates: {collective_deg_s: 40.0, surface_deflection_deg_s: 80.0}
   # Tilt versus airspeed (our choice; evtol_analyze trim uses it when --tilt-deg is not
   # given, the flight-control stub flies it). Tilting early makes the forward thrust
   # exceed the drag and the trim pitches the nose up (30 m/s at 10 deg of tilt: +10 deg

@@ -11,6 +11,10 @@ aircraft:
   # aircraft's, whose rotors it has: 0..157 rad/s (tip Mach 0.69), collective -10..50 deg,
   # surfaces +-25 deg; tilt within each joint's range_deg.
   command_limits: {rotor_speed_radps: [0.0, 157.0], collective_deg: [-10.0, 50.0], surface_deflection_deg: [-25.0, 25.0]}
+  # How fast the actuators follow their commands (our choice; sim/actuator_faults.h): as the
+  # paper aircraft's, and with no powertrain the rotor speed by 50 rad/s^2 (0 to hover speed
+  # in 2 s).
+  actuator_rates: {collective_deg_s: 40.0, surface_deflection_deg_s: 80.0, rotor_speed_radps_s: 50.0}
   # Tilt versus airspeed (our choice, keeping the trimmed pitch within about 10 deg
   # through the transition; evtol_analyze trim uses it when --tilt-deg is not given).
   tilt_schedule: {speed_mps: [0.0, 20.0, 30.0, 40.0, 50.0], tilt_deg: [0.0, 0.0, 30.0, 60.0, 90.0]}

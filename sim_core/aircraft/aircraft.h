@@ -26,6 +26,7 @@
 // the lifting surfaces and on the other rotors through their external-velocity hooks.
 
 #include <memory>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,14 @@ struct AircraftParams {
   // What a command may ask (idl/contract/command_limits.h): `command_limits`, and each
   // rotor's tilt joint range.
   CommandLimits command_limits;
+  // How fast the actuators follow their commands (`actuator_rates`, per second; infinity:
+  // at once): collective and surfaces; rotor speed only for an aircraft without a powertrain
+  // (with one, the drives' dynamics set it); tilt by each joint's rate_limit_deg_s.
+  struct ActuatorRates {
+    double collective_radps = std::numeric_limits<double>::infinity();
+    double deflection_radps = std::numeric_limits<double>::infinity();
+    double rotor_speed_radps2 = std::numeric_limits<double>::infinity();
+  } actuator_rates;
 };
 
 // The built aircraft's actuators (the contract's ActuatorLayout), in the file's order.

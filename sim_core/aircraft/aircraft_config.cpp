@@ -196,6 +196,20 @@ AircraftParams load_aircraft_file(const std::string& path) {
     for (const RotorMount& r : a.rotors) names.push_back(r.name);
     a.powertrain = read_powertrain(*pt, base, names);
   }
+  {
+    const ConfigNode node = m.required("actuator_rates");
+    MapReader r(node);
+    a.actuator_rates.collective_radps = deg_to_rad(r.positive("collective_deg_s"));
+    a.actuator_rates.deflection_radps = deg_to_rad(r.positive("surface_deflection_deg_s"));
+    if (const auto speed = r.optional("rotor_speed_radps_s")) {
+      if (a.powertrain) speed->fail("an aircraft with a powertrain: its drives set how fast the rotor speed changes");
+      a.actuator_rates.rotor_speed_radps2 = speed->as_double();
+      if (!(a.actuator_rates.rotor_speed_radps2 > 0.0)) speed->fail("must be > 0");
+    } else if (!a.powertrain) {
+      node.fail("an aircraft without a powertrain states rotor_speed_radps_s (how fast its rotors change speed)");
+    }
+    r.finish();
+  }
   m.finish();
   top.finish();
   return a;

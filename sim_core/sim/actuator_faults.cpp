@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace evtol {
@@ -42,11 +43,20 @@ std::optional<ActuatorFaultMode> actuator_fault_mode_named(std::string_view name
 }
 
 ActuatorFaultStage::ActuatorFaultStage(std::vector<std::string> rotor_names, std::vector<std::string> surface_names,
-                                       CommandLimits limits)
+                                       CommandLimits limits, std::vector<double> nominal_rate_per_s)
     : rotors_(std::move(rotor_names)), surfaces_(std::move(surface_names)), limits_(std::move(limits)) {
   const std::size_t n = 3 * rotors_.size() + surfaces_.size();
   modes_.assign(n, ActuatorFaultMode::kNone);
   values_.assign(n, 0.0);
+  nominal_rate_ = nominal_rate_per_s.empty() ? std::vector<double>(n, std::numeric_limits<double>::infinity())
+                                             : std::move(nominal_rate_per_s);
+  if (nominal_rate_.size() != n) throw std::invalid_argument("actuator rates: one per channel");
+  for (double r : nominal_rate_) nominal_rated_ += std::isfinite(r) ? 1 : 0;
+}
+
+double ActuatorFaultStage::rate_of(std::size_t c) const {
+  const double fault = modes_[c] == ActuatorFaultMode::kRateLimit ? values_[c] : std::numeric_limits<double>::infinity();
+  return std::min(fault, nominal_rate_[c]);
 }
 
 std::string ActuatorFaultStage::channel_name(int channel) const {
@@ -147,25 +157,22 @@ void ActuatorFaultStage::target(const AircraftControls& command, AircraftControl
 }
 
 void ActuatorFaultStage::merge(const AircraftControls& target, AircraftControls& effective) const {
-  if (rate_limited_ == 0) {
+  if (!rate_limited()) {
     effective = target;
     return;
   }
-  AircraftControls held = effective;
-  effective = target;
   const int n = static_cast<int>(rotors_.size());
   for (int c = 0; c < channel_count(); ++c) {
-    if (modes_[static_cast<std::size_t>(c)] == ActuatorFaultMode::kRateLimit) {
-      value_of(effective, c, n) = value_of(held, c, n);
-    }
+    if (!std::isfinite(rate_of(static_cast<std::size_t>(c)))) value_of(effective, c, n) = value_of(target, c, n);
   }
 }
 
 void ActuatorFaultStage::step(const AircraftControls& target, AircraftControls& effective, double dt_s) const {
   const int n = static_cast<int>(rotors_.size());
   for (int c = 0; c < channel_count(); ++c) {
-    if (modes_[static_cast<std::size_t>(c)] != ActuatorFaultMode::kRateLimit) continue;
-    const double max_step = values_[static_cast<std::size_t>(c)] * dt_s;
+    const double rate = rate_of(static_cast<std::size_t>(c));
+    if (!std::isfinite(rate)) continue;
+    const double max_step = rate * dt_s;
     double& x = value_of(effective, c, n);
     x += std::clamp(value_of(target, c, n) - x, -max_step, max_step);
   }

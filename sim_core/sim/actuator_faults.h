@@ -16,6 +16,9 @@
 //                  (the aircraft file's command_limits, or the rotor's tilt range)
 //   reversed       it gives minus the command (a reversed servo wire); not for a rotor speed
 // One mode per channel at a time (setting another replaces it).
+// Besides the faults, each channel may have a nominal rate (the aircraft file's
+// `actuator_rates`): the actuator follows its command at no more than that, always; a
+// rate_limit fault lowers it further (the smaller of the two acts).
 
 #include <optional>
 #include <string>
@@ -33,8 +36,10 @@ std::optional<ActuatorFaultMode> actuator_fault_mode_named(std::string_view name
 
 class ActuatorFaultStage {
  public:
+  // `nominal_rate_per_s`: per channel (empty: none), infinity where the actuator has no rate
+  // of its own.
   ActuatorFaultStage(std::vector<std::string> rotor_names, std::vector<std::string> surface_names,
-                     CommandLimits limits);
+                     CommandLimits limits, std::vector<double> nominal_rate_per_s = {});
 
   int channel_count() const { return static_cast<int>(modes_.size()); }
   std::string channel_name(int channel) const;
@@ -46,7 +51,8 @@ class ActuatorFaultStage {
   void clear();               // every channel
   void clear(int channel);    // one
   bool any() const { return active_ > 0; }
-  bool rate_limited() const { return rate_limited_ > 0; }
+  // Whether any channel follows its command at a finite rate (step() moves it).
+  bool rate_limited() const { return rate_limited_ > 0 || nominal_rated_ > 0; }
   std::vector<std::string> active() const;  // "surface:ruddervator_left:stuck:0.1"
 
   // What the actuators aim for, given the command: every mode but rate_limit, whose
@@ -62,7 +68,9 @@ class ActuatorFaultStage {
   CommandLimits limits_;
   std::vector<ActuatorFaultMode> modes_;
   std::vector<double> values_;
-  int active_ = 0, rate_limited_ = 0;
+  std::vector<double> nominal_rate_;
+  int active_ = 0, rate_limited_ = 0, nominal_rated_ = 0;
+  double rate_of(std::size_t c) const;  // per second; infinity: none
 };
 
 }  // namespace evtol

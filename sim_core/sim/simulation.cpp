@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <span>
 #include <stdexcept>
 
@@ -21,6 +22,18 @@ AircraftParams aircraft_params(const Scenario& s) {
     p.interference.propeller_wing = p.interference.propeller_tail = p.interference.propeller_propeller = false;
   }
   return p;
+}
+
+// Per actuator channel (sim/actuator_faults.h), the aircraft's own rate; tilt: the joints'.
+std::vector<double> nominal_rates(const Aircraft& a) {
+  const auto n = static_cast<std::size_t>(a.rotor_count());
+  const auto& r = a.params().actuator_rates;
+  std::vector<double> rates;
+  rates.insert(rates.end(), n, r.rotor_speed_radps2);
+  rates.insert(rates.end(), n, r.collective_radps);
+  rates.insert(rates.end(), n, std::numeric_limits<double>::infinity());
+  rates.insert(rates.end(), static_cast<std::size_t>(a.control_surface_count()), r.deflection_radps);
+  return rates;
 }
 
 // The controls in one line, for the divergence error: what was being flown.
@@ -51,7 +64,7 @@ Simulation::Simulation(const Scenario& scenario)
       x_before_(StateVector::Zero(aircraft_.state_size())),
       xdot_(StateVector::Zero(aircraft_.state_size())),
       actuator_faults_(actuator_layout(aircraft_.params()).rotor_names, actuator_layout(aircraft_.params()).surface_names,
-                       aircraft_.params().command_limits),
+                       aircraft_.params().command_limits, nominal_rates(aircraft_)),
       rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
   step_ns_ = std::llround(scenario.frame_s * 1e9 / scenario.steps_per_frame);
   check_fault_script();

@@ -303,6 +303,20 @@ TEST(Aircraft, AnInertiaNoRigidBodyHasIsNamed) {
   EXPECT_NE(triangle.find("aircraft.inertia_kgm2: no rigid body has these moments"), std::string::npos) << triangle;
 }
 
+// actuator_rates: a rotor speed rate is the drives' business on an aircraft with a powertrain.
+TEST(Aircraft, ActuatorRatesAreCheckedAgainstThePowertrain) {
+  const std::string e = error_with_replaced("actuator_rates: {collective_deg_s: 40.0, surface_deflection_deg_s: 80.0}",
+                                            "actuator_rates: {collective_deg_s: 40.0, surface_deflection_deg_s: 80.0, "
+                                            "rotor_speed_radps_s: 10}");
+  EXPECT_NE(e.find("aircraft.actuator_rates.rotor_speed_radps_s: an aircraft with a powertrain: its drives set how fast "
+                   "the rotor speed changes"),
+            std::string::npos)
+      << e;
+  const AircraftParams quad = load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/quad_tiltrotor.yaml");
+  EXPECT_DOUBLE_EQ(quad.actuator_rates.rotor_speed_radps2, 50.0);
+  EXPECT_DOUBLE_EQ(quad.actuator_rates.deflection_radps, deg_to_rad(80.0));
+}
+
 TEST(Aircraft, AKeyGivenTwiceIsAnErrorNotTheFirstValue) {
   const std::string e = error_with_replaced("  mass_kg: 2000.0\n", "  mass_kg: 2000.0\n  mass_kg: 20.0\n");
   EXPECT_NE(e.find("aircraft.mass_kg: the key is given twice (lines "), std::string::npos) << e;

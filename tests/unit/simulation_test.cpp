@@ -236,8 +236,9 @@ TEST(CommandEnvelope, EveryCommandWithinTheLimitsFliesOrStopsCleanly) {
 
 // The fault catalogue's actuator modes (sim/actuator_faults.h), each on a ruddervator and a
 // rotor's collective of the hovering paper aircraft: what the actuator does is what the mode
-// says, whatever is commanded, and it shows in the truth (the surface's deflection, the rotor's
-// thrust).
+// says, whatever is commanded, reached at the actuator's own rate (the aircraft file's
+// actuator_rates: surfaces 80 deg/s, collective 40 deg/s), and it shows in the truth (the
+// surface's deflection, the rotor's thrust).
 TEST(ActuatorFaults, EachModeDoesWhatItSays) {
   Simulation sim(load_scenario_file(kScenarios + "paper_hover.yaml"));
   const ActuatorFaultStage& stage = sim.actuator_faults();
@@ -245,28 +246,40 @@ TEST(ActuatorFaults, EachModeDoesWhatItSays) {
   const int collective = *stage.channel_named("collective:rear_left");
   ASSERT_EQ(surface, 3 * 6 + 3);
   ASSERT_EQ(collective, 6 + 5);
-  AircraftControls cmd = sim.initial_controls();
-  cmd.deflection_rad[3] = deg_to_rad(10.0);
-  sim.set_controls(cmd);
   const auto deflection = [&] { return sim.truth().surface_deflection_rad[3]; };
-  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(10.0));
+  const auto settle = [&] {  // 0.6 s: 48 deg of travel at 80 deg/s
+    for (int k = 0; k < 30; ++k) sim.step_frame();
+  };
+  AircraftControls cmd = sim.initial_controls();
+  const double trim = cmd.deflection_rad[3];
+  cmd.deflection_rad[3] = trim + deg_to_rad(10.0);
+  sim.set_controls(cmd);
+  // The nominal rate: 80 deg/s, so 10 deg takes 0.125 s; after one frame it has moved 1.6 deg.
+  sim.step_frame();
+  EXPECT_NEAR(deflection(), trim + deg_to_rad(1.6), 1e-12);
+  settle();
+  EXPECT_NEAR(deflection(), trim + deg_to_rad(10.0), 1e-12);
 
   sim.set_actuator_fault(surface, ActuatorFaultMode::kStuck, deg_to_rad(-3.0));
-  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-3.0));
   cmd.deflection_rad[3] = deg_to_rad(12.0);
   sim.set_controls(cmd);
-  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-3.0)) << "stuck whatever is commanded";
+  settle();
+  EXPECT_NEAR(deflection(), deg_to_rad(-3.0), 1e-12) << "stuck whatever is commanded";
 
   sim.set_actuator_fault(surface, ActuatorFaultMode::kEffectiveness, 0.25);
-  EXPECT_DOUBLE_EQ(deflection(), 0.25 * deg_to_rad(12.0));
+  settle();
+  EXPECT_NEAR(deflection(), 0.25 * deg_to_rad(12.0), 1e-12);
   sim.set_actuator_fault(surface, ActuatorFaultMode::kReversed, 0.0);
-  EXPECT_DOUBLE_EQ(deflection(), -deg_to_rad(12.0));
+  settle();
+  EXPECT_NEAR(deflection(), -deg_to_rad(12.0), 1e-12);
   sim.set_actuator_fault(surface, ActuatorFaultMode::kHardOver, -1.0);
-  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-25.0)) << "the command_limits' minimum";
+  settle();
+  EXPECT_NEAR(deflection(), deg_to_rad(-25.0), 1e-12) << "the command_limits' minimum";
 
-  // Rate limit 20 deg/s, from -25 deg (where it is) to the 12 deg commanded: 37 deg in 1.85 s.
+  // A rate limit of 20 deg/s (below the nominal 80), from -25 deg to the 12 commanded: 37 deg
+  // in 1.85 s.
   sim.set_actuator_fault(surface, ActuatorFaultMode::kRateLimit, deg_to_rad(20.0));
-  EXPECT_DOUBLE_EQ(deflection(), deg_to_rad(-25.0));
+  EXPECT_NEAR(deflection(), deg_to_rad(-25.0), 1e-12);
   for (int k = 0; k < 50; ++k) sim.step_frame();  // 1 s
   EXPECT_NEAR(deflection(), deg_to_rad(-5.0), 1e-12);
   for (int k = 0; k < 50; ++k) sim.step_frame();
@@ -276,7 +289,7 @@ TEST(ActuatorFaults, EachModeDoesWhatItSays) {
   sim.clear_faults();
   const double before = sim.truth().rotor_thrust_n[5], other = sim.truth().rotor_thrust_n[4];
   sim.set_actuator_fault(collective, ActuatorFaultMode::kStuck, 0.0);
-  for (int k = 0; k < 5; ++k) sim.step_frame();
+  for (int k = 0; k < 25; ++k) sim.step_frame();
   EXPECT_LT(sim.truth().rotor_thrust_n[5], 0.5 * before);
   EXPECT_GT(sim.truth().rotor_thrust_n[4], 0.8 * other);
   EXPECT_EQ(sim.active_faults(), std::vector<std::string>{"collective:rear_left:stuck:0"});
