@@ -14,8 +14,11 @@ if [[ "${1:-}" == asan ]]; then
   build=build-asan
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEVTOL_SANITIZE=address > /dev/null
   cmake --build "$build" -j2 --target flight_tests evtol_sim evtol_stub
-  # Fast DDS keeps some singletons to the process's end: leaks are not what this looks for.
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1}
+  # Not ours to fix, so not reported: leaks (Fast DDS keeps singletons to the process's end),
+  # and the new/delete size mismatch inside Debian's libfastrtps 2.9 (RTPSReader's destructor,
+  # at every participant's teardown: docs/hardening.md, "Soak"). A small quarantine, so that
+  # resident memory measures what is live rather than ASan's freed-memory reserve.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:new_delete_type_mismatch=0:quarantine_size_mb=8:abort_on_error=1}
 else
   seconds=${1:-3600}
   build=${2:-build}
