@@ -135,7 +135,7 @@ void Estimator::update(const SensorFrame& s) {
   vel_history_[static_cast<std::size_t>(history_head_)] = e_.vel_ned_mps;
 
   // Joined in the air: each fix refines the barometer's reference (see the header).
-  if (e_.joined_in_air && new_fix && reference_fixes_ > 0 && !first_update) {
+  if (e_.joined_in_air && new_fix && !first_update) {
     const double h_now = gnss_height_above_home(s) + e_.climb_rate_mps * p_.gnss_latency_s;
     reference_sum_m_ += s.baro.pressure_altitude_m - h_now;
     ++reference_fixes_;

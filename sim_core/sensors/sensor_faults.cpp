@@ -205,9 +205,8 @@ void SensorFaultStage::apply_channel(SensorChannel c, SensorFrame& out, const Se
         return;
     }
     const bool imu = c == SensorChannel::kAccel || c == SensorChannel::kGyro;
-    const bool both_imu_out = imu && modes[static_cast<std::size_t>(SensorFaultMode::kDropout)].active &&
-                              at(c == SensorChannel::kAccel ? SensorChannel::kGyro : SensorChannel::kAccel,
-                                 SensorFaultMode::kDropout).active;
+    const bool both_imu_out =
+        imu && at(c == SensorChannel::kAccel ? SensorChannel::kGyro : SensorChannel::kAccel, SensorFaultMode::kDropout).active;
     // The IMU's one bit goes only when both its parts are out.
     if (!imu || both_imu_out) out.new_mask &= ~kMaskBits[ci];
   }

@@ -42,9 +42,8 @@ std::optional<ActuatorFaultMode> actuator_fault_mode_named(std::string_view name
   return std::nullopt;
 }
 
-ActuatorFaultStage::ActuatorFaultStage(std::vector<std::string> rotor_names, std::vector<std::string> surface_names,
-                                       CommandLimits limits, std::vector<double> nominal_rate_per_s)
-    : rotors_(std::move(rotor_names)), surfaces_(std::move(surface_names)), limits_(std::move(limits)) {
+ActuatorFaultStage::ActuatorFaultStage(const ActuatorLayout& layout, std::vector<double> nominal_rate_per_s)
+    : rotors_(layout.rotor_names), surfaces_(layout.surface_names), limits_(layout.limits) {
   const std::size_t n = 3 * rotors_.size() + surfaces_.size();
   modes_.assign(n, ActuatorFaultMode::kNone);
   values_.assign(n, 0.0);

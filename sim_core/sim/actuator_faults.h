@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "idl/contract/aircraft_controls.h"
-#include "idl/contract/command_limits.h"
+#include "idl/contract/actuator_layout.h"
 
 namespace evtol {
 
@@ -36,10 +36,9 @@ std::optional<ActuatorFaultMode> actuator_fault_mode_named(std::string_view name
 
 class ActuatorFaultStage {
  public:
-  // `nominal_rate_per_s`: per channel (empty: none), infinity where the actuator has no rate
-  // of its own.
-  ActuatorFaultStage(std::vector<std::string> rotor_names, std::vector<std::string> surface_names,
-                     CommandLimits limits, std::vector<double> nominal_rate_per_s = {});
+  // The aircraft's actuators and their limits; `nominal_rate_per_s`: per channel (empty:
+  // none), infinity where the actuator has no rate of its own.
+  explicit ActuatorFaultStage(const ActuatorLayout& layout, std::vector<double> nominal_rate_per_s = {});
 
   int channel_count() const { return static_cast<int>(modes_.size()); }
   std::string channel_name(int channel) const;

@@ -63,8 +63,7 @@ Simulation::Simulation(const Scenario& scenario)
       x_(StateVector::Zero(aircraft_.state_size())),
       x_before_(StateVector::Zero(aircraft_.state_size())),
       xdot_(StateVector::Zero(aircraft_.state_size())),
-      actuator_faults_(actuator_layout(aircraft_.params()).rotor_names, actuator_layout(aircraft_.params()).surface_names,
-                       aircraft_.params().command_limits, nominal_rates(aircraft_)),
+      actuator_faults_(actuator_layout(aircraft_.params()), nominal_rates(aircraft_)),
       rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
   step_ns_ = std::llround(scenario.frame_s * 1e9 / scenario.steps_per_frame);
   check_fault_script();
@@ -137,9 +136,9 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
   powertrain_faults_ = PowertrainFaults{};
   actuator_faults_.clear();
-  effective_ = {};
   x_ = x0_;
   controls_ = initial_controls_;
+  effective_ = controls_;  // the actuators start where the initial condition has them
   frame_ = 0;
   step_ = 0;
   next_script_event_ = 0;
@@ -199,7 +198,6 @@ void Simulation::set_controls(const AircraftControls& c) {
 
 void Simulation::apply_effective_controls() {
   actuator_faults_.target(controls_, actuator_target_);
-  if (effective_.rotor_speed_radps.size() != controls_.rotor_speed_radps.size()) effective_ = controls_;
   actuator_faults_.merge(actuator_target_, effective_);
   if (aircraft_.powertrain()) {
     powertrain_faults_.rotor_stuck = rotor_failed_;

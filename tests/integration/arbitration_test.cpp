@@ -45,6 +45,17 @@ std::unique_ptr<test::Process> stub(const fs::path& dir, const std::string& name
       (dir / (name + ".log")).string());
 }
 
+// Whether the latest SimStatus meets `pred` within `s` seconds.
+template <class Pred>
+bool status_until(test::Latest<msg::SimStatus>& status, Pred pred, double s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (auto st = status.last(); st && pred(*st)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
 // The height above the start (-d) in the state log's last row.
 double last_height_m(const std::string& csv) {
   const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
@@ -78,14 +89,7 @@ TEST(Arbitration, TheStandbyTakesOverWhenThePrimaryDiesAndTheHopLands) {
                      "--domain", std::to_string(test::test_domain()), "--state-log", (dir / "state.csv").string(),
                      "--frames", "3000"},
                     (dir / "sim.log").string());
-  const auto until = [&](auto pred, double s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
-    while (std::chrono::steady_clock::now() < end) {
-      if (auto st = status.last(); st && pred(*st)) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  };
+  const auto until = [&](auto pred, double s) { return status_until(status, pred, s); };
   // In the air (the hop climbs to 10 m and hovers): the primary owns the commands.
   ASSERT_TRUE(until([](const msg::SimStatus& s) { return s.frame() >= 800; }, 90.0)) << sim.log();
   EXPECT_EQ(status.last()->command_owner(), "primary");
@@ -127,14 +131,7 @@ TEST(Arbitration, AControllerStartedInTheAirResumesTheMissionInsteadOfTakingOff)
                      "--domain", std::to_string(test::test_domain()), "--state-log", (dir / "state.csv").string(),
                      "--frames", "4000"},
                     (dir / "sim.log").string());
-  const auto until = [&](auto pred, double s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
-    while (std::chrono::steady_clock::now() < end) {
-      if (auto st = status.last(); st && pred(*st)) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  };
+  const auto until = [&](auto pred, double s) { return status_until(status, pred, s); };
   // 20 s into the hop: hovering at its 20 m.
   ASSERT_TRUE(until([](const msg::SimStatus& s) { return s.frame() >= 1000; }, 90.0)) << sim.log();
   first->signal(SIGKILL);
