@@ -205,6 +205,7 @@ ActuatorCommand to_msg(const AircraftControls& c, std::uint32_t vehicle_id, std:
   m.rotor_collective_rad(c.rotor_collective_rad);
   m.tilt_rad(c.tilt_cmd_rad);
   m.surface_deflection_rad(c.deflection_rad);
+  m.rotor_throttle(c.rotor_throttle);
   m.armed(armed);
   m.flight_mode(FLIGHT_MODE_UNKNOWN);
   m.controller(controller);
@@ -217,13 +218,21 @@ bool from_msg(const ActuatorCommand& m, const ActuatorLayout& a, AircraftControl
   c.rotor_collective_rad = m.rotor_collective_rad();
   c.tilt_cmd_rad = m.tilt_rad();
   c.deflection_rad = m.surface_deflection_rad();
+  c.rotor_throttle = m.rotor_throttle();
+  // The rotor command the aircraft does not take may be left out (a speed-commanded
+  // aircraft's peers need not know the throttle field): zero, sized.
+  std::vector<double>& unused = a.limits.throttle_rotors ? c.rotor_speed_radps : c.rotor_throttle;
+  if (unused.empty()) unused.assign(a.rotor_names.size(), 0.0);
   const std::string why = a.command_error(c);
   if (!why.empty()) {
     if (error) *error = "ActuatorCommand." + why;
     return false;
   }
   out = std::move(c);
-  if (!m.armed()) std::fill(out.rotor_speed_radps.begin(), out.rotor_speed_radps.end(), 0.0);
+  if (!m.armed()) {
+    std::fill(out.rotor_speed_radps.begin(), out.rotor_speed_radps.end(), 0.0);
+    std::fill(out.rotor_throttle.begin(), out.rotor_throttle.end(), 0.0);
+  }
   return true;
 }
 

@@ -128,6 +128,23 @@ DataReader* Participant::reader(Topic* topic, const std::string& profile, DataRe
   return reader(topic, profile, listener, [](DataReaderQos&) {});
 }
 
+DataWriter* Participant::deferred_writer(Topic* topic, const std::string& profile) {
+  if (!deferred_publisher_) {
+    PublisherQos pq = PUBLISHER_QOS_DEFAULT;
+    pq.entity_factory().autoenable_created_entities = false;
+    deferred_publisher_ = participant_->create_publisher(pq);
+    if (!deferred_publisher_) throw DdsError(file_ + ": could not create a publisher for deferred writers");
+  }
+  DataWriterQos qos;
+  if (deferred_publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(file_ + ": no writer profile '" + profile + "'");
+  }
+  qos.representation().m_value = {XCDR_DATA_REPRESENTATION};
+  DataWriter* w = deferred_publisher_->create_datawriter(topic, qos, nullptr);
+  if (!w) throw DdsError(file_ + ": could not create a writer with profile '" + profile + "' on " + topic->get_name());
+  return w;
+}
+
 DataReader* Participant::reader(Topic* topic, const std::string& profile, DataReaderListener* listener,
                                 const std::function<void(DataReaderQos&)>& adjust) {
   DataReaderQos qos;

@@ -100,6 +100,11 @@ class Participant {
                                              const std::function<void(eprosima::fastdds::dds::DataWriterQos&)>& adjust);
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener = nullptr);
+  // A writer made now but not enabled: no peer discovers it until its enable() (from any
+  // thread; Fast DDS's entity enable is thread-safe, where making endpoints from two
+  // threads at once through the XML profiles is not). An adapter's command writer that
+  // appears only once its controller has answered (io_adapters/nodes/hil_bridge.h).
+  eprosima::fastdds::dds::DataWriter* deferred_writer(eprosima::fastdds::dds::Topic* topic, const std::string& profile);
   // The profile's QoS changed by `adjust` first (e.g. a recorder's deeper history).
   eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                              eprosima::fastdds::dds::DataReaderListener* listener,
@@ -115,6 +120,7 @@ class Participant {
   std::map<std::string, std::shared_ptr<RejectedSamples>> rejected_;  // by topic name
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Publisher* deferred_publisher_ = nullptr;  // autoenable off
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
 };
 

@@ -138,7 +138,7 @@ if(NOT EVTOL_NODE)
   set(EVTOL_NODE "")
 endif()
 evtol_node_gtest(adapter_tests integration/mavlink_adapter_test.cpp integration/can_adapter_test.cpp
-  integration/flightgear_bridge_test.cpp)
+  integration/flightgear_bridge_test.cpp integration/px4_peer_test.cpp)
 target_link_libraries(adapter_tests PRIVATE evtol_mavlink_hil evtol_serial)
 target_compile_definitions(adapter_tests PRIVATE EVTOL_ADAPTER_EXE="$<TARGET_FILE:mavlink_serial_adapter>"
     EVTOL_CAN_ADAPTER_EXE="$<TARGET_FILE:can_adapter>" EVTOL_NODE_EXE="${EVTOL_NODE}"

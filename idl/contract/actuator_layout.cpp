@@ -13,6 +13,7 @@ AircraftControls ActuatorLayout::make_controls() const {
   c.rotor_collective_rad.assign(nr, 0.0);
   c.tilt_cmd_rad.assign(nr, 0.0);
   c.deflection_rad.assign(surface_names.size(), 0.0);
+  c.rotor_throttle.assign(nr, 0.0);
   return c;
 }
 
@@ -29,6 +30,12 @@ ActuatorLayout load_actuator_layout(const std::string& aircraft_file) {
   MapReader m(aircraft);
   l.aircraft_name = m.required_string("name");
   l.limits = read_command_limits(m.required("command_limits"));
+  // Throttle or speed: the powertrain's `command` (sim_core/config/powertrain_config.h).
+  if (const auto pt = m.optional("powertrain")) {
+    if (const auto command = MapReader(*pt).optional("command")) {
+      l.limits.throttle_rotors = command->as_string() == "throttle";
+    }
+  }
   const std::string base = fs::path(aircraft_file).parent_path().string();
   for (const ConfigNode& c : m.required("components").elements()) {
     MapReader cm(c);

@@ -56,8 +56,12 @@ std::string command_error(const AircraftControls& c, const CommandLimits& limits
       {"rotor_speed_radps", c.rotor_speed_radps, rotors, false, "command_limits.rotor_speed_radps"},
       {"rotor_collective_rad", c.rotor_collective_rad, rotors, true, "command_limits.collective_deg"},
       {"tilt_rad", c.tilt_cmd_rad, rotors, true, "the rotor's tilt.range_deg"},
-      {"surface_deflection_rad", c.deflection_rad, surfaces, true, "command_limits.surface_deflection_deg"}};
+      {"surface_deflection_rad", c.deflection_rad, surfaces, true, "command_limits.surface_deflection_deg"},
+      {"rotor_throttle", c.rotor_throttle, rotors, false, "powertrain.command: throttle (a duty)"}};
+  // The rotor command the aircraft does not take: zero.
+  const Field& unused = limits.throttle_rotors ? fields[0] : fields[4];
   for (const Field& f : fields) {
+    if (&f == &unused && f.v.empty()) continue;
     if (f.v.size() != f.want) {
       return std::string(f.name) + ": " + std::to_string(f.v.size()) + " entries, the aircraft '" + aircraft_name + "' has " +
              std::to_string(f.want);
@@ -66,10 +70,17 @@ std::string command_error(const AircraftControls& c, const CommandLimits& limits
       const double v = f.v[i];
       const std::string at = std::string(f.name) + "[" + std::to_string(i) + "]";
       if (!std::isfinite(v)) return at + " is not finite";
+      if (&f == &unused) {
+        if (v == 0.0) continue;
+        return at + " = " + g(v) + ": the aircraft '" + aircraft_name + "' takes rotor " +
+               (limits.throttle_rotors ? "throttle, not speed" : "speed, not throttle") +
+               " (its powertrain's command); leave it zero";
+      }
       const CommandRange* r = &limits.rotor_speed_radps;
       if (f.name == fields[1].name) r = &limits.collective_rad;
       if (f.name == fields[2].name) r = i < limits.tilt_rad.size() ? &limits.tilt_rad[i] : nullptr;
       if (f.name == fields[3].name) r = &limits.deflection_rad;
+      if (f.name == fields[4].name) r = &CommandLimits::kThrottle;
       if (r == nullptr) return at + ": the aircraft states no tilt range for rotor " + std::to_string(i);
       if (r->contains(v)) continue;
       if (f.degrees) {

@@ -8,6 +8,9 @@
 // it against its writer and its no-command policy applies, as for any command that is not
 // there. Nothing is clamped: a controller asking for what the aircraft cannot do is told so.
 // Inside the limits the physics has its own stops (a tilt joint's rate, the drives' torque).
+// Rotors take either a speed or a throttle (0..1, the drive's duty: an aircraft whose
+// powertrain says `command: throttle`, throttle_rotors); the command they do not take must be
+// empty or all zero.
 
 #include <string>
 #include <vector>
@@ -29,6 +32,8 @@ struct CommandRange {
 struct CommandLimits {
   CommandRange rotor_speed_radps, collective_rad, deflection_rad;
   std::vector<CommandRange> tilt_rad;  // per rotor, its joint's range
+  bool throttle_rotors = false;        // the rotors take rotor_throttle 0..1, not a speed
+  static constexpr CommandRange kThrottle{0.0, 1.0};
   bool operator==(const CommandLimits&) const = default;
 };
 

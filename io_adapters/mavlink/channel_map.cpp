@@ -27,12 +27,15 @@ ChannelMap load_channel_map(const std::string& path) {
     ch.control = cn.as_int();
     if (ch.control < 0 || ch.control > 15) cn.fail("must be 0..15 (HIL_ACTUATOR_CONTROLS has 16 controls)");
     if (!controls.insert(ch.control).second) cn.fail("control " + std::to_string(ch.control) + " is mapped twice");
-    const std::string kind = cr.choice("drives", {"rotor_speed_radps", "collective_deg", "tilt_deg", "surface_deg"});
+    const std::string kind =
+        cr.choice("drives", {"rotor_speed_radps", "throttle", "collective_deg", "tilt_deg", "surface_deg"});
     ch.drives = kind == "rotor_speed_radps" ? Actuator::kRotorSpeed
+                : kind == "throttle"        ? Actuator::kThrottle
                 : kind == "collective_deg"  ? Actuator::kCollective
                 : kind == "tilt_deg"        ? Actuator::kTilt
                                             : Actuator::kSurface;
-    const double unit = ch.drives == Actuator::kRotorSpeed ? 1.0 : kRadPerDeg;  // config in deg
+    const bool rotor_drive = ch.drives == Actuator::kRotorSpeed || ch.drives == Actuator::kThrottle;
+    const double unit = rotor_drive ? 1.0 : kRadPerDeg;  // config in deg
     const int count = ch.drives == Actuator::kSurface ? map.surfaces : map.rotors;
     const ConfigNode in = cr.required("index");
     if (!in.is_sequence() && in.as_string() == "all") {
@@ -57,12 +60,22 @@ ChannelMap load_channel_map(const std::string& path) {
     ch.max = cr.required_double("max") * unit;
     if (!(ch.min < ch.max)) cr.required("max").fail("must be above min");
     if (ch.drives == Actuator::kRotorSpeed && ch.min < 0.0) cr.required("min").fail("rotor speed must be >= 0");
+    if (ch.drives == Actuator::kThrottle && (ch.min < 0.0 || ch.max > 1.0)) {
+      cr.required(ch.min < 0.0 ? "min" : "max").fail("a throttle is 0..1");
+    }
+    if (const auto d = cr.optional("disarmed")) {
+      if (rotor_drive) d->fail("a rotor's speed or throttle is 0 while disarmed; no disarmed value to give");
+      ch.disarmed = d->as_double() * unit;
+      if (!(*ch.disarmed >= ch.min && *ch.disarmed <= ch.max)) d->fail("must lie within min..max");
+    }
     cr.finish();
     map.channels.push_back(std::move(ch));
   }
   {
     MapReader d(m.required("defaults"));
     map.default_rotor_speed_radps = d.non_negative("rotor_speed_radps");
+    map.default_throttle = d.non_negative("throttle");
+    if (map.default_throttle > 1.0) d.required("throttle").fail("a throttle is 0..1");
     map.default_collective_rad = deg_to_rad(d.required_double("collective_deg"));
     map.default_tilt_rad = deg_to_rad(d.required_double("tilt_deg"));
     map.default_surface_rad = deg_to_rad(d.required_double("surface_deg"));
@@ -73,13 +86,34 @@ ChannelMap load_channel_map(const std::string& path) {
   return map;
 }
 
-MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, const ActuatorLayout& a) {
-  if (msg.def().id != hil_actuator_controls().id) throw std::invalid_argument("not a HIL_ACTUATOR_CONTROLS message");
+bool ChannelMap::drives_throttle() const {
+  return std::any_of(channels.begin(), channels.end(), [](const ChannelMapping& c) { return c.drives == Actuator::kThrottle; });
+}
+
+bool ChannelMap::drives_rotor_speed() const {
+  return std::any_of(channels.begin(), channels.end(), [](const ChannelMapping& c) { return c.drives == Actuator::kRotorSpeed; });
+}
+
+void check_channel_map(const ChannelMap& map, const ActuatorLayout& a) {
   if (map.rotors != a.rotor_count() || map.surfaces != a.control_surface_count()) {
     throw std::invalid_argument("channel map for " + std::to_string(map.rotors) + " rotors and " +
                                 std::to_string(map.surfaces) + " surfaces, the aircraft has " +
                                 std::to_string(a.rotor_count()) + " and " + std::to_string(a.control_surface_count()));
   }
+  const bool throttle = a.limits.throttle_rotors;
+  if (throttle && (map.drives_rotor_speed() || map.default_rotor_speed_radps != 0.0)) {
+    throw std::invalid_argument("channel map drives rotor speeds (or defaults one above 0), the aircraft '" +
+                                a.aircraft_name + "' takes rotor throttle");
+  }
+  if (!throttle && (map.drives_throttle() || map.default_throttle != 0.0)) {
+    throw std::invalid_argument("channel map drives rotor throttles (or defaults one above 0), the aircraft '" +
+                                a.aircraft_name + "' takes rotor speed");
+  }
+}
+
+MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, const ActuatorLayout& a) {
+  if (msg.def().id != hil_actuator_controls().id) throw std::invalid_argument("not a HIL_ACTUATOR_CONTROLS message");
+  check_channel_map(map, a);
   MappedCommand out;
   AircraftControls& c = out.controls;
   c = a.make_controls();
@@ -87,10 +121,14 @@ MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, c
   std::fill(c.rotor_collective_rad.begin(), c.rotor_collective_rad.end(), map.default_collective_rad);
   std::fill(c.tilt_cmd_rad.begin(), c.tilt_cmd_rad.end(), map.default_tilt_rad);
   std::fill(c.deflection_rad.begin(), c.deflection_rad.end(), map.default_surface_rad);
+  std::fill(c.rotor_throttle.begin(), c.rotor_throttle.end(), map.default_throttle);
+  out.armed = (static_cast<int>(msg.get("mode")) & 128) != 0;
   for (const ChannelMapping& ch : map.channels) {
     double u = msg.get("controls", ch.control);
     if (!std::isfinite(u)) u = 0.0;  // a NaN control holds the channel at its offset
-    const double v = std::clamp(ch.offset + ch.scale * std::clamp(u, -1.0, 1.0), ch.min, ch.max);
+    const double v = !out.armed && ch.disarmed
+                         ? *ch.disarmed
+                         : std::clamp(ch.offset + ch.scale * std::clamp(u, -1.0, 1.0), ch.min, ch.max);
     for (int i : ch.index) {
       const auto k = static_cast<std::size_t>(i);
       switch (ch.drives) {
@@ -98,11 +136,14 @@ MappedCommand map_actuator_controls(const ChannelMap& map, const Message& msg, c
         case Actuator::kCollective: c.rotor_collective_rad[k] = v; break;
         case Actuator::kTilt: c.tilt_cmd_rad[k] = v; break;
         case Actuator::kSurface: c.deflection_rad[k] = v; break;
+        case Actuator::kThrottle: c.rotor_throttle[k] = v; break;
       }
     }
   }
-  out.armed = (static_cast<int>(msg.get("mode")) & 128) != 0;
-  if (!out.armed) std::fill(c.rotor_speed_radps.begin(), c.rotor_speed_radps.end(), 0.0);
+  if (!out.armed) {
+    std::fill(c.rotor_speed_radps.begin(), c.rotor_speed_radps.end(), 0.0);
+    std::fill(c.rotor_throttle.begin(), c.rotor_throttle.end(), 0.0);
+  }
   return out;
 }
 
@@ -118,6 +159,7 @@ Message encode_actuator_controls(const ChannelMap& map, const AircraftControls& 
       case Actuator::kCollective: v = c.rotor_collective_rad.at(k); break;
       case Actuator::kTilt: v = c.tilt_cmd_rad.at(k); break;
       case Actuator::kSurface: v = c.deflection_rad.at(k); break;
+      case Actuator::kThrottle: v = c.rotor_throttle.at(k); break;
     }
     m.set("controls", std::clamp((v - ch.offset) / ch.scale, -1.0, 1.0), ch.control);
   }

@@ -1,5 +1,7 @@
 #include "io_adapters/mavlink/hil_session.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -10,16 +12,61 @@ namespace {
 
 constexpr std::size_t kRemembered = 64;  // samples an answer may still refer to (1.3 s at 50 Hz)
 
+constexpr int kMavCmdSetMessageInterval = 511;
+constexpr int kMavAutopilotPx4 = 12;
+constexpr int kMavResultAccepted = 0, kMavResultDenied = 2, kMavResultUnsupported = 3;
+
 }  // namespace
 
 HilSimSession::HilSimSession(ChannelMap map, ActuatorLayout layout, HilSessionConfig config)
-    : map_(std::move(map)), layout_(std::move(layout)), config_(config) {
-  if (map_.rotors != layout_.rotor_count() || map_.surfaces != layout_.control_surface_count()) {
-    throw std::invalid_argument("channel map for " + std::to_string(map_.rotors) + " rotors and " +
-                                std::to_string(map_.surfaces) + " surfaces, the aircraft has " +
-                                std::to_string(layout_.rotor_count()) + " and " +
-                                std::to_string(layout_.control_surface_count()));
+    : map_(std::move(map)),
+      layout_(std::move(layout)),
+      config_(config),
+      profile_(config.profile == HilProfile::kAuto ? HilProfile::kGeneric : config.profile) {
+  check_channel_map(map_, layout_);
+}
+
+std::uint64_t HilSimSession::stamp_usec(std::int64_t sim_ns) const {
+  const std::uint64_t t = sim_ns > 0 ? static_cast<std::uint64_t>(sim_ns / 1000) : 0;
+  return profile_ == HilProfile::kPx4 ? t + 1 : t;
+}
+
+std::vector<std::uint8_t> HilSimSession::take_replies() {
+  std::vector<std::uint8_t> r;
+  r.swap(replies_);
+  return r;
+}
+
+// SET_MESSAGE_INTERVAL (param1 the message id, param2 the interval in us: -1 off, 0 the
+// default): HIL_STATE_QUATERNION's rate is ours to set, to the nearest whole number of frames
+// (at least one); HIL_SENSOR and HIL_GPS come at the sim's sensor rates (denied); any other
+// message, or another command, is not supported. Each gets its COMMAND_ACK.
+void HilSimSession::on_command_long(const Message& m) {
+  const int command = static_cast<int>(m.get("command"));
+  int result = kMavResultUnsupported;
+  if (command == kMavCmdSetMessageInterval) {
+    const double id = m.get("param1"), interval_us = m.get("param2");
+    if (id == hil_state_quaternion().id && std::isfinite(interval_us)) {
+      if (interval_us < 0.0) {
+        config_.state_every_frames = 0;
+      } else if (interval_us == 0.0) {
+        config_.state_every_frames = 1;
+      } else {
+        const double frame_us = frame_ns_ > 0 ? static_cast<double>(frame_ns_) / 1000.0 : 20000.0;
+        // At most one a minute's worth of frames: any float the wire carries stays an int.
+        const double frames = std::min(interval_us / frame_us, 60e6 / frame_us);
+        config_.state_every_frames = std::max(1, static_cast<int>(std::lround(frames)));
+      }
+      result = kMavResultAccepted;
+    } else if (id == hil_sensor().id || id == hil_gps().id) {
+      result = kMavResultDenied;
+    }
   }
+  Message ack(command_ack());
+  ack.set("command", command);
+  ack.set("result", result);
+  append(replies_, ack);
+  ++stats_.commands_acked;
 }
 
 void HilSimSession::append(std::vector<std::uint8_t>& out, const Message& m) {
@@ -29,15 +76,26 @@ void HilSimSession::append(std::vector<std::uint8_t>& out, const Message& m) {
 
 std::vector<std::uint8_t> HilSimSession::encode_sample(const SensorFrame& s, const VehicleTruth* truth) {
   std::vector<std::uint8_t> out;
-  if (s.new_mask & kSensorGnss) append(out, hil_gps_from(s));
-  append(out, hil_sensor_from(s));
+  const bool px4 = profile_ == HilProfile::kPx4;
+  if (s.new_mask & kSensorGnss) {
+    Message gps = hil_gps_from(s);
+    if (px4) gps.set_u64("time_usec", static_cast<std::uint64_t>(config_.utc_start_usec + s.gnss.fix_time_ns / 1000));
+    append(out, gps);
+  }
+  Message sensor = hil_sensor_from(s);
+  sensor.set_u64("time_usec", stamp_usec(s.time_ns));
+  append(out, sensor);
   if (truth && config_.state_every_frames > 0 && s.frame % static_cast<std::uint64_t>(config_.state_every_frames) == 0) {
-    append(out, hil_state_quaternion_from(*truth));
+    Message state = hil_state_quaternion_from(*truth);
+    state.set_u64("time_usec", stamp_usec(truth->time_ns));
+    append(out, state);
   }
   if (s.time_ns >= next_heartbeat_ns_) {
     Message t(system_time());
     t.set("time_boot_ms", static_cast<double>(s.time_ns / 1000000 % 4294967296LL));
-    append(out, t);  // time_unix_usec 0: sim time has no calendar
+    // generic: time_unix_usec 0 (sim time has no calendar); px4: UTC from utc_start_usec.
+    if (px4) t.set_u64("time_unix_usec", static_cast<std::uint64_t>(config_.utc_start_usec + s.time_ns / 1000));
+    append(out, t);
     Message h(heartbeat());
     h.set("type", 21);  // MAV_TYPE_VTOL_TILTROTOR
     h.set("autopilot", 8);  // MAV_AUTOPILOT_INVALID: not an autopilot
@@ -47,10 +105,13 @@ std::vector<std::uint8_t> HilSimSession::encode_sample(const SensorFrame& s, con
     append(out, h);
     next_heartbeat_ns_ = s.time_ns + static_cast<std::int64_t>(config_.heartbeat_period_s * 1e9);
   }
-  const std::uint64_t t_usec = s.time_ns > 0 ? static_cast<std::uint64_t>(s.time_ns / 1000) : 0;
-  sent_.push_back({t_usec, s.frame, s.time_ns});
-  if (sent_.size() > kRemembered) sent_.pop_front();
-  ++stats_.samples_sent;
+  const std::uint64_t t_usec = stamp_usec(s.time_ns);
+  if (sent_.empty() || sent_.back().frame != s.frame) {  // a resend is the same sample
+    if (!sent_.empty() && s.time_ns > sent_.back().time_ns) frame_ns_ = s.time_ns - sent_.back().time_ns;
+    sent_.push_back({t_usec, s.frame, s.time_ns});
+    if (sent_.size() > kRemembered) sent_.pop_front();
+    ++stats_.samples_sent;
+  }
   stats_.bytes_sent += out.size();
   return out;
 }
@@ -63,6 +124,13 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
     if (id == heartbeat().id) {
       ++stats_.heartbeats_received;
       peer_base_mode_ = static_cast<std::uint8_t>(f.message.get("base_mode"));
+      if (config_.profile == HilProfile::kAuto && static_cast<int>(f.message.get("autopilot")) == kMavAutopilotPx4) {
+        profile_ = HilProfile::kPx4;
+      }
+      continue;
+    }
+    if (id == command_long().id) {
+      on_command_long(f.message);
       continue;
     }
     if (id != hil_actuator_controls().id) {
@@ -76,6 +144,10 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
         match = &*it;
         break;
       }
+    }
+    if (profile_ == HilProfile::kPx4 && !sent_.empty() && (!match || match->time_usec != t)) {
+      match = &sent_.back();  // a board's own clock: the answer to what it has just read
+      ++stats_.answers_by_arrival;
     }
     if (!match) {
       ++stats_.stale_answers;
@@ -99,6 +171,7 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
 void HilSimSession::reset() {
   sent_.clear();
   next_heartbeat_ns_ = 0;
+  frame_ns_ = 0;
 }
 
 }  // namespace evtol::mavlink

@@ -153,9 +153,26 @@ const MessageDef& hil_rc_inputs_raw() {
   return d;
 }
 
+const MessageDef& command_long() {
+  static const MessageDef d = make(76, "COMMAND_LONG",
+                                   {{"target_system", F::kU8}, {"target_component", F::kU8}, {"command", F::kU16},
+                                    {"confirmation", F::kU8}, {"param1", F::kF32}, {"param2", F::kF32},
+                                    {"param3", F::kF32}, {"param4", F::kF32}, {"param5", F::kF32},
+                                    {"param6", F::kF32}, {"param7", F::kF32}});
+  return d;
+}
+
+const MessageDef& command_ack() {
+  static const MessageDef d = make(77, "COMMAND_ACK",
+                                   {{"command", F::kU16}, {"result", F::kU8}, {"progress", F::kU8, 1, true},
+                                    {"result_param2", F::kI32, 1, true}, {"target_system", F::kU8, 1, true},
+                                    {"target_component", F::kU8, 1, true}});
+  return d;
+}
+
 const MessageDef* find_message(std::uint32_t id) {
   for (const MessageDef* d : {&heartbeat(), &system_time(), &hil_sensor(), &hil_gps(), &hil_state_quaternion(),
-                              &hil_actuator_controls(), &hil_rc_inputs_raw()}) {
+                              &hil_actuator_controls(), &hil_rc_inputs_raw(), &command_long(), &command_ack()}) {
     if (d->id == id) return d;
   }
   return nullptr;

@@ -50,6 +50,8 @@ const MessageDef& hil_gps();
 const MessageDef& hil_state_quaternion();
 const MessageDef& hil_actuator_controls();
 const MessageDef& hil_rc_inputs_raw();
+const MessageDef& command_long();  // MAV_CMD_SET_MESSAGE_INTERVAL (511) comes in one
+const MessageDef& command_ack();
 // By id; nullptr for a message we do not know.
 const MessageDef* find_message(std::uint32_t id);
 

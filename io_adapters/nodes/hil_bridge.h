@@ -3,6 +3,10 @@
 // participant that turns each SensorSample into bytes or frames on a wire and each answer
 // from the wire into the ActuatorCommand for the frame it answers.
 //
+// The command writer appears with the controller's first answer on the wire: until then
+// the sim sees no controller and applies its no-controller policy (hold, or free run as
+// Gazebo streams sensors until PX4's first actuator message), rather than timing out on
+// frames nobody behind the wire has read (docs/px4.md, "Start-up").
 // Lockstep: a lockstep sim republishes the sample it waits on; a republished frame that
 // has an answer gets it again, and the sample goes to the wire again only when no answer
 // came within resend_ms (a lost frame, or a controller that has just connected).
@@ -13,8 +17,10 @@
 // A Wire supplies the protocol:
 //   using Link, Payload, Received;
 //   std::shared_ptr<Link> open(int timeout_ms);        // throws io::LinkError
-//   Payload encode(const SensorFrame&);                // these four under the bridge's lock
+//   Payload encode(const SensorFrame&);                // these five under the bridge's lock
+//   Payload again(const SensorFrame&, const Payload&);  // the same sample once more (a resend)
 //   std::vector<BridgeAnswer> decode(const Received&);
+//   Payload replies();                                 // what decode() has to answer, or empty
 //   void reset();                                      // the sim was reset
 //   std::string status() const;                        // its counters, for the status line
 //   Received read(Link&, int timeout_ms);              // without the lock; throw io::LinkError
@@ -126,6 +132,7 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
   using Link = typename Wire::Link;
   using Clock = std::chrono::steady_clock;
 
+  // `w`: the command writer, made but not enabled (Participant::deferred_writer).
   HilBridge(const BridgeOptions& o, Wire& wire, eprosima::fastdds::dds::DataWriter* w)
       : o_(o), wire_(wire), w_(w), rtt_ms_(20000) {}
 
@@ -182,8 +189,34 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
         continue;
       }
       if (got.empty()) continue;
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (const BridgeAnswer& a : wire_.decode(got)) answer(a);
+      typename Wire::Payload replies;
+      std::vector<BridgeAnswer> answers;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        answers = wire_.decode(got);
+        replies = wire_.replies();
+      }
+      // The command writer is enabled with the first answer, outside the bridge's lock: a
+      // DDS receive thread may hold Fast DDS's own locks while it waits for ours in
+      // on_data_available, and enabling needs them (a deadlock under load otherwise).
+      if (!answers.empty() && !enabled_.load()) {
+        if (w_->enable() != ReturnCode_t::RETCODE_OK) {
+          spdlog::error("could not enable the command writer; the controller's answers are dropped");
+          continue;
+        }
+        enabled_.store(true);
+        spdlog::info("the controller answered frame {}: publishing its commands", answers.front().frame);
+      }
+      if (!answers.empty()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (const BridgeAnswer& a : answers) answer(a);
+      }
+      if (replies.empty()) continue;
+      try {
+        wire_.write(*link, replies);
+      } catch (const io::LinkError& e) {
+        drop_link(e.what());
+      }
     }
   }
 
@@ -222,7 +255,7 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
           return;
         }
         if (now - sent_at_ < std::chrono::milliseconds(o_.resend_ms)) return;
-        payload = resend_;  // no answer yet: send the sample again
+        payload = wire_.again(from_msg(s), resend_);  // no answer yet: send the sample again
       } else {
         if (have_sent_ && s.frame() < sent_frame_) {
           spdlog::warn("frame {} after {}: the sim was reset", s.frame(), sent_frame_);
@@ -264,6 +297,7 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
   BridgeOptions o_;
   Wire& wire_;
   eprosima::fastdds::dds::DataWriter* w_;
+  std::atomic<bool> enabled_{false};  // w_ is enabled with the first answer (run_link)
   std::mutex send_mutex_;  // taken before mutex_, never the other way round
   std::mutex mutex_;
   std::shared_ptr<Link> link_;
@@ -295,8 +329,8 @@ int run_bridge(const BridgeOptions& o, Wire& wire) {
     } join{link_thread};
     {
       dds::Participant p(o.profiles.empty() ? dds::default_profiles_file() : o.profiles, o.domain, o.name);
-      fdds::DataWriter* w =
-          p.writer(p.topic<evtol_msgs::msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic), dds::kActuatorsWriter);
+      fdds::DataWriter* w = p.deferred_writer(p.topic<evtol_msgs::msg::ActuatorCommandPubSubType>(dds::kActuatorsTopic),
+                                              dds::kActuatorsWriter);
       bridge = std::make_unique<HilBridge<Wire>>(o, wire, w);
       link_thread = std::thread([&] { bridge->run_link(); });
       if (wire.wants_state()) {

@@ -112,6 +112,7 @@ AircraftControls Aircraft::make_controls() const {
   c.rotor_collective_rad.assign(rotors_.size(), 0.0);
   c.tilt_cmd_rad.assign(joints_.size(), 0.0);
   c.deflection_rad.assign(static_cast<std::size_t>(control_surface_count()), 0.0);
+  c.rotor_throttle.assign(rotors_.size(), 0.0);
   return c;
 }
 
@@ -341,7 +342,8 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     if (governed) {
       std::fill(dp.begin(), dp.end(), 0.0);
     } else {
-      powertrain_->evaluate(c.rotor_speed_radps, ws.rotor_torque_nm, ws.powertrain_faults,
+      const bool throttle = powertrain_->params().command == DriveCommandKind::kThrottle;
+      powertrain_->evaluate(throttle ? c.rotor_throttle : c.rotor_speed_radps, ws.rotor_torque_nm, ws.powertrain_faults,
                             std::span<const double>(powertrain_slice_.data(x), n), ws.powertrain_out, dp);
       for (std::size_t i = 0; i < rotors_.size(); ++i) {
         const double sdir = static_cast<double>(static_cast<int>(rotors_[i].params().direction));

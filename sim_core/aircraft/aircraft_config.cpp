@@ -195,6 +195,7 @@ AircraftParams load_aircraft_file(const std::string& path) {
     std::vector<std::string> names;
     for (const RotorMount& r : a.rotors) names.push_back(r.name);
     a.powertrain = read_powertrain(*pt, base, names);
+    a.command_limits.throttle_rotors = a.powertrain->command == DriveCommandKind::kThrottle;
   }
   {
     const ConfigNode node = m.required("actuator_rates");

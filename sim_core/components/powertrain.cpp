@@ -102,14 +102,60 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
     in.max_current_scale = i < faults.max_current_scale.size() ? faults.max_current_scale[i] : 1.0;
     return in;
   };
-  for (int pass = 0; pass < kBusPasses; ++pass) {
-    scale = 1.0;
+  // The drives' bus power at bus voltage v (scale 1), for the throttle solve below.
+  const auto demand_at = [&](double v) {
+    bus_v = v;
     double demand = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       drives_[i].evaluate(drive_input(i), x.subspan(i * ElectricDrive::state_size(), ElectricDrive::state_size()),
                           out.drives[i], {});
       demand += out.drives[i].bus_power_w;
     }
+    return demand;
+  };
+  if (p_.command == DriveCommandKind::kThrottle) {
+    // A throttle drive is a voltage source behind a few tens of milliohms: its current,
+    // (duty m V - e) / R, moves by tens of amperes per volt of bus, far more than the pack's
+    // resistance lets a fixed-point pass settle. So the bus voltage is solved for: the root
+    // of g(v) = v - V_terminal(demand(v)), increasing in v (a higher bus draws more, and
+    // sags the pack further), below at v = 0 (no drive draws power there) and above at the
+    // open-circuit voltage plus what regeneration can add. Illinois regula falsi to 1e-9 V
+    // (or 60 iterations: deterministic either way).
+    const double v_oc = out.battery.terminal_voltage_v;
+    const auto g = [&](double v) {
+      const double demand = demand_at(v);
+      battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
+      return v - out.battery.terminal_voltage_v;
+    };
+    double lo = 0.0, glo = g(lo), hi = v_oc, ghi = g(hi);
+    for (int k = 0; k < 8 && ghi < 0.0; ++k) ghi = g(hi *= 1.5);
+    int side = 0;
+    for (int it = 0; it < 60 && hi - lo > 1e-9 && glo < 0.0 && ghi > 0.0; ++it) {
+      const double v = (lo * ghi - hi * glo) / (ghi - glo);
+      const double gv = g(v);
+      if (gv == 0.0) {
+        lo = hi = v;
+        break;
+      }
+      if (gv < 0.0) {
+        lo = v, glo = gv;
+        if (side == -1) ghi *= 0.5;
+        side = -1;
+      } else {
+        hi = v, ghi = gv;
+        if (side == 1) glo *= 0.5;
+        side = 1;
+      }
+    }
+    const double demand = demand_at(0.5 * (lo + hi));
+    out.demanded_power_w = demand;
+    battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
+    if (out.battery.limited && demand > 0.0) scale = std::clamp(out.battery.available_power_w / demand, 0.0, 1.0);
+    bus_v = 0.5 * (lo + hi);
+  }
+  for (int pass = 0; pass < kBusPasses && p_.command == DriveCommandKind::kSpeed; ++pass) {
+    scale = 1.0;
+    const double demand = demand_at(bus_v);
     out.demanded_power_w = demand;
     battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
     if (out.battery.limited && demand > 0.0) scale = std::clamp(out.battery.available_power_w / demand, 0.0, 1.0);
@@ -117,7 +163,7 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
     // A speed-commanded drive's current depends on the bus only through its voltage limit:
     // when the pack is not limited and every drive's voltage is within its limit at the new
     // bus voltage, another pass would give the same currents.
-    if (p_.command == DriveCommandKind::kSpeed && !out.battery.limited) {
+    if (!out.battery.limited) {
       bool settled = true;
       for (std::size_t i = 0; i < n && settled; ++i) {
         settled = !out.drives[i].voltage_limited &&

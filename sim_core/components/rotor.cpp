@@ -73,7 +73,7 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
   const double R = params_.radius_m;
   const double s = static_cast<double>(static_cast<int>(params_.direction));
   const double omega = in.omega_radps;
-  const double tip_speed = std::max(omega * R, 1e-6);
+  const double tip_speed = std::max(std::abs(omega) * R, kMinTipSpeed_mps);
   const Vec3 z_hub = Vec3::UnitZ();
   const Vec3 u_air = -in.vel_hub_mps;
   const Vec3 omega_t = in.omega_hub_radps - s * omega * z_hub;
@@ -158,9 +158,11 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
   const double R = params_.radius_m;
   const double s = static_cast<double>(static_cast<int>(params_.direction));
   const double omega = in.omega_radps;
-  // Guard the normalisation: a stopped rotor has no Omega R; use a tiny tip speed
-  // so coefficients stay finite (loads themselves are dimensional and exact).
-  const double tip_speed = std::max(omega * R, 1e-6);
+  // Guard the normalisation: a stopped rotor has no Omega R. Below kMinTipSpeed_mps the
+  // inflow is normalised by that speed and evolves on its time scale (rotor.h), so that a
+  // rotor at rest keeps a bounded inflow (the loads themselves are dimensional and exact).
+  // |Omega|: a rotor coasting to rest may turn back a little (a drive's braking).
+  const double tip_speed = std::max(std::abs(omega) * R, kMinTipSpeed_mps);
   const Vec3 z_hub = Vec3::UnitZ();
   const Vec3 u_air = -in.vel_hub_mps;  // air relative to the hub, hub frame
   const Vec3 omega_vec = -s * omega * z_hub;
@@ -330,10 +332,13 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
 
   if (xdot != nullptr) {
     const InflowState d = PittPetersInflow::derivative_tau(st.inflow, flow, out.loads);
+    // The inflow's time is the rotor's azimuth, which runs either way round: |Omega|, and
+    // no slower than the minimum tip speed's.
+    const double rate = std::abs(omega) * R >= kMinTipSpeed_mps ? std::abs(omega) : kMinTipSpeed_mps / R;
     xdot[0] = omega;
-    xdot[1] = omega * d.l0;
-    xdot[2] = omega * d.lx;
-    xdot[3] = omega * d.ly;
+    xdot[1] = rate * d.l0;
+    xdot[2] = rate * d.lx;
+    xdot[3] = rate * d.ly;
   }
 }
 

@@ -155,6 +155,11 @@ struct RotorOutput {
 
 class Rotor {
  public:
+  // The tip speed below which the inflow is normalised by this speed and evolves on its
+  // time scale (R / this): a rotor stopped or starting (a throttle-driven rotor at rest,
+  // rotor_stand.h's spin-up) keeps a bounded inflow; its loads there are of the order
+  // rho A (1 m/s)^2 CT, a fraction of a newton. Every flying rotor turns far faster.
+  static constexpr double kMinTipSpeed_mps = 1.0;
   static constexpr int kRigidHubStateSize = 4;
 
   explicit Rotor(RotorParams params);

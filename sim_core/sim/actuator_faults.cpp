@@ -19,12 +19,13 @@ std::string number(double v) {
   return buf;
 }
 
-// The channel's value in a set of controls (const or not).
+// The channel's value in a set of controls (const or not); a rotor's drive command is its
+// throttle where the rotors take throttle.
 template <class Controls>
-auto& value_of(Controls& c, int channel, int n) {
+auto& value_of(Controls& c, int channel, int n, bool throttle) {
   const auto i = static_cast<std::size_t>(channel % n);
   switch (channel / n) {
-    case 0: return c.rotor_speed_radps[i];
+    case 0: return throttle ? c.rotor_throttle[i] : c.rotor_speed_radps[i];
     case 1: return c.rotor_collective_rad[i];
     case 2: return c.tilt_cmd_rad[i];
     default: return c.deflection_rad[static_cast<std::size_t>(channel - 3 * n)];
@@ -63,7 +64,8 @@ std::string ActuatorFaultStage::channel_name(int channel) const {
   if (channel < 0 || channel >= channel_count()) return "channel " + std::to_string(channel);
   static constexpr std::array<const char*, 3> kRotorParts = {"speed:", "collective:", "tilt:"};
   if (channel < 3 * n) {
-    return kRotorParts[static_cast<std::size_t>(channel / n)] + rotors_[static_cast<std::size_t>(channel % n)];
+    const char* part = channel < n && limits_.throttle_rotors ? "throttle:" : kRotorParts[static_cast<std::size_t>(channel / n)];
+    return part + rotors_[static_cast<std::size_t>(channel % n)];
   }
   return "surface:" + surfaces_[static_cast<std::size_t>(channel - 3 * n)];
 }
@@ -94,9 +96,13 @@ void ActuatorFaultStage::set(int channel, ActuatorFaultMode m, double value) {
     throw std::invalid_argument(what + ": the direction must be +1 (to the maximum) or -1 (the minimum), got " +
                                 number(value));
   }
-  if (m == ActuatorFaultMode::kReversed && speed) throw std::invalid_argument(what + ": a rotor speed cannot reverse");
+  const char* drive = limits_.throttle_rotors ? "a rotor throttle" : "a rotor speed";
+  if (m == ActuatorFaultMode::kReversed && speed) throw std::invalid_argument(what + ": " + drive + " cannot reverse");
   if (m == ActuatorFaultMode::kStuck && speed && value < 0.0) {
-    throw std::invalid_argument(what + ": a rotor speed is >= 0, got " + number(value));
+    throw std::invalid_argument(what + ": " + drive + " is >= 0, got " + number(value));
+  }
+  if (m == ActuatorFaultMode::kStuck && speed && limits_.throttle_rotors && value > 1.0) {
+    throw std::invalid_argument(what + ": a rotor throttle is <= 1, got " + number(value));
   }
   const auto c = static_cast<std::size_t>(channel);
   if (modes_[c] == ActuatorFaultMode::kNone) ++active_;
@@ -140,8 +146,8 @@ void ActuatorFaultStage::target(const AircraftControls& command, AircraftControl
     const ActuatorFaultMode m = modes_[static_cast<std::size_t>(c)];
     if (m == ActuatorFaultMode::kNone || m == ActuatorFaultMode::kRateLimit) continue;
     const double v = values_[static_cast<std::size_t>(c)];
-    double& x = value_of(out, c, n);
-    const CommandRange& r = c < n ? limits_.rotor_speed_radps
+    double& x = value_of(out, c, n, limits_.throttle_rotors);
+    const CommandRange& r = c < n ? (limits_.throttle_rotors ? CommandLimits::kThrottle : limits_.rotor_speed_radps)
                             : c < 2 * n ? limits_.collective_rad
                             : c < 3 * n ? limits_.tilt_rad[static_cast<std::size_t>(c - 2 * n)]
                                         : limits_.deflection_rad;
@@ -162,7 +168,7 @@ void ActuatorFaultStage::merge(const AircraftControls& target, AircraftControls&
   }
   const int n = static_cast<int>(rotors_.size());
   for (int c = 0; c < channel_count(); ++c) {
-    if (!std::isfinite(rate_of(static_cast<std::size_t>(c)))) value_of(effective, c, n) = value_of(target, c, n);
+    if (!std::isfinite(rate_of(static_cast<std::size_t>(c)))) value_of(effective, c, n, limits_.throttle_rotors) = value_of(target, c, n, limits_.throttle_rotors);
   }
 }
 
@@ -172,8 +178,8 @@ void ActuatorFaultStage::step(const AircraftControls& target, AircraftControls& 
     const double rate = rate_of(static_cast<std::size_t>(c));
     if (!std::isfinite(rate)) continue;
     const double max_step = rate * dt_s;
-    double& x = value_of(effective, c, n);
-    x += std::clamp(value_of(target, c, n) - x, -max_step, max_step);
+    double& x = value_of(effective, c, n, limits_.throttle_rotors);
+    x += std::clamp(value_of(target, c, n, limits_.throttle_rotors) - x, -max_step, max_step);
   }
 }
 

@@ -2,11 +2,12 @@
 // Actuator faults (docs/hardening.md, "Fault catalogue"): between the command the sim accepted
 // and what the actuator does. A channel is one commanded value, numbered across the aircraft
 // as the contract orders them:
-//   0 .. n-1       rotor speed of rotor i (rad/s)
+//   0 .. n-1       rotor speed of rotor i (rad/s), or its throttle (0..1) where the rotors
+//                  take throttle (CommandLimits::throttle_rotors)
 //   n .. 2n-1      collective of rotor i (rad)
 //   2n .. 3n-1     tilt command of rotor i (rad; the joint's own rate and range still act)
 //   3n .. 3n+m-1   deflection of control surface j (rad)
-// (n rotors, m surfaces), named "speed:<rotor>", "collective:<rotor>", "tilt:<rotor>",
+// (n rotors, m surfaces), named "speed:<rotor>" (or "throttle:<rotor>"), "collective:<rotor>", "tilt:<rotor>",
 // "surface:<surface>". Modes and their value:
 //   stuck          the actuator stays at value (the channel's unit), whatever is commanded
 //   rate_limit     it follows the command at no more than value per second (units per s),

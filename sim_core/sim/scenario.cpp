@@ -65,13 +65,14 @@ Scenario load_scenario_file(const std::string& path) {
     MapReader i(m.required("initial"));
     const std::string kind = i.choice("kind", {"trim", "ground"});
     s.initial.heading_rad = deg_to_rad(i.required_double("heading_deg"));
-    s.initial.rotor_speed_radps = i.positive("rotor_speed_radps");
     if (kind == "trim") {
+      s.initial.rotor_speed_radps = i.positive("rotor_speed_radps");
       s.initial.kind = InitialCondition::Kind::kTrim;
       s.initial.airspeed_mps = i.non_negative("airspeed_mps");
       s.initial.altitude_m = i.positive("altitude_m");
     } else {
       s.initial.kind = InitialCondition::Kind::kGround;
+      s.initial.rotor_speed_radps = i.non_negative("rotor_speed_radps");  // 0: at rest
       s.initial.collective_rad = deg_to_rad(i.required_double("collective_deg"));
     }
     i.finish();

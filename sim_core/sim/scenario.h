@@ -13,7 +13,8 @@
 //     initial:                       # kind trim: steady level flight (analysis/trim.h)
 //       kind: trim                   #   airspeed_mps, altitude_m, heading_deg, rotor_speed_radps
 //       airspeed_mps: 0              # kind ground: at rest on the gear,
-//       altitude_m: 100              #   heading_deg, rotor_speed_radps, collective_deg (idle)
+//       altitude_m: 100              #   heading_deg, rotor_speed_radps (idle, >= 0; 0 for an
+//                                    #   aircraft whose rotors take throttle), collective_deg
 //       heading_deg: 0
 //       rotor_speed_radps: 100
 //     wind_ned_mps: [0, 0, 0]

@@ -47,7 +47,7 @@ std::string describe_controls(const AircraftControls& c) {
     }
     return s + "]";
   };
-  return "speed " + list(c.rotor_speed_radps, 1.0) + " rad/s, collective " + list(c.rotor_collective_rad, kDegPerRad) +
+  return "speed " + list(c.rotor_speed_radps, 1.0) + " rad/s, throttle " + list(c.rotor_throttle, 1.0) + ", collective " + list(c.rotor_collective_rad, kDegPerRad) +
          " deg, tilt " + list(c.tilt_cmd_rad, kDegPerRad) + " deg, surfaces " + list(c.deflection_rad, kDegPerRad) +
          " deg";
 }
@@ -76,6 +76,17 @@ Simulation::Simulation(const Scenario& scenario)
   truth_.surface_deflection_rad.assign(static_cast<std::size_t>(aircraft_.control_surface_count()), 0.0);
 
   const InitialCondition& ic = scenario.initial;
+  if (aircraft_.params().command_limits.throttle_rotors) {
+    // A throttle sets no speed to trim at or to idle at: the rotors start at rest.
+    if (ic.kind == InitialCondition::Kind::kTrim) {
+      throw std::invalid_argument("scenario '" + scenario.name + "': the aircraft '" + aircraft_.params().name +
+                                  "' takes rotor throttle; it starts on the ground (initial.kind: ground), not in trim");
+    }
+    if (ic.rotor_speed_radps != 0.0) {
+      throw std::invalid_argument("scenario '" + scenario.name + "': initial.rotor_speed_radps must be 0 for the aircraft '" +
+                                  aircraft_.params().name + "' (its rotors take throttle and start at rest)");
+    }
+  }
   if (ic.kind == InitialCondition::Kind::kTrim) {
     reset_to_trim(ic.airspeed_mps, ic.altitude_m);
   } else {
@@ -133,6 +144,7 @@ void Simulation::reset() { restart(scenario_x0_, scenario_controls_); }
 void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   x0_ = x0;
   initial_controls_ = u0;
+  pad_rotor_commands(initial_controls_);
   std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
   powertrain_faults_ = PowertrainFaults{};
   actuator_faults_.clear();
@@ -193,7 +205,14 @@ void Simulation::set_controls(const AircraftControls& c) {
                                         aircraft_.params().name);
   if (!why.empty()) throw std::invalid_argument("controls: " + why);
   controls_ = c;
+  pad_rotor_commands(controls_);
   apply_effective_controls();
+}
+
+void Simulation::pad_rotor_commands(AircraftControls& c) const {
+  const auto n = static_cast<std::size_t>(aircraft_.rotor_count());
+  if (c.rotor_speed_radps.empty()) c.rotor_speed_radps.assign(n, 0.0);
+  if (c.rotor_throttle.empty()) c.rotor_throttle.assign(n, 0.0);
 }
 
 void Simulation::apply_effective_controls() {
@@ -211,6 +230,7 @@ void Simulation::override_failed_rotors(AircraftControls& c) const {
   for (std::size_t i = 0; i < rotor_failed_.size(); ++i) {
     if (rotor_failed_[i]) {
       c.rotor_speed_radps[i] = 0.0;
+      c.rotor_throttle[i] = 0.0;
       c.rotor_collective_rad[i] = 0.0;
     }
   }

@@ -8,7 +8,12 @@ void write_state_log_header(std::FILE* f, const Aircraft& a) {
   std::fprintf(f, "frame,time_s,n_m,e_m,d_m,u_mps,v_mps,w_mps,qw,qx,qy,qz,p_radps,q_radps,r_radps");
   const int nr = a.rotor_count();
   for (int i = 0; i < nr; ++i) std::fprintf(f, ",tilt%d_rad", i);
-  for (int i = 0; i < nr; ++i) std::fprintf(f, ",speed%d_cmd_radps,coll%d_cmd_rad,tilt%d_cmd_rad", i, i, i);
+  // A rotor's drive command: its speed, or its throttle where the rotors take throttle.
+  const char* drive = a.params().command_limits.throttle_rotors ? ",throttle%d_cmd" : ",speed%d_cmd_radps";
+  for (int i = 0; i < nr; ++i) {
+    std::fprintf(f, drive, i);
+    std::fprintf(f, ",coll%d_cmd_rad,tilt%d_cmd_rad", i, i);
+  }
   for (int i = 0; i < a.control_surface_count(); ++i) std::fprintf(f, ",defl%d_cmd_rad", i);
   std::fprintf(f, ",wow");
   if (a.powertrain()) {
@@ -25,8 +30,10 @@ void write_state_log_row(std::FILE* f, Simulation& sim, const AircraftControls& 
   for (int i = 0; i < 13; ++i) std::fprintf(f, ",%.17g", x[a.body_slice().offset + i]);
   const int nr = a.rotor_count();
   for (int i = 0; i < nr; ++i) std::fprintf(f, ",%.17g", x[a.joint_slice(i).offset]);
+  const std::vector<double>& drive =
+      a.params().command_limits.throttle_rotors ? applied.rotor_throttle : applied.rotor_speed_radps;
   for (std::size_t i = 0; i < static_cast<std::size_t>(nr); ++i) {
-    std::fprintf(f, ",%.17g,%.17g,%.17g", applied.rotor_speed_radps[i], applied.rotor_collective_rad[i],
+    std::fprintf(f, ",%.17g,%.17g,%.17g", drive[i], applied.rotor_collective_rad[i],
                  applied.tilt_cmd_rad[i]);
   }
   for (double d : applied.deflection_rad) std::fprintf(f, ",%.17g", d);

@@ -197,6 +197,51 @@ BENCHMARK(PaperAircraftFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Arg(15)->
 // Fixed count for callgrind (tools/bench/frame_instructions.sh): instructions per frame.
 BENCHMARK(PaperAircraftFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Arg(15)->Iterations(20)->Unit(benchmark::kMicrosecond);
 
+// One 250 Hz sample of the PX4 quad tilt-rotor (config/aircraft/quad_tiltrotor_px4.yaml, four
+// fixed-pitch rotors, all interference): one 4 ms RK4 step in hover at throttle 0.68, as
+// config/scenarios/quad_px4_ground.yaml flies it (docs/operations/px4.md). Arg 1: the
+// powertrain's dynamics with the throttle bus solve (powertrain.cpp); arg 0: the rotors held
+// at their speed (Workspace::ideal_governor), for the powertrain's share.
+void Px4QuadSample(benchmark::State& state) {
+  const Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/quad_tiltrotor_px4.yaml"));
+  AircraftControls c = a.make_controls();
+  StateVector x = StateVector::Zero(a.state_size());
+  RigidBodyState s;
+  s.pos_ned_m = Vec3(0.0, 0.0, -20.0);
+  RigidBody::write(s, a.body_slice().data(x));
+  for (int i = 0; i < a.rotor_count(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    c.rotor_speed_radps[k] = 93.0;  // the ideal governor's speed (arg 0)
+    c.rotor_throttle[k] = 0.68;
+    c.rotor_collective_rad[k] = deg_to_rad(12.0);
+    x[a.rotor_slice(i).offset + 1] = 0.05;
+  }
+  auto ws = a.make_workspace();
+  if (state.range(0) != 0) {
+    StateVector xdot = StateVector::Zero(a.state_size());
+    a.derivative(c, {}, x, xdot, ws);
+    a.powertrain()->initial_state(c.rotor_speed_radps, ws.rotor_torque_nm,
+                                  std::span<double>(a.powertrain_slice().data(x),
+                                                    static_cast<std::size_t>(a.powertrain_slice().size)));
+    ws.ideal_governor = false;
+    c.rotor_speed_radps.assign(c.rotor_speed_radps.size(), 0.0);  // the aircraft takes throttle
+  }
+  const StateVector x0 = x;
+  AircraftSystem sys{a, c, {}, ws};
+  Rk4 rk4(a.state_size());
+  bool odd = false;
+  for (auto _ : state) {
+    x = x0;
+    odd = !odd;
+    for (auto& d : c.deflection_rad) d = odd ? 0.0 : 0.0001;
+    sys.frame_start = true;  // every 4 ms step starts a frame (one step per frame)
+    rk4.step(sys, 0.0, 0.004, x);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(Px4QuadSample)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(Px4QuadSample)->Arg(0)->Arg(1)->Iterations(50)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace evtol
 

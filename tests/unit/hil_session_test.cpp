@@ -11,6 +11,7 @@
 
 #include "io_adapters/mavlink/crc.h"
 #include "io_adapters/mavlink/hil_messages.h"
+#include "io_adapters/mavlink/utc_time.h"
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 
@@ -163,6 +164,89 @@ TEST(HilSession, AMapForAnotherAircraftIsRefused) {
   ChannelMap m = map();
   m.surfaces = 2;
   EXPECT_THROW(HilSimSession(m, paper()), std::invalid_argument);
+}
+
+// PX4's conventions (hil_session.h, "px4"; docs/px4.md).
+std::vector<ParsedFrame> frames(std::span<const std::uint8_t> bytes) {
+  Parser p;
+  return p.push(bytes);
+}
+
+std::vector<std::uint8_t> px4_answer(std::uint64_t time_usec, std::uint64_t flags) {
+  Message m(hil_actuator_controls());
+  m.set_u64("time_usec", time_usec);
+  m.set("mode", 129);
+  m.set_u64("flags", flags);
+  return encode_v2(m, 3, 1, 1);
+}
+
+TEST(HilSession, Px4StampsAreNeverZeroItsTimesAreUtcAndAResendHasFreshSequenceNumbers) {
+  HilSessionConfig c{1, 1.0, 1, 51};
+  c.profile = HilProfile::kPx4;
+  c.utc_start_usec = parse_utc_usec("2026-06-21T10:00:00Z");
+  EXPECT_EQ(c.utc_start_usec, 1782036000LL * 1000000);
+  HilSimSession session(map(), paper(), c);
+  VehicleTruth truth;
+  const auto first = frames(session.encode_sample(sample(0, true), &truth));
+  ASSERT_EQ(first.size(), 5u);
+  EXPECT_EQ(first[0].message.get_u64("time_usec"), static_cast<std::uint64_t>(c.utc_start_usec)) << "HIL_GPS in UTC";
+  EXPECT_EQ(first[1].message.get_u64("time_usec"), 1u) << "HIL_SENSOR at sim time 0 goes out as 1 us";
+  EXPECT_EQ(first[3].message.get_u64("time_unix_usec"), static_cast<std::uint64_t>(c.utc_start_usec));
+  const auto again = frames(session.encode_sample(sample(0, true), &truth));
+  EXPECT_EQ(again[0].header.sequence, static_cast<std::uint8_t>(first.back().header.sequence + 1));
+  EXPECT_EQ(session.stats().samples_sent, 1u) << "a resend is the same sample";
+  EXPECT_THROW(parse_utc_usec("2026-02-30T00:00:00Z"), std::invalid_argument);
+  EXPECT_THROW(parse_utc_usec("2026-06-21 10:00:00"), std::invalid_argument);
+}
+
+TEST(HilSession, Px4LockstepAnswersMatchByStampABoardsClockByArrival) {
+  HilSessionConfig c{1, 1.0, 1, 51};
+  c.profile = HilProfile::kPx4;
+  HilSimSession session(map(), paper(), c);
+  for (std::uint64_t k = 0; k < 5; ++k) session.encode_sample(sample(k, false), nullptr);
+  // SITL in lockstep: the stamp of sample 2 (40 ms + 1 us), flags 1.
+  auto a = session.receive(px4_answer(40001, 1));
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].frame, 2u);
+  // A HITL board: its own clock (7 s since boot), flags its motor bitmask: the newest sample.
+  a = session.receive(px4_answer(7000000, 0b1111));
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].frame, 4u);
+  EXPECT_EQ(session.stats().answers_by_arrival, 1u);
+}
+
+TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4Heartbeat) {
+  HilSessionConfig c{1, 1.0, 1, 51};
+  c.profile = HilProfile::kAuto;
+  HilSimSession session(map(), paper(), c);
+  EXPECT_EQ(session.profile(), HilProfile::kGeneric);
+  VehicleTruth truth;
+  session.encode_sample(sample(0, false), &truth);
+  session.encode_sample(sample(1, false), &truth);  // 20 ms frames
+  Message hb(heartbeat());
+  hb.set("autopilot", 12);  // MAV_AUTOPILOT_PX4, as PX4 sends it on connecting
+  Message cmd(command_long());
+  cmd.set("command", 511);
+  cmd.set("param1", 115);   // HIL_STATE_QUATERNION
+  cmd.set("param2", 60000);  // every 60 ms: every third 20 ms frame
+  Message other(command_long());
+  other.set("command", 511);
+  other.set("param1", 107);  // HIL_SENSOR: the sim's rate, denied
+  std::vector<std::uint8_t> in = encode_v2(hb, 0, 1, 1);
+  for (const Message* m : {&cmd, &other}) {
+    const auto b = encode_v2(*m, 1, 1, 1);
+    in.insert(in.end(), b.begin(), b.end());
+  }
+  EXPECT_TRUE(session.receive(in).empty());
+  EXPECT_EQ(session.profile(), HilProfile::kPx4);
+  EXPECT_EQ(session.state_every_frames(), 3);
+  const auto acks = frames(session.take_replies());
+  ASSERT_EQ(acks.size(), 2u);
+  EXPECT_EQ(acks[0].header.message_id, command_ack().id);
+  EXPECT_EQ(acks[0].message.get("command"), 511.0);
+  EXPECT_EQ(acks[0].message.get("result"), 0.0);  // MAV_RESULT_ACCEPTED
+  EXPECT_EQ(acks[1].message.get("result"), 2.0);  // MAV_RESULT_DENIED
+  EXPECT_TRUE(session.take_replies().empty());
 }
 
 }  // namespace

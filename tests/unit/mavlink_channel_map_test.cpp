@@ -107,5 +107,74 @@ TEST(MavlinkChannelMap, EncodedControlsMapBackToTheSameActuators) {
   EXPECT_EQ(encode_actuator_controls(map, u, false, 0).get("mode"), 1.0);
 }
 
+// PX4's outputs for the quad tilt-rotor (config/mavlink/quad_tiltrotor_px4_channels.yaml):
+// motors 0..1 as throttle, tilt servos -1..1 onto -10..90 deg; PX4's disarmed all-zero
+// controls leave the motors off and the tilts upright (a 0 read as armed would be 40 deg).
+TEST(MavlinkChannelMap, Px4OutputsDriveThrottlesAndTiltsAndDisarmedZerosAreSafe) {
+  const ActuatorLayout quad =
+      load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/quad_tiltrotor_px4.yaml");
+  ASSERT_TRUE(quad.limits.throttle_rotors);
+  const ChannelMap m = load_channel_map(std::string(EVTOL_SOURCE_DIR) + "/config/mavlink/quad_tiltrotor_px4_channels.yaml");
+  Message msg(hil_actuator_controls());
+  MappedCommand c = map_actuator_controls(m, msg, quad);  // mode 0: disarmed, all zero
+  EXPECT_FALSE(c.armed);
+  for (int i = 0; i < 4; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    EXPECT_EQ(c.controls.rotor_throttle[k], 0.0);
+    EXPECT_EQ(c.controls.rotor_speed_radps[k], 0.0);
+    EXPECT_EQ(c.controls.tilt_cmd_rad[k], 0.0) << "upright while disarmed";
+    EXPECT_NEAR(c.controls.rotor_collective_rad[k], deg_to_rad(12.0), 1e-12) << "the fixed pitch";
+  }
+  EXPECT_EQ(quad.command_error(c.controls), "");
+  // Armed, motors at 0 (PX4's idle without MPC idle set): nothing spins.
+  msg.set("mode", 129);
+  c = map_actuator_controls(m, msg, quad);
+  EXPECT_TRUE(c.armed);
+  EXPECT_EQ(c.controls.rotor_throttle[0], 0.0);
+  EXPECT_NEAR(c.controls.tilt_cmd_rad[0], deg_to_rad(40.0), 1e-9) << "armed, a 0 servo is mid-range";
+  // Motor1 at 0.7 is rotor 0's throttle; Servo5 at -1 tilts rotor 0 to -10 deg, +1 to 90;
+  // Servo3 (the elevator) moves both elevator halves.
+  msg.set("controls", 0.7, 0);
+  msg.set("controls", -0.2, 1);  // a negative motor control is 0
+  msg.set("controls", -1.0, 4);
+  msg.set("controls", 1.0, 5);
+  msg.set("controls", 0.5, 10);
+  c = map_actuator_controls(m, msg, quad);
+  EXPECT_NEAR(c.controls.rotor_throttle[0], 0.7, 1e-7);
+  EXPECT_EQ(c.controls.rotor_throttle[1], 0.0);
+  EXPECT_NEAR(c.controls.tilt_cmd_rad[0], deg_to_rad(-10.0), 1e-9);
+  EXPECT_NEAR(c.controls.tilt_cmd_rad[1], deg_to_rad(90.0), 1e-9);
+  EXPECT_NEAR(c.controls.deflection_rad[2], deg_to_rad(10.0), 1e-7);
+  EXPECT_NEAR(c.controls.deflection_rad[3], deg_to_rad(10.0), 1e-7);
+  EXPECT_EQ(quad.command_error(c.controls), "");
+  // A map of the other kind is refused: the paper map drives speeds (a throttle aircraft's
+  // map cannot), the PX4 map throttles (the paper aircraft takes speed).
+  ChannelMap speeds = m;
+  speeds.channels[0].drives = Actuator::kRotorSpeed;
+  EXPECT_THROW(check_channel_map(speeds, quad), std::invalid_argument);
+  ChannelMap six = load_channel_map(kMap);
+  six.channels[0].drives = Actuator::kThrottle;
+  EXPECT_THROW(check_channel_map(six, paper()), std::invalid_argument);
+}
+
+TEST(MavlinkChannelMap, ADisarmedValueOutsideTheChannelsRangeOrOnARotorIsRefused) {
+  const std::string file = std::string(EVTOL_SOURCE_DIR) + "/config/mavlink/quad_tiltrotor_px4_channels.yaml";
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = ss.str();
+    t.replace(t.find(from), from.size(), to);
+    const std::string p = (std::filesystem::temp_directory_path() / ("evtol_px4map_" + std::to_string(getpid()) + ".yaml")).string();
+    std::ofstream(p) << t;
+    return test::config_error_of([&] { load_channel_map(p); });
+  };
+  EXPECT_NE(with("max: 90.0, disarmed: 0.0}", "max: 90.0, disarmed: 95.0}").find("disarmed: must lie within min..max"),
+            std::string::npos);
+  EXPECT_NE(with("min: 0.0, max: 1.0}", "min: 0.0, max: 1.0, disarmed: 0.0}").find("no disarmed value to give"),
+            std::string::npos);
+  EXPECT_NE(with("min: 0.0, max: 1.0}", "min: 0.0, max: 1.5}").find("a throttle is 0..1"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace evtol::mavlink

@@ -57,6 +57,8 @@ TEST(MavlinkCodec, CrcExtraFromTheDefinitions) {
   EXPECT_EQ(hil_actuator_controls().crc_extra, 47);
   EXPECT_EQ(hil_sensor().crc_extra, 108);
   EXPECT_EQ(hil_gps().crc_extra, 124);
+  EXPECT_EQ(command_long().crc_extra, 152);  // common.xml, as the official generated headers say
+  EXPECT_EQ(command_ack().crc_extra, 143);
   EXPECT_EQ(hil_state_quaternion().crc_extra, 4);
   EXPECT_EQ(hil_rc_inputs_raw().crc_extra, 54);
   EXPECT_EQ(hil_actuator_controls().payload_length, 81);

@@ -364,5 +364,74 @@ TEST(FaultScript, AScriptTheAircraftCannotHaveIsRefusedNamingFileAndKey) {
             std::string::npos);
 }
 
+// The PX4 quad tilt-rotor (aircraft/quad_tiltrotor_px4.yaml): its rotors take throttle.
+Simulation throttle_sim() { return Simulation(load_scenario_file(kScenarios + "quad_px4_ground.yaml")); }
+
+TEST(ThrottleSim, AThrottleAircraftTakesThrottleAndRefusesASpeed) {
+  Simulation sim = throttle_sim();
+  AircraftControls c = sim.initial_controls();
+  ASSERT_EQ(c.rotor_throttle.size(), 4u);
+  EXPECT_NEAR(c.rotor_collective_rad[0], deg_to_rad(12.0), 1e-12);  // fixed pitch
+  c.rotor_speed_radps[1] = 90.0;
+  EXPECT_THROW(
+      {
+        try {
+          sim.set_controls(c);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("rotor_speed_radps[1] = 90: the aircraft 'quad_tiltrotor_px4' takes "
+                                               "rotor throttle, not speed"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+  c = sim.initial_controls();
+  c.rotor_throttle[2] = 1.2;
+  EXPECT_THROW(sim.set_controls(c), std::invalid_argument);
+  c = sim.initial_controls();
+  c.rotor_collective_rad[0] = deg_to_rad(14.0);  // not the fixed pitch
+  EXPECT_THROW(sim.set_controls(c), std::invalid_argument);
+  c = sim.initial_controls();
+  c.rotor_speed_radps.clear();  // left out: zero
+  EXPECT_NO_THROW(sim.set_controls(c));
+  // The paper aircraft takes speed: a throttle is refused.
+  Simulation paper(load_scenario_file(kScenarios + "paper_ground.yaml"));
+  AircraftControls p = paper.initial_controls();
+  p.rotor_throttle.assign(6, 0.0);
+  p.rotor_throttle[0] = 0.5;
+  EXPECT_THROW(paper.set_controls(p), std::invalid_argument);
+  p.rotor_throttle.clear();
+  EXPECT_NO_THROW(paper.set_controls(p));
+}
+
+TEST(ThrottleSim, ZeroThrottleRestsAndThrottleSpinsTheRotorsToTheMotorsBalance) {
+  Simulation sim = throttle_sim();
+  const double z0 = sim.truth().pos_ned_m.z();
+  for (int k = 0; k < 250; ++k) sim.step_frame();  // 1 s at zero throttle
+  EXPECT_NEAR(sim.truth().rotor_speed_radps[0], 0.0, 1e-6);
+  EXPECT_NEAR(sim.truth().pos_ned_m.z(), z0, 1e-6);
+  AircraftControls c = sim.initial_controls();
+  std::fill(c.rotor_throttle.begin(), c.rotor_throttle.end(), 0.55);
+  sim.set_controls(c);
+  for (int k = 0; k < 750; ++k) sim.step_frame();  // 3 s: the rotors settle (tau ~ 0.03 s)
+  const PowertrainOutput& p = *sim.powertrain();
+  const ElectricDriveParams& d = sim.aircraft().powertrain()->drive(0).params();
+  for (int i = 0; i < 4; ++i) {
+    const DriveOutput& o = p.drives[static_cast<std::size_t>(i)];
+    // The motor's balance (electric_drive.h): phase voltage = duty m V_bus = e + R i.
+    EXPECT_NEAR(o.phase_voltage_v, 0.55 * d.max_modulation * p.bus_voltage_v, 1e-6 * p.bus_voltage_v);
+    EXPECT_NEAR(o.phase_voltage_v, d.motor.kt_nm_per_a * o.motor_speed_radps + d.motor.resistance_ohm * o.current_a,
+                1e-6 * p.bus_voltage_v);
+    EXPECT_GT(o.rotor_speed_radps, 60.0);
+  }
+  // 0.55 is below the hover throttle (about 0.68): the aircraft is still on its gear.
+  EXPECT_TRUE(sim.truth().loads.weight_on_wheels);
+  std::fill(c.rotor_throttle.begin(), c.rotor_throttle.end(), 0.8);
+  sim.set_controls(c);
+  for (int k = 0; k < 500; ++k) sim.step_frame();
+  EXPECT_LT(sim.truth().pos_ned_m.z(), z0 - 1.0) << "full power lifts it";
+}
+
 }  // namespace
 }  // namespace evtol

@@ -49,6 +49,8 @@ struct CanWire {
                                      [this](std::unique_ptr<evtol::io::ByteLink> l) { return o_.wrap(std::move(l)); });
   }
   Payload encode(const evtol::SensorFrame& s) { return session_.encode_sample(s); }
+  Payload again(const evtol::SensorFrame&, const Payload& sent) { return sent; }  // CAN has no sequence numbers
+  Payload replies() { return {}; }
   std::vector<BridgeAnswer> decode(const Received& frames) {
     std::vector<BridgeAnswer> out;
     for (const evtol::can::CanAnswer& a : session_.receive(frames)) out.push_back({a.frame, a.sim_time_ns, a.controls, a.armed});

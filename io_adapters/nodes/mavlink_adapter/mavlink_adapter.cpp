@@ -8,7 +8,10 @@
 //
 //   mavlink_serial_adapter --link SPEC --channel-map FILE --aircraft FILE [--domain N]
 //       [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--state-every N]
+//       [--profile generic|px4|auto] [--utc-start YYYY-MM-DDTHH:MM:SSZ]
 //       [--resend-ms MS] [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]
+// --profile (io_adapters/mavlink/hil_session.h, docs/px4.md): auto (default) takes PX4's
+// conventions when the peer's heartbeat says it is PX4.
 // Exit 0: stopped by a signal or --wall-s; 1: DDS failure; 2: bad input.
 
 #include <cstdlib>
@@ -22,6 +25,7 @@
 #include "common/cli.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
+#include "io_adapters/mavlink/utc_time.h"
 #include "io_adapters/nodes/hil_bridge.h"
 #include "idl/contract/actuator_layout.h"
 
@@ -35,11 +39,14 @@ struct MavlinkWire {
   using Received = std::vector<std::uint8_t>;
 
   MavlinkWire(const evtol::adapters::BridgeOptions& o, evtol::mavlink::ChannelMap map, evtol::ActuatorLayout actuators,
-              int state_every)
-      : o_(o), session_(std::move(map), std::move(actuators), {state_every, 1.0, 1, 51}) {}
+              const evtol::mavlink::HilSessionConfig& config)
+      : o_(o), session_(std::move(map), std::move(actuators), config) {}
 
   std::shared_ptr<Link> open(int timeout_ms) { return o_.wrap(evtol::io::open_link(o_.link, timeout_ms)); }
   Payload encode(const evtol::SensorFrame& s) { return session_.encode_sample(s, truth_ ? &*truth_ : nullptr); }
+  // A resend is encoded afresh: new sequence numbers (the session knows the sample).
+  Payload again(const evtol::SensorFrame& s, const Payload&) { return encode(s); }
+  Payload replies() { return session_.take_replies(); }
   std::vector<BridgeAnswer> decode(const Received& bytes) {
     std::vector<BridgeAnswer> out;
     for (const evtol::mavlink::HilAnswer& a : session_.receive(bytes)) {
@@ -51,10 +58,11 @@ struct MavlinkWire {
   std::string status() const {
     const auto& s = session_.stats();
     const auto& p = session_.parser_stats();
-    return fmt::format("{} bytes sent, {} bytes received; stale {}, bad {}, crc errors {}, unknown ids {}, oversize "
-                       "{}, v1 frames {}, skipped bytes {}",
-                       s.bytes_sent, s.bytes_received, s.stale_answers, s.bad_answers, p.crc_errors, p.unknown_messages,
-                       p.oversize_payloads, p.v1_frames, p.skipped_bytes);
+    return fmt::format("profile {}; {} bytes sent, {} bytes received; stale {}, bad {}, by arrival {}, commands "
+                       "acknowledged {}; crc errors {}, unknown ids {}, oversize {}, v1 frames {}, skipped bytes {}",
+                       session_.profile() == evtol::mavlink::HilProfile::kPx4 ? "px4" : "generic", s.bytes_sent,
+                       s.bytes_received, s.stale_answers, s.bad_answers, s.answers_by_arrival, s.commands_acked,
+                       p.crc_errors, p.unknown_messages, p.oversize_payloads, p.v1_frames, p.skipped_bytes);
   }
   Received read(Link& link, int timeout_ms) {
     Received buf(4096);
@@ -88,7 +96,7 @@ int main(int argc, char** argv) {
   namespace cli = evtol::cli;
   evtol::adapters::BridgeOptions o;
   o.name = "mavlink_adapter";
-  std::string channel_map;
+  std::string channel_map, profile = "auto", utc_start = "2026-01-01T00:00:00Z";
   int state_every = 1;
   cli::App app("mavlink_serial_adapter", kDescription, kFooter);
   evtol::adapters::add_bridge_options(app, o);
@@ -98,7 +106,23 @@ int main(int argc, char** argv) {
   app.add_option("--state-every", state_every, "HIL_STATE_QUATERNION every N frames (default 1; 0: never)")
       ->transform(cli::integer(0))
       ->type_name("N");
+  app.add_option("--profile", profile, "generic, px4 (PX4's simulator conventions) or auto (default: px4 when the "
+                                      "peer's heartbeat says PX4)")
+      ->check(CLI::IsMember({"generic", "px4", "auto"}))
+      ->type_name("NAME");
+  app.add_option("--utc-start", utc_start, "px4: the UTC time of sim time 0, for HIL_GPS and SYSTEM_TIME (default "
+                                          "2026-01-01T00:00:00Z)")
+      ->type_name("TIME");
   app.parse_or_exit(argc, argv);
+  evtol::mavlink::HilSessionConfig config{state_every, 1.0, 1, 51};
+  config.profile = profile == "px4"       ? evtol::mavlink::HilProfile::kPx4
+                   : profile == "generic" ? evtol::mavlink::HilProfile::kGeneric
+                                          : evtol::mavlink::HilProfile::kAuto;
+  try {
+    config.utc_start_usec = evtol::mavlink::parse_utc_usec(utc_start);
+  } catch (const std::invalid_argument& e) {
+    app.fail(std::string("--utc-start: ") + e.what());
+  }
   try {
     evtol::io::parse_link_spec(o.link);
   } catch (const std::invalid_argument& e) {
@@ -110,7 +134,7 @@ int main(int argc, char** argv) {
   try {
     // The aircraft's actuators only: the adapter never builds the physics.
     wire = std::make_unique<MavlinkWire>(o, evtol::mavlink::load_channel_map(channel_map),
-                                         evtol::load_actuator_layout(o.aircraft), state_every);
+                                         evtol::load_actuator_layout(o.aircraft), config);
   } catch (const std::exception& e) {
     std::cerr << "mavlink_serial_adapter: " << e.what() << "\n";
     return 2;
