@@ -53,6 +53,7 @@ SensorSample to_msg(const SensorFrame& s, std::uint32_t vehicle_id) {
   m.gnss_horizontal_accuracy_m(s.gnss.horizontal_accuracy_m);
   m.gnss_vertical_accuracy_m(s.gnss.vertical_accuracy_m);
   m.gnss_speed_accuracy_mps(s.gnss.speed_accuracy_mps);
+  m.utc_start_usec(s.utc_start_usec);
   return m;
 }
 
@@ -83,6 +84,7 @@ SensorFrame from_msg(const SensorSample& m) {
   s.gnss.horizontal_accuracy_m = m.gnss_horizontal_accuracy_m();
   s.gnss.vertical_accuracy_m = m.gnss_vertical_accuracy_m();
   s.gnss.speed_accuracy_mps = m.gnss_speed_accuracy_mps();
+  s.utc_start_usec = m.utc_start_usec();
   return s;
 }
 

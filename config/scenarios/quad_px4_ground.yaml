@@ -11,6 +11,7 @@ scenario:
   sensors: ../sensors/hil_250hz.yaml
   seed: 42
   origin: {latitude_deg: 48.1, longitude_deg: 11.6, altitude_msl_m: 520}
+  start_utc: 2026-06-21T10:00:00Z   # the calendar of sim time 0 (GNSS and PX4's clocks)
   initial:
     kind: ground
     heading_deg: 0

@@ -48,6 +48,7 @@ struct SensorFrame {
   AirDataMeasurement air;
   bool vanes_present = false;
   GnssMeasurement gnss;
+  std::int64_t utc_start_usec = 0;  // UTC of sim time 0 [us since 1970], the scenario's start_utc
 };
 
 }  // namespace evtol

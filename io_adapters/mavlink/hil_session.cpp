@@ -79,7 +79,7 @@ std::vector<std::uint8_t> HilSimSession::encode_sample(const SensorFrame& s, con
   const bool px4 = profile_ == HilProfile::kPx4;
   if (s.new_mask & kSensorGnss) {
     Message gps = hil_gps_from(s);
-    if (px4) gps.set_u64("time_usec", static_cast<std::uint64_t>(config_.utc_start_usec + s.gnss.fix_time_ns / 1000));
+    if (px4) gps.set_u64("time_usec", static_cast<std::uint64_t>(s.utc_start_usec + s.gnss.fix_time_ns / 1000));
     append(out, gps);
   }
   Message sensor = hil_sensor_from(s);
@@ -93,8 +93,8 @@ std::vector<std::uint8_t> HilSimSession::encode_sample(const SensorFrame& s, con
   if (s.time_ns >= next_heartbeat_ns_) {
     Message t(system_time());
     t.set("time_boot_ms", static_cast<double>(s.time_ns / 1000000 % 4294967296LL));
-    // generic: time_unix_usec 0 (sim time has no calendar); px4: UTC from utc_start_usec.
-    if (px4) t.set_u64("time_unix_usec", static_cast<std::uint64_t>(config_.utc_start_usec + s.time_ns / 1000));
+    // generic: time_unix_usec 0 (sim time only); px4: UTC from the sample's utc_start_usec.
+    if (px4) t.set_u64("time_unix_usec", static_cast<std::uint64_t>(s.utc_start_usec + s.time_ns / 1000));
     append(out, t);
     Message h(heartbeat());
     h.set("type", 21);  // MAV_TYPE_VTOL_TILTROTOR

@@ -14,7 +14,8 @@
 // Two profiles (docs/px4.md):
 //   generic: timestamps are sim time; an answer matches by its stamp as above.
 //   px4: PX4's simulator conventions. Stamps are sim time + 1 us (PX4 never answers a
-//     HIL_SENSOR stamped 0); HIL_GPS time_usec and SYSTEM_TIME are UTC from utc_start_usec;
+//     HIL_SENSOR stamped 0); HIL_GPS time_usec and SYSTEM_TIME are UTC (the sample's utc_start_usec,
+//     the scenario's start_utc, plus sim time);
 //     an answer whose stamp is a sample's is that sample's (lockstep), one stamped otherwise
 //     comes from a board's own clock (HITL) and answers the newest sample sent, by arrival.
 //     PX4's `flags` cannot tell the two apart: in SITL it is the lockstep bit, a HITL board
@@ -42,7 +43,6 @@ struct HilSessionConfig {
   double heartbeat_period_s = 1.0;
   std::uint8_t system_id = 1, component_id = 51;
   HilProfile profile = HilProfile::kGeneric;
-  std::int64_t utc_start_usec = 0;  // px4: the UTC time of sim time 0 [us since 1970]
 };
 
 struct HilAnswer {

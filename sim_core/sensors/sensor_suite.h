@@ -37,6 +37,8 @@ class SensorSuite {
   const SensorFrame& sample(std::uint64_t frame, const SensorTruth& truth);
 
   const SensorFrame& last() const { return out_; }
+  // The calendar every sample carries (SensorFrame::utc_start_usec; the scenario's start_utc).
+  void set_utc_start_usec(std::int64_t utc_start_usec) { out_.utc_start_usec = utc_start_usec; }
   SensorFaultStage& faults() { return faults_; }
   const SensorFaultStage& faults() const { return faults_; }
   const SensorSuiteParams& params() const { return p_; }

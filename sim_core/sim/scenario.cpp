@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/config_node.h"
+#include "common/utc_time.h"
 #include "sim_core/config/sensor_config.h"
 #include "sim_core/math/units.h"
 
@@ -60,6 +61,15 @@ Scenario load_scenario_file(const std::string& path) {
     if (std::abs(s.origin.latitude_deg) > 89.0) o.required("latitude_deg").fail("must be within +-89 deg");
     if (std::abs(s.origin.longitude_deg) > 180.0) o.required("longitude_deg").fail("must be within +-180 deg");
     o.finish();
+  }
+  {
+    const std::string utc = "2026-01-01T00:00:00Z";
+    const auto node = m.optional("start_utc");
+    try {
+      s.start_utc_usec = parse_utc_usec(node ? node->as_string() : utc);
+    } catch (const std::invalid_argument& e) {
+      node->fail(e.what());
+    }
   }
   {
     MapReader i(m.required("initial"));

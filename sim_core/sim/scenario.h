@@ -10,6 +10,9 @@
 //     sensors: ../sensors/hil_default.yaml
 //     seed: 42                       # sensor noise
 //     origin: {latitude_deg: 48.1, longitude_deg: 11.6, altitude_msl_m: 520}
+//     start_utc: 2026-06-21T10:00:00Z   # optional, default 2026-01-01T00:00:00Z: the calendar
+//                                    # time of sim time 0 (the samples' utc_start_usec; GNSS
+//                                    # and autopilot clocks), nothing in the physics
 //     initial:                       # kind trim: steady level flight (analysis/trim.h)
 //       kind: trim                   #   airspeed_mps, altitude_m, heading_deg, rotor_speed_radps
 //       airspeed_mps: 0              # kind ground: at rest on the gear,
@@ -55,6 +58,7 @@ struct Scenario {
   SensorSuiteParams sensors;
   std::uint64_t seed = 0;
   GeodeticOrigin origin;
+  std::int64_t start_utc_usec = 0;  // start_utc, us since 1970-01-01T00:00:00Z
   InitialCondition initial;
   Vec3 wind_ned_mps = Vec3::Zero();
   double temperature_offset_k = 0.0;

@@ -157,6 +157,7 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   sensors_frame_ = ~0ULL;
   truth_valid_ = false;
   sensors_ = std::make_unique<SensorSuite>(scenario_.sensors, scenario_.origin, scenario_.frame_s, scenario_.seed);
+  sensors_->set_utc_start_usec(scenario_.start_utc_usec);
   apply_effective_controls();
 }
 

@@ -129,8 +129,8 @@ TEST(Px4Peer, APx4InSitlFliesTheQuadTiltRotorsHopInLockstepWithTheImuAt250Hz) {
   EXPECT_NEAR(test::peer_number(j, "gps_fixes"), sensors / 25.0, 2.0);
   const double seconds = (test::peer_number(j, "last_sensor_usec") - test::peer_number(j, "first_sensor_usec")) * 1e-6;
   EXPECT_NEAR(sensors / seconds, 250.0, 1.0);
-  // GNSS time in UTC (the adapter's default --utc-start, 2026-01-01T00:00:00Z).
-  EXPECT_NEAR(test::peer_number(j, "gps_time_usec_first"), 1767225600e6, 600e6);
+  // GNSS time in UTC: the scenario's start_utc, 2026-06-21T10:00:00Z, plus the fix's sim time.
+  EXPECT_NEAR(test::peer_number(j, "gps_time_usec_first"), 1782036000e6, 60e6);
   // PX4's SET_MESSAGE_INTERVAL for HIL_STATE_QUATERNION (5000 us) acknowledged and honoured
   // (the nearest whole number of 4 ms frames: every frame).
   EXPECT_NE(j.find("\"command\": 511"), std::string::npos) << j.substr(0, 600);

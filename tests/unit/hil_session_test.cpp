@@ -11,7 +11,7 @@
 
 #include "io_adapters/mavlink/crc.h"
 #include "io_adapters/mavlink/hil_messages.h"
-#include "io_adapters/mavlink/utc_time.h"
+#include "common/utc_time.h"
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 
@@ -183,16 +183,18 @@ std::vector<std::uint8_t> px4_answer(std::uint64_t time_usec, std::uint64_t flag
 TEST(HilSession, Px4StampsAreNeverZeroItsTimesAreUtcAndAResendHasFreshSequenceNumbers) {
   HilSessionConfig c{1, 1.0, 1, 51};
   c.profile = HilProfile::kPx4;
-  c.utc_start_usec = parse_utc_usec("2026-06-21T10:00:00Z");
-  EXPECT_EQ(c.utc_start_usec, 1782036000LL * 1000000);
+  const std::int64_t utc = parse_utc_usec("2026-06-21T10:00:00Z");  // the scenario's start_utc
+  EXPECT_EQ(utc, 1782036000LL * 1000000);
   HilSimSession session(map(), paper(), c);
   VehicleTruth truth;
-  const auto first = frames(session.encode_sample(sample(0, true), &truth));
+  SensorFrame s0 = sample(0, true);
+  s0.utc_start_usec = utc;
+  const auto first = frames(session.encode_sample(s0, &truth));
   ASSERT_EQ(first.size(), 5u);
-  EXPECT_EQ(first[0].message.get_u64("time_usec"), static_cast<std::uint64_t>(c.utc_start_usec)) << "HIL_GPS in UTC";
+  EXPECT_EQ(first[0].message.get_u64("time_usec"), static_cast<std::uint64_t>(utc)) << "HIL_GPS in UTC";
   EXPECT_EQ(first[1].message.get_u64("time_usec"), 1u) << "HIL_SENSOR at sim time 0 goes out as 1 us";
-  EXPECT_EQ(first[3].message.get_u64("time_unix_usec"), static_cast<std::uint64_t>(c.utc_start_usec));
-  const auto again = frames(session.encode_sample(sample(0, true), &truth));
+  EXPECT_EQ(first[3].message.get_u64("time_unix_usec"), static_cast<std::uint64_t>(utc));
+  const auto again = frames(session.encode_sample(s0, &truth));
   EXPECT_EQ(again[0].header.sequence, static_cast<std::uint8_t>(first.back().header.sequence + 1));
   EXPECT_EQ(session.stats().samples_sent, 1u) << "a resend is the same sample";
   EXPECT_THROW(parse_utc_usec("2026-02-30T00:00:00Z"), std::invalid_argument);

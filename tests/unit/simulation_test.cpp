@@ -69,6 +69,13 @@ TEST(Scenario, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("must divide the frame rate"),
             std::string::npos)
       << test::config_error_of([&] { load_scenario_file(f); });
+  f = variant("  seed: 42\n", "  seed: 42\n  start_utc: 2026-02-30T00:00:00Z\n");
+  EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("scenario.start_utc: no such time"),
+            std::string::npos)
+      << test::config_error_of([&] { load_scenario_file(f); });
+  f = variant("  seed: 42\n", "  seed: 42\n  start_utc: 2026-06-21T10:00:00Z\n");
+  EXPECT_EQ(load_scenario_file(f).start_utc_usec, 1782036000LL * 1000000);
+  EXPECT_EQ(Simulation(load_scenario_file(f)).sensors().utc_start_usec, 1782036000LL * 1000000) << "every sample has it";
   fs::remove(f);
 }
 

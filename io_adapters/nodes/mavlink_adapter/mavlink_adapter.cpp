@@ -8,7 +8,7 @@
 //
 //   mavlink_serial_adapter --link SPEC --channel-map FILE --aircraft FILE [--domain N]
 //       [--dds-profiles FILE] [--vehicle ID] [--name NAME] [--state-every N]
-//       [--profile generic|px4|auto] [--utc-start YYYY-MM-DDTHH:MM:SSZ]
+//       [--profile generic|px4|auto]
 //       [--resend-ms MS] [--reconnect-ms MS] [--wall-s S] [--log-level LEVEL]
 // --profile (io_adapters/mavlink/hil_session.h, docs/px4.md): auto (default) takes PX4's
 // conventions when the peer's heartbeat says it is PX4.
@@ -25,7 +25,6 @@
 #include "common/cli.h"
 #include "io_adapters/link/open_link.h"
 #include "io_adapters/mavlink/hil_session.h"
-#include "io_adapters/mavlink/utc_time.h"
 #include "io_adapters/nodes/hil_bridge.h"
 #include "idl/contract/actuator_layout.h"
 
@@ -96,7 +95,7 @@ int main(int argc, char** argv) {
   namespace cli = evtol::cli;
   evtol::adapters::BridgeOptions o;
   o.name = "mavlink_adapter";
-  std::string channel_map, profile = "auto", utc_start = "2026-01-01T00:00:00Z";
+  std::string channel_map, profile = "auto";
   int state_every = 1;
   cli::App app("mavlink_serial_adapter", kDescription, kFooter);
   evtol::adapters::add_bridge_options(app, o);
@@ -110,19 +109,11 @@ int main(int argc, char** argv) {
                                       "peer's heartbeat says PX4)")
       ->check(CLI::IsMember({"generic", "px4", "auto"}))
       ->type_name("NAME");
-  app.add_option("--utc-start", utc_start, "px4: the UTC time of sim time 0, for HIL_GPS and SYSTEM_TIME (default "
-                                          "2026-01-01T00:00:00Z)")
-      ->type_name("TIME");
   app.parse_or_exit(argc, argv);
   evtol::mavlink::HilSessionConfig config{state_every, 1.0, 1, 51};
   config.profile = profile == "px4"       ? evtol::mavlink::HilProfile::kPx4
                    : profile == "generic" ? evtol::mavlink::HilProfile::kGeneric
                                           : evtol::mavlink::HilProfile::kAuto;
-  try {
-    config.utc_start_usec = evtol::mavlink::parse_utc_usec(utc_start);
-  } catch (const std::invalid_argument& e) {
-    app.fail(std::string("--utc-start: ") + e.what());
-  }
   try {
     evtol::io::parse_link_spec(o.link);
   } catch (const std::invalid_argument& e) {

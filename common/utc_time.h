@@ -1,6 +1,7 @@
 #pragma once
-// A UTC time as PX4 wants it in HIL_GPS.time_usec and SYSTEM_TIME.time_unix_usec:
-// microseconds since 1970-01-01T00:00:00Z, from "YYYY-MM-DDTHH:MM:SSZ" (ISO 8601, UTC only).
+// A UTC time as microseconds since 1970-01-01T00:00:00Z, from "YYYY-MM-DDTHH:MM:SSZ" (ISO
+// 8601, UTC only): a scenario's start_utc, which the sensor samples carry and PX4 wants in
+// HIL_GPS.time_usec and SYSTEM_TIME.time_unix_usec.
 
 #include <cstdint>
 #include <cstdio>
@@ -8,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace evtol::mavlink {
+namespace evtol {
 
 // Throws std::invalid_argument saying what was expected.
 inline std::int64_t parse_utc_usec(const std::string& text) {
@@ -37,4 +38,4 @@ inline std::int64_t parse_utc_usec(const std::string& text) {
   return static_cast<std::int64_t>(t) * 1000000;
 }
 
-}  // namespace evtol::mavlink
+}  // namespace evtol
