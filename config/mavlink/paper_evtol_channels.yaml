@@ -26,4 +26,4 @@ channel_map:
     - {control: 13, drives: surface_deg, index: [1], scale: 15.0, offset: 0.0, min: -15.0, max: 15.0}
     - {control: 14, drives: surface_deg, index: [2], scale: 15.0, offset: 0.0, min: -15.0, max: 15.0}
     - {control: 15, drives: surface_deg, index: [3], scale: 15.0, offset: 0.0, min: -15.0, max: 15.0}
-  defaults: {rotor_speed_radps: 100.0, throttle: 0.0, collective_deg: 0.0, tilt_deg: 0.0, surface_deg: 0.0}
+  defaults: {rotor_speed_radps: 100.0, collective_deg: 0.0, tilt_deg: 0.0, surface_deg: 0.0}

@@ -156,6 +156,10 @@ CanSimSession::CanSimSession(const CanHilLayout& layout, ActuatorLayout actuator
                    std::to_string(actuators_.rotor_count()) + " and " +
                    std::to_string(actuators_.control_surface_count()));
   }
+  if (actuators_.limits.throttle_rotors) {
+    throw DbcError(layout.dbc().file + ": the CAN layout carries rotor speeds; the aircraft '" +
+                   actuators_.aircraft_name + "' takes rotor throttle (no throttle signals yet)");
+  }
 }
 
 std::vector<CanFrame> CanSimSession::encode_sample(const SensorFrame& s) {

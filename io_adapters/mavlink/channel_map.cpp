@@ -74,8 +74,11 @@ ChannelMap load_channel_map(const std::string& path) {
   {
     MapReader d(m.required("defaults"));
     map.default_rotor_speed_radps = d.non_negative("rotor_speed_radps");
-    map.default_throttle = d.non_negative("throttle");
-    if (map.default_throttle > 1.0) d.required("throttle").fail("a throttle is 0..1");
+    // Optional: 0 (a motor with no channel is off; a speed-commanded aircraft takes none).
+    if (const auto t = d.optional("throttle")) {
+      map.default_throttle = t->as_double();
+      if (!(map.default_throttle >= 0.0 && map.default_throttle <= 1.0)) t->fail("a throttle is 0..1");
+    }
     map.default_collective_rad = deg_to_rad(d.required_double("collective_deg"));
     map.default_tilt_rad = deg_to_rad(d.required_double("tilt_deg"));
     map.default_surface_rad = deg_to_rad(d.required_double("surface_deg"));

@@ -19,6 +19,7 @@
 //       - {control: 3, drives: surface_deg, index: [2, 3], scale: 15, offset: 0, min: -15, max: 15, disarmed: 0}
 //       - {control: 4, drives: throttle, index: [0], scale: 1, offset: 0, min: 0, max: 1}
 //     defaults: {rotor_speed_radps: 0, throttle: 0, collective_deg: 0, tilt_deg: 0, surface_deg: 0}
+//                                           # throttle optional, 0 when absent
 // A map drives rotor speeds or throttles, as the aircraft's rotors take them
 // (CommandLimits::throttle_rotors): HilSimSession refuses a map made for the other kind.
 //

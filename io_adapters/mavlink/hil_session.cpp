@@ -22,7 +22,8 @@ HilSimSession::HilSimSession(ChannelMap map, ActuatorLayout layout, HilSessionCo
     : map_(std::move(map)),
       layout_(std::move(layout)),
       config_(config),
-      profile_(config.profile == HilProfile::kAuto ? HilProfile::kGeneric : config.profile) {
+      profile_(config.profile == HilProfile::kAuto ? HilProfile::kGeneric : config.profile),
+      state_rate_settable_(config.state_every_frames > 0) {
   check_channel_map(map_, layout_);
 }
 
@@ -39,14 +40,24 @@ std::vector<std::uint8_t> HilSimSession::take_replies() {
 
 // SET_MESSAGE_INTERVAL (param1 the message id, param2 the interval in us: -1 off, 0 the
 // default): HIL_STATE_QUATERNION's rate is ours to set, to the nearest whole number of frames
-// (at least one); HIL_SENSOR and HIL_GPS come at the sim's sensor rates (denied); any other
-// message, or another command, is not supported. Each gets its COMMAND_ACK.
-void HilSimSession::on_command_long(const Message& m) {
+// (at least one), unless the operator switched it off (--state-every 0: denied); HIL_SENSOR
+// and HIL_GPS come at the sim's sensor rates (denied); any other message, or another command,
+// is not supported. Each gets its COMMAND_ACK, addressed to the sender; a command for
+// another system is left alone.
+void HilSimSession::on_command_long(const ParsedFrame& f) {
+  const Message& m = f.message;
+  // For us, or for every system (0); another system's command is not ours to answer.
+  const int target = static_cast<int>(m.get("target_system"));
+  if (target != 0 && target != config_.system_id) return;
   const int command = static_cast<int>(m.get("command"));
   int result = kMavResultUnsupported;
   if (command == kMavCmdSetMessageInterval) {
     const double id = m.get("param1"), interval_us = m.get("param2");
-    if (id == hil_state_quaternion().id && std::isfinite(interval_us)) {
+    if (id == hil_state_quaternion().id && !state_rate_settable_) {
+      result = kMavResultDenied;  // the operator said --state-every 0 (a board's own estimator)
+    } else if (id == hil_state_quaternion().id && !std::isfinite(interval_us)) {
+      result = kMavResultDenied;
+    } else if (id == hil_state_quaternion().id) {
       if (interval_us < 0.0) {
         config_.state_every_frames = 0;
       } else if (interval_us == 0.0) {
@@ -65,6 +76,8 @@ void HilSimSession::on_command_long(const Message& m) {
   Message ack(command_ack());
   ack.set("command", command);
   ack.set("result", result);
+  ack.set("target_system", f.header.system_id);
+  ack.set("target_component", f.header.component_id);
   append(replies_, ack);
   ++stats_.commands_acked;
 }
@@ -130,7 +143,7 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
       continue;
     }
     if (id == command_long().id) {
-      on_command_long(f.message);
+      on_command_long(f);
       continue;
     }
     if (id != hil_actuator_controls().id) {
@@ -145,9 +158,15 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
         break;
       }
     }
-    if (profile_ == HilProfile::kPx4 && !sent_.empty() && (!match || match->time_usec != t)) {
-      match = &sent_.back();  // a board's own clock: the answer to what it has just read
-      ++stats_.answers_by_arrival;
+    if (profile_ == HilProfile::kPx4 && !sent_.empty()) {
+      if (match && match->time_usec == t) {
+        peer_lockstep_ = true;  // it echoes our stamps: PX4 in SITL
+      } else if (!peer_lockstep_) {
+        match = &sent_.back();  // a board's own clock: the answer to what it has just read
+        ++stats_.answers_by_arrival;
+      } else {
+        match = nullptr;  // a lockstep peer's answer to no sample remembered: stale
+      }
     }
     if (!match) {
       ++stats_.stale_answers;

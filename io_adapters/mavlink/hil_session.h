@@ -8,7 +8,7 @@
 //   receive(bytes): the commands in them. Each HIL_ACTUATOR_CONTROLS answers the latest
 //     sample whose time_usec is not after its own (PX4's lockstep echoes the sample's
 //     time: the answer to HIL_SENSOR k is the command for frame k); one older than every
-//     sample still remembered is stale and dropped. A COMMAND_LONG
+//     sample still remembered is stale and dropped (px4: see below). A COMMAND_LONG
 //     MAV_CMD_SET_MESSAGE_INTERVAL is answered (take_replies) and, for HIL_STATE_QUATERNION,
 //     honoured.
 // Two profiles (docs/px4.md):
@@ -16,8 +16,10 @@
 //   px4: PX4's simulator conventions. Stamps are sim time + 1 us (PX4 never answers a
 //     HIL_SENSOR stamped 0); HIL_GPS time_usec and SYSTEM_TIME are UTC (the sample's utc_start_usec,
 //     the scenario's start_utc, plus sim time);
-//     an answer whose stamp is a sample's is that sample's (lockstep), one stamped otherwise
-//     comes from a board's own clock (HITL) and answers the newest sample sent, by arrival.
+//     an answer whose stamp is a sample's is that sample's (lockstep); until one has matched
+//     so, an answer stamped otherwise comes from a board's own clock (HITL) and answers the
+//     newest sample sent, by arrival; once the peer has echoed a stamp (SITL), an answer that
+//     matches none is stale.
 //     PX4's `flags` cannot tell the two apart: in SITL it is the lockstep bit, a HITL board
 //     sends the bitmask of its motor channels there (PX4's HIL_ACTUATOR_CONTROLS stream).
 //   auto: generic until the peer's HEARTBEAT says MAV_AUTOPILOT_PX4 (12), then px4 (PX4
@@ -85,7 +87,7 @@ class HilSimSession {
     std::int64_t time_ns;
   };
   void append(std::vector<std::uint8_t>& out, const Message& m);
-  void on_command_long(const Message& m);
+  void on_command_long(const ParsedFrame& f);
   std::uint64_t stamp_usec(std::int64_t sim_ns) const;
   ChannelMap map_;
   ActuatorLayout layout_;
@@ -96,6 +98,8 @@ class HilSimSession {
   std::int64_t next_heartbeat_ns_ = 0;
   std::uint8_t peer_base_mode_ = 0;
   HilProfile profile_;
+  bool state_rate_settable_;   // false: --state-every 0, a peer may not switch it on
+  bool peer_lockstep_ = false; // px4: an answer has echoed a sample's stamp (SITL, not a board)
   std::int64_t frame_ns_ = 0;  // between the last two samples (SET_MESSAGE_INTERVAL's unit)
   std::vector<std::uint8_t> replies_;
   HilSessionStats stats_;

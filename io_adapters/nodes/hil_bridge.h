@@ -202,10 +202,11 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
       if (!answers.empty() && !enabled_.load()) {
         if (w_->enable() != ReturnCode_t::RETCODE_OK) {
           spdlog::error("could not enable the command writer; the controller's answers are dropped");
-          continue;
+          answers.clear();
+        } else {
+          enabled_.store(true);
+          spdlog::info("the controller answered frame {}: publishing its commands", answers.front().frame);
         }
-        enabled_.store(true);
-        spdlog::info("the controller answered frame {}: publishing its commands", answers.front().frame);
       }
       if (!answers.empty()) {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -213,6 +214,7 @@ class HilBridge : public eprosima::fastdds::dds::DataReaderListener {
       }
       if (replies.empty()) continue;
       try {
+        std::lock_guard<std::mutex> send_order(send_mutex_);  // not amid a sample's bytes
         wire_.write(*link, replies);
       } catch (const io::LinkError& e) {
         drop_link(e.what());

@@ -118,25 +118,31 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
     // (duty m V - e) / R, moves by tens of amperes per volt of bus, far more than the pack's
     // resistance lets a fixed-point pass settle. So the bus voltage is solved for: the root
     // of g(v) = v - V_terminal(demand(v)), increasing in v (a higher bus draws more, and
-    // sags the pack further), below at v = 0 (no drive draws power there) and above at the
-    // open-circuit voltage plus what regeneration can add. Illinois regula falsi to 1e-9 V
-    // (or 60 iterations: deterministic either way).
+    // sags the pack further). Bracket: at the open-circuit voltage g >= 0 while the drives
+    // draw (above it, when they regenerate, until g >= 0), and one fixed-point step below
+    // that, V_terminal(demand(hi)), is a lower bound (the root draws less, so sags less).
+    // Illinois regula falsi until a point is within 1e-4 V of the root (|g| < 1e-4: 2 mA of
+    // motor current with the EMRAX) or the bracket is that narrow, at most 40 iterations; the
+    // bus is the point nearest the root. Deterministic either way.
     const double v_oc = out.battery.terminal_voltage_v;
     const auto g = [&](double v) {
       const double demand = demand_at(v);
       battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
       return v - out.battery.terminal_voltage_v;
     };
-    double lo = 0.0, glo = g(lo), hi = v_oc, ghi = g(hi);
-    for (int k = 0; k < 8 && ghi < 0.0; ++k) ghi = g(hi *= 1.5);
+    double hi = v_oc, ghi = g(hi);
+    for (int k = 0; k < 8 && ghi < 0.0; ++k) ghi = g(hi = 1.5 * hi + 1.0);
+    double lo = std::max(0.0, hi - ghi), glo = g(lo);
+    if (glo > 0.0) lo = 0.0, glo = g(lo);
+    // The bus is the point nearest the root seen (Illinois scales an end's g, not its v).
+    double best = std::abs(glo) <= std::abs(ghi) ? lo : hi, best_g = std::min(std::abs(glo), std::abs(ghi));
     int side = 0;
-    for (int it = 0; it < 60 && hi - lo > 1e-9 && glo < 0.0 && ghi > 0.0; ++it) {
+    const auto open = [&] { return hi - lo > 1e-4 && best_g > 1e-4; };
+    for (int it = 0; it < 40 && open() && glo < 0.0 && ghi > 0.0; ++it) {
       const double v = (lo * ghi - hi * glo) / (ghi - glo);
       const double gv = g(v);
-      if (gv == 0.0) {
-        lo = hi = v;
-        break;
-      }
+      if (std::abs(gv) < best_g) best = v, best_g = std::abs(gv);
+      if (gv == 0.0) break;
       if (gv < 0.0) {
         lo = v, glo = gv;
         if (side == -1) ghi *= 0.5;
@@ -147,11 +153,12 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
         side = 1;
       }
     }
-    const double demand = demand_at(0.5 * (lo + hi));
+    const double v_bus = best;
+    const double demand = demand_at(v_bus);
     out.demanded_power_w = demand;
     battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
     if (out.battery.limited && demand > 0.0) scale = std::clamp(out.battery.available_power_w / demand, 0.0, 1.0);
-    bus_v = 0.5 * (lo + hi);
+    bus_v = v_bus;
   }
   for (int pass = 0; pass < kBusPasses && p_.command == DriveCommandKind::kSpeed; ++pass) {
     scale = 1.0;

@@ -33,7 +33,9 @@ void write_state_log_row(std::FILE* f, Simulation& sim, const AircraftControls& 
   const std::vector<double>& drive =
       a.params().command_limits.throttle_rotors ? applied.rotor_throttle : applied.rotor_speed_radps;
   for (std::size_t i = 0; i < static_cast<std::size_t>(nr); ++i) {
-    std::fprintf(f, ",%.17g,%.17g,%.17g", drive[i], applied.rotor_collective_rad[i],
+    // A controller's own controls may leave the command out (command_limits.h: empty = zero).
+    const double d = i < drive.size() ? drive[i] : 0.0;
+    std::fprintf(f, ",%.17g,%.17g,%.17g", d, applied.rotor_collective_rad[i],
                  applied.tilt_cmd_rad[i]);
   }
   for (double d : applied.deflection_rad) std::fprintf(f, ",%.17g", d);

@@ -204,17 +204,26 @@ TEST(HilSession, Px4StampsAreNeverZeroItsTimesAreUtcAndAResendHasFreshSequenceNu
 TEST(HilSession, Px4LockstepAnswersMatchByStampABoardsClockByArrival) {
   HilSessionConfig c{1, 1.0, 1, 51};
   c.profile = HilProfile::kPx4;
-  HilSimSession session(map(), paper(), c);
-  for (std::uint64_t k = 0; k < 5; ++k) session.encode_sample(sample(k, false), nullptr);
+  HilSimSession sitl(map(), paper(), c), hitl(map(), paper(), c);
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    sitl.encode_sample(sample(k, false), nullptr);
+    hitl.encode_sample(sample(k, false), nullptr);
+  }
   // SITL in lockstep: the stamp of sample 2 (40 ms + 1 us), flags 1.
-  auto a = session.receive(px4_answer(40001, 1));
+  auto a = sitl.receive(px4_answer(40001, 1));
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].frame, 2u);
+  // Once a peer has echoed a stamp, an answer that matches no sample is stale, not the newest's.
+  EXPECT_TRUE(sitl.receive(px4_answer(40000, 1)).empty());
+  EXPECT_EQ(sitl.stats().stale_answers, 1u);
   // A HITL board: its own clock (7 s since boot), flags its motor bitmask: the newest sample.
-  a = session.receive(px4_answer(7000000, 0b1111));
+  a = hitl.receive(px4_answer(7000000, 0b1111));
   ASSERT_EQ(a.size(), 1u);
   EXPECT_EQ(a[0].frame, 4u);
-  EXPECT_EQ(session.stats().answers_by_arrival, 1u);
+  a = hitl.receive(px4_answer(10, 0b1111));  // a board clock behind sim time: the same
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].frame, 4u);
+  EXPECT_EQ(hitl.stats().answers_by_arrival, 2u);
 }
 
 TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4Heartbeat) {
@@ -248,7 +257,22 @@ TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4He
   EXPECT_EQ(acks[0].message.get("command"), 511.0);
   EXPECT_EQ(acks[0].message.get("result"), 0.0);  // MAV_RESULT_ACCEPTED
   EXPECT_EQ(acks[1].message.get("result"), 2.0);  // MAV_RESULT_DENIED
+  EXPECT_EQ(acks[0].message.get("target_system"), 1.0) << "addressed to the sender";
   EXPECT_TRUE(session.take_replies().empty());
+  // The operator's --state-every 0 (a board's own estimator) is not the peer's to undo, and a
+  // command for another system is not ours to answer.
+  HilSimSession off(map(), paper(), {0, 1.0, 1, 51});
+  Message other_system(command_long());
+  other_system.set("target_system", 9);
+  other_system.set("command", 511);
+  std::vector<std::uint8_t> in2 = encode_v2(cmd, 2, 1, 1);
+  const auto b2 = encode_v2(other_system, 3, 1, 1);
+  in2.insert(in2.end(), b2.begin(), b2.end());
+  off.receive(in2);
+  EXPECT_EQ(off.state_every_frames(), 0);
+  const auto acks2 = frames(off.take_replies());
+  ASSERT_EQ(acks2.size(), 1u);
+  EXPECT_EQ(acks2[0].message.get("result"), 2.0);
 }
 
 }  // namespace
