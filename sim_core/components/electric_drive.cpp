@@ -99,6 +99,20 @@ double ElectricDrive::motor_torque_for_nm(double rotor_torque, double rotor_spee
   return rotor_torque * rotor_speed_radps >= 0.0 ? rotor_torque / (n * eta) : rotor_torque * eta / n;
 }
 
+double ElectricDrive::throttle_bus_power_w(const DriveInput& in, double rotor_speed_radps) const {
+  const MotorParams& m = p_.motor;
+  const double bus_v = std::max(finite_or(in.bus_voltage_v, 0.0), 0.0);
+  if (in.motor_failed || !(bus_v > 0.0)) return 0.0;
+  const double kt = m.kt_nm_per_a, r = m.resistance_ohm;
+  const double emf = kt * (p_.gear_ratio * rotor_speed_radps);  // as evaluate() rounds it
+  const double i_lim =
+      std::min(m.max_current_a, p_.drive_max_current_a * std::clamp(finite_or(in.max_current_scale, 0.0), 0.0, 1.0));
+  const double duty = std::clamp(finite_or(in.command, 0.0), 0.0, 1.0);
+  const double i = std::clamp((duty * p_.max_modulation * bus_v - emf) / r, p_.regenerative ? -i_lim : 0.0, i_lim);
+  const double vi = (emf + r * i) * i;
+  return vi >= 0.0 ? vi / p_.drive_efficiency : vi * p_.drive_efficiency;
+}
+
 void ElectricDrive::evaluate(const DriveInput& in, std::span<const double> x, DriveOutput& out,
                              std::span<double> xdot) const {
   if (x.size() != static_cast<std::size_t>(state_size()) ||

@@ -125,6 +125,9 @@ class ElectricDrive {
   // The drive at state x: current, torques, powers; and, when xdot is not empty, the state
   // derivative (the rotor's acceleration from rotor torque minus load torque).
   void evaluate(const DriveInput& in, std::span<const double> x, DriveOutput& out, std::span<double> xdot) const;
+  // Throttle mode: the bus power evaluate() gives at this rotor speed, with the battery's
+  // current_scale taken as 1 (what the powertrain's bus solve needs, without the rest).
+  double throttle_bus_power_w(const DriveInput& in, double rotor_speed_radps) const;
 
  private:
   // The gearbox both ways (see the header comment): rotor torque from motor torque, and the

@@ -126,7 +126,11 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
     // bus is the point nearest the root. Deterministic either way.
     const double v_oc = out.battery.terminal_voltage_v;
     const auto g = [&](double v) {
-      const double demand = demand_at(v);
+      bus_v = v;
+      double demand = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        demand += drives_[i].throttle_bus_power_w(drive_input(i), rotor_speed_radps(x, static_cast<int>(i)));
+      }
       battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
       return v - out.battery.terminal_voltage_v;
     };
@@ -154,7 +158,11 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
       }
     }
     const double v_bus = best;
-    const double demand = demand_at(v_bus);
+    bus_v = v_bus;
+    double demand = 0.0;  // the drives' full outputs come from the last pass below
+    for (std::size_t i = 0; i < n; ++i) {
+      demand += drives_[i].throttle_bus_power_w(drive_input(i), rotor_speed_radps(x, static_cast<int>(i)));
+    }
     out.demanded_power_w = demand;
     battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
     if (out.battery.limited && demand > 0.0) scale = std::clamp(out.battery.available_power_w / demand, 0.0, 1.0);

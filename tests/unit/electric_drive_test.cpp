@@ -514,5 +514,33 @@ TEST(ElectricDrive, NonRegenerativeDriveTurnsOffWhenTheBusCannotHoldTheSpeed) {
   EXPECT_GE(r.current_a, -p.motor.max_current_a);
 }
 
+// The powertrain's throttle bus solve uses the bus power alone (powertrain.cpp): it must be
+// what evaluate() draws, in every regime (motoring, current-limited, regenerating, failed).
+TEST(ElectricDrive, ThrottleBusPowerIsWhatEvaluateDraws) {
+  for (bool regen : {false, true}) {
+    ElectricDriveParams p = emrax_drive(DriveCommandKind::kThrottle);
+    p.regenerative = regen;
+    const ElectricDrive d(p);
+    for (double duty : {0.0, 0.1, 0.37, 0.68, 1.0}) {
+      for (double w : {0.0, 20.0, 93.0, 140.0, 260.0}) {
+        for (double scale : {1.0, 0.4}) {
+          for (bool failed : {false, true}) {
+            DriveInput in;
+            in.command = duty;
+            in.bus_voltage_v = kBusV;
+            in.max_current_scale = scale;
+            in.motor_failed = failed;
+            double x[ElectricDrive::state_size()] = {w, 0.0};
+            DriveOutput o;
+            d.evaluate(in, x, o, {});
+            EXPECT_EQ(d.throttle_bus_power_w(in, w), o.bus_power_w)
+                << "regen " << regen << " duty " << duty << " w " << w << " scale " << scale << " failed " << failed;
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace evtol
