@@ -187,6 +187,12 @@ std::vector<HilAnswer> HilSimSession::receive(std::span<const std::uint8_t> byte
   return answers;
 }
 
+void HilSimSession::peer_lost() {
+  if (config_.profile == HilProfile::kAuto) profile_ = HilProfile::kGeneric;
+  peer_lockstep_ = false;
+  peer_base_mode_ = 0;
+}
+
 void HilSimSession::reset() {
   sent_.clear();
   next_heartbeat_ns_ = 0;

@@ -72,6 +72,10 @@ class HilSimSession {
   std::vector<std::uint8_t> take_replies();
   // Forget the samples sent (a sim reset: frame numbers start again).
   void reset();
+  // The peer went away (the link was lost): what was learnt of it goes too, so that whoever
+  // connects next is taken as it says it is (auto: generic until a PX4 heartbeat; a board's
+  // clock or a lockstep echo found anew).
+  void peer_lost();
 
   const HilSessionStats& stats() const { return stats_; }
   const ParserStats& parser_stats() const { return parser_.stats(); }

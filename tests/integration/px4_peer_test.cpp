@@ -137,7 +137,7 @@ TEST(Px4Peer, APx4InSitlFliesTheQuadTiltRotorsHopInLockstepWithTheImuAt250Hz) {
   EXPECT_NE(j.find("\"result\": 0"), std::string::npos) << j.substr(0, 600);
   EXPECT_GT(test::peer_number(j, "state_quaternions"), 0.9 * sensors);
   // Lockstep: every answer matched its sample by its stamp.
-  EXPECT_NE(f.adapter_log.find("profile px4"), std::string::npos) << f.adapter_log;
+  EXPECT_NE(f.adapter_log.find("the peer's heartbeat says PX4"), std::string::npos) << f.adapter_log;
   EXPECT_NE(f.adapter_log.find("by arrival 0,"), std::string::npos) << f.adapter_log;
   EXPECT_NE(f.adapter_log.find("commands acknowledged 1"), std::string::npos) << f.adapter_log;
 }

@@ -251,6 +251,10 @@ TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4He
   EXPECT_TRUE(session.receive(in).empty());
   EXPECT_EQ(session.profile(), HilProfile::kPx4);
   EXPECT_EQ(session.state_every_frames(), 3);
+  HilSimSession later(map(), paper(), c);
+  later.receive(encode_v2(hb, 0, 1, 1));
+  later.peer_lost();  // the link went; the next peer is taken as it says it is
+  EXPECT_EQ(later.profile(), HilProfile::kGeneric);
   const auto acks = frames(session.take_replies());
   ASSERT_EQ(acks.size(), 2u);
   EXPECT_EQ(acks[0].header.message_id, command_ack().id);

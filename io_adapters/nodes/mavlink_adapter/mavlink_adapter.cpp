@@ -48,8 +48,12 @@ struct MavlinkWire {
   Payload replies() { return session_.take_replies(); }
   std::vector<BridgeAnswer> decode(const Received& bytes) {
     std::vector<BridgeAnswer> out;
+    const evtol::mavlink::HilProfile before = session_.profile();
     for (const evtol::mavlink::HilAnswer& a : session_.receive(bytes)) {
       out.push_back({a.frame, a.sim_time_ns, a.command.controls, a.command.armed});
+    }
+    if (session_.profile() != before) {
+      spdlog::info("the peer's heartbeat says PX4: PX4's simulator conventions (docs/operations/px4.md)");
     }
     return out;
   }
@@ -69,7 +73,7 @@ struct MavlinkWire {
     return buf;
   }
   void write(Link& link, const Payload& p) { link.write(p); }
-  void lost(Link&) {}  // the session keeps the counts
+  void lost(Link&) { session_.peer_lost(); }  // the session keeps the counts
   bool wants_state() const { return true; }
   void on_state(const evtol::VehicleTruth& t) { truth_ = t; }
 
