@@ -221,10 +221,8 @@ bool from_msg(const ActuatorCommand& m, const ActuatorLayout& a, AircraftControl
   c.tilt_cmd_rad = m.tilt_rad();
   c.deflection_rad = m.surface_deflection_rad();
   c.rotor_throttle = m.rotor_throttle();
-  // The rotor command the aircraft does not take may be left out (a speed-commanded
-  // aircraft's peers need not know the throttle field): zero, sized.
-  std::vector<double>& unused = a.limits.throttle_rotors ? c.rotor_speed_radps : c.rotor_throttle;
-  if (unused.empty()) unused.assign(a.rotor_names.size(), 0.0);
+  // A speed-commanded aircraft's peers need not know the throttle field (and vice versa).
+  pad_unused_rotor_command(c, a.limits, a.rotor_names.size());
   const std::string why = a.command_error(c);
   if (!why.empty()) {
     if (error) *error = "ActuatorCommand." + why;

@@ -43,6 +43,11 @@ CommandLimits read_command_limits(const ConfigNode& node) {
 
 CommandRange read_tilt_range(const ConfigNode& range_deg) { return read_range(range_deg, kRadPerDeg); }
 
+void pad_unused_rotor_command(AircraftControls& c, const CommandLimits& limits, std::size_t rotors) {
+  std::vector<double>& unused = limits.throttle_rotors ? c.rotor_speed_radps : c.rotor_throttle;
+  if (unused.empty()) unused.assign(rotors, 0.0);
+}
+
 std::string command_error(const AircraftControls& c, const CommandLimits& limits, std::size_t rotors,
                           std::size_t surfaces, const std::string& aircraft_name) {
   struct Field {

@@ -44,6 +44,11 @@ CommandLimits read_command_limits(const ConfigNode& node);
 // A tilt joint's `range_deg` [min, max] as a range in radians (errors name file and key).
 CommandRange read_tilt_range(const ConfigNode& range_deg);
 
+// The rotor command the aircraft does not take (speed or throttle, per limits.throttle_rotors)
+// sized to `rotors` zeros when it came empty; the one it takes is left as it is (empty is
+// then an error command_error names).
+void pad_unused_rotor_command(AircraftControls& c, const CommandLimits& limits, std::size_t rotors);
+
 // Why `c` is not a command `limits` accept: a size other than `rotors` / `surfaces` ("...: 5
 // entries, the aircraft 'paper_evtol' has 6"), a value
 // that is not finite or lies outside its range ("rotor_collective_rad[2] = 0.96 (55 deg)

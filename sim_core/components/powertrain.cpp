@@ -102,7 +102,7 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
     in.max_current_scale = i < faults.max_current_scale.size() ? faults.max_current_scale[i] : 1.0;
     return in;
   };
-  // The drives' bus power at bus voltage v (scale 1), for the throttle solve below.
+  // Speed mode: the drives' bus power at bus voltage v, their outputs into out.drives.
   const auto demand_at = [&](double v) {
     bus_v = v;
     double demand = 0.0;
@@ -116,22 +116,28 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
   if (p_.command == DriveCommandKind::kThrottle) {
     // A throttle drive is a voltage source behind a few tens of milliohms: its current,
     // (duty m V - e) / R, moves by tens of amperes per volt of bus, far more than the pack's
-    // resistance lets a fixed-point pass settle. So the bus voltage is solved for: the root
-    // of g(v) = v - V_terminal(demand(v)), increasing in v (a higher bus draws more, and
-    // sags the pack further). Bracket: at the open-circuit voltage g >= 0 while the drives
-    // draw (above it, when they regenerate, until g >= 0), and one fixed-point step below
-    // that, V_terminal(demand(hi)), is a lower bound (the root draws less, so sags less).
+    // resistance lets a fixed-point pass settle. So the bus voltage is solved for: a root of
+    // g(v) = v - V_terminal(demand(v)), continuous, and increasing in v except in hard
+    // regenerative braking (docs/model/powertrain.md). Bracket: at the open-circuit voltage
+    // g >= 0 while the drives draw (above it, when they regenerate, until g >= 0), and one
+    // fixed-point step below that, V_terminal(demand(hi)), is a lower bound where g increases
+    // (else 0, where no drive draws). Regula falsi keeps the sign change either way.
     // Illinois regula falsi until a point is within 1e-4 V of the root (|g| < 1e-4: 2 mA of
     // motor current with the EMRAX) or the bracket is that narrow, at most 40 iterations; the
     // bus is the point nearest the root. Deterministic either way.
     const double v_oc = out.battery.terminal_voltage_v;
-    const auto g = [&](double v) {
+    // The drives' bus power alone at bus voltage v (scale 1; their outputs come from the
+    // last pass below).
+    const auto throttle_demand = [&](double v) {
       bus_v = v;
       double demand = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         demand += drives_[i].throttle_bus_power_w(drive_input(i), rotor_speed_radps(x, static_cast<int>(i)));
       }
-      battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
+      return demand;
+    };
+    const auto g = [&](double v) {
+      battery_.evaluate(xb, throttle_demand(v), out.battery, {}, faults.strings_lost);
       return v - out.battery.terminal_voltage_v;
     };
     double hi = v_oc, ghi = g(hi);
@@ -157,16 +163,10 @@ void Powertrain::evaluate(std::span<const double> commands, std::span<const doub
         side = 1;
       }
     }
-    const double v_bus = best;
-    bus_v = v_bus;
-    double demand = 0.0;  // the drives' full outputs come from the last pass below
-    for (std::size_t i = 0; i < n; ++i) {
-      demand += drives_[i].throttle_bus_power_w(drive_input(i), rotor_speed_radps(x, static_cast<int>(i)));
-    }
+    const double demand = throttle_demand(best);  // leaves bus_v at the root
     out.demanded_power_w = demand;
     battery_.evaluate(xb, demand, out.battery, {}, faults.strings_lost);
     if (out.battery.limited && demand > 0.0) scale = std::clamp(out.battery.available_power_w / demand, 0.0, 1.0);
-    bus_v = v_bus;
   }
   for (int pass = 0; pass < kBusPasses && p_.command == DriveCommandKind::kSpeed; ++pass) {
     scale = 1.0;

@@ -144,7 +144,8 @@ void Simulation::reset() { restart(scenario_x0_, scenario_controls_); }
 void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   x0_ = x0;
   initial_controls_ = u0;
-  pad_rotor_commands(initial_controls_);
+  pad_unused_rotor_command(initial_controls_, aircraft_.params().command_limits,
+                           static_cast<std::size_t>(aircraft_.rotor_count()));
   std::fill(rotor_failed_.begin(), rotor_failed_.end(), false);
   powertrain_faults_ = PowertrainFaults{};
   actuator_faults_.clear();
@@ -206,14 +207,9 @@ void Simulation::set_controls(const AircraftControls& c) {
                                         aircraft_.params().name);
   if (!why.empty()) throw std::invalid_argument("controls: " + why);
   controls_ = c;
-  pad_rotor_commands(controls_);
+  pad_unused_rotor_command(controls_, aircraft_.params().command_limits,
+                           static_cast<std::size_t>(aircraft_.rotor_count()));
   apply_effective_controls();
-}
-
-void Simulation::pad_rotor_commands(AircraftControls& c) const {
-  const auto n = static_cast<std::size_t>(aircraft_.rotor_count());
-  if (c.rotor_speed_radps.empty()) c.rotor_speed_radps.assign(n, 0.0);
-  if (c.rotor_throttle.empty()) c.rotor_throttle.assign(n, 0.0);
 }
 
 void Simulation::apply_effective_controls() {

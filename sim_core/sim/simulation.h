@@ -98,8 +98,6 @@ class Simulation {
 
  private:
   void apply_effective_controls();
-  // The rotor command the aircraft does not take may come empty (command_limits.h): zero, sized.
-  void pad_rotor_commands(AircraftControls& c) const;
   void override_failed_rotors(AircraftControls& c) const;
   // The scenario's fault script: checked when built (errors name the scenario file and key),
   // run at each frame's start.
