@@ -405,6 +405,19 @@ class App : public CLI::App {
 
   // --log-level LEVEL: spdlog's level, set as it is read (evtol::program::set_log_level,
   // whose error for a name it does not know is a bad command line).
+  // --turbulence LEVEL and --turbulence-seed N: the run option of sim/scenario.h's
+  // set_turbulence (level empty when not given: the scenario's own).
+  void add_turbulence(std::string& level, std::uint64_t& seed) {
+    add_option("--turbulence", level,
+               "MIL-F-8785C Dryden turbulence of this level over the flight, instead of the scenario's (default: "
+               "the scenario's turbulence block, if any)")
+        ->check(one_of({"light", "moderate", "severe"}))
+        ->type_name("light|moderate|severe");
+    add_option("--turbulence-seed", seed, "the turbulence's seed, 0-2^31 (default " + std::to_string(seed) + ")")
+        ->transform(integer<std::uint64_t>(0, 2147483647))
+        ->type_name("N");
+  }
+
   CLI::Option* add_log_level() {
     return add_option_function<std::string>(
                "--log-level",

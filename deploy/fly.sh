@@ -13,6 +13,7 @@ usage() {
   cat <<'EOF'
 usage: deploy/fly.sh [--realtime] [--domain N] [--interference on|off] [--mission FILE] [--scenario FILE]
                      [--controller FILE] [--out DIR] [--chain dds|mavlink|can]
+                     [--turbulence light|moderate|severe] [--turbulence-seed N]
        deploy/fly.sh --help
 Flies a mission: evtol_sim and the flight-control stub on one DDS domain on loopback, then plots it.
   --realtime       the sim runs against the wall clock (default: lockstep with the stub)
@@ -27,11 +28,15 @@ Flies a mission: evtol_sim and the flight-control stub on one DDS domain on loop
   --out DIR        the logs and plots (default out/flight)
   --chain          dds (default): the stub on DDS; mavlink / can: the stub as a flight controller
                    behind the HIL chain on a pseudo-terminal
+  --turbulence     MIL-F-8785C Dryden turbulence of this level over the whole flight (default: the
+                   scenario's, none in the shipped ones); docs/model/turbulence.md
+  --turbulence-seed N
+                   the turbulence's seed (default 1)
 EOF
 }
 fail() { echo "fly.sh: $1" >&2; usage >&2; exit 2; }
 cd "$(dirname "$0")/.."
-mode=lockstep interference=on out=out/flight chain=dds domain=
+mode=lockstep interference=on out=out/flight chain=dds domain= turbulence= turbulence_seed=1
 mission=config/missions/paper_profile.yaml
 scenario=config/scenarios/paper_ground.yaml
 controller=config/controllers/paper_evtol_stub.yaml
@@ -39,7 +44,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --help|-h) usage; exit 0 ;;
     --realtime) mode=realtime; shift; continue ;;
-    --domain|--interference|--mission|--scenario|--controller|--out|--chain)
+    --domain|--interference|--mission|--scenario|--controller|--out|--chain|--turbulence|--turbulence-seed)
       [ $# -ge 2 ] || fail "$1 needs a value" ;;
     *) fail "unknown argument '$1'" ;;
   esac
@@ -51,11 +56,19 @@ while [ $# -gt 0 ]; do
     --controller) controller="$2" ;;
     --out) out="$2" ;;
     --chain) chain="$2" ;;
+    --turbulence) turbulence="$2" ;;
+    --turbulence-seed) turbulence_seed="$2" ;;
   esac
   shift 2
 done
 case "$interference" in on|off) ;; *) fail "--interference: expected on or off, got '$interference'" ;; esac
 case "$chain" in dds|mavlink|can) ;; *) fail "--chain: expected dds, mavlink or can, got '$chain'" ;; esac
+turbulence_args=()
+if [ -n "$turbulence" ]; then
+  case "$turbulence" in light|moderate|severe) ;; *) fail "--turbulence: expected light, moderate or severe, got '$turbulence'" ;; esac
+  [[ "$turbulence_seed" =~ ^[0-9]{1,9}$ ]] || fail "--turbulence-seed: expected a whole number 0..999999999, got '$turbulence_seed'"
+  turbulence_args=(--turbulence "$turbulence" --turbulence-seed "$((10#$turbulence_seed))")
+fi
 # A DDS domain of our own (loopback-only profiles, config/dds/evtol_loopback.xml). The RTPS
 # port mapping (7400 + 250 * domain + ...) stays below 65536 up to domain 232.
 if [ -z "$domain" ]; then
@@ -68,7 +81,7 @@ echo "fly.sh: DDS domain $domain"
 mkdir -p "$out"
 # At most 20 minutes of simulated flight; the stub ends the run when it has landed.
 build/sim_core/evtol_sim --scenario "$scenario" --mode "$mode" --domain "$domain" --interference "$interference" \
-  --state-log "$out/state.csv" --frames 60000 --name evtol_sim > "$out/sim.log" 2>&1 &
+  "${turbulence_args[@]}" --state-log "$out/state.csv" --frames 60000 --name evtol_sim > "$out/sim.log" 2>&1 &
 sim_pid=$!
 adapter_pid=
 trap 'kill "$sim_pid" $adapter_pid 2>/dev/null || true' EXIT
@@ -103,6 +116,6 @@ if [ ! -s "$out/state.csv" ]; then echo "fly.sh: the sim wrote no state log (see
 python=$(command -v /usr/bin/python3 || command -v python3)
 "$python" tools/plots/plot_flight.py --state "$out/state.csv" --controller "$out/controller.csv" \
   --png "$out/flight.png" --summary "$out/summary.txt" \
-  --title "$(basename "$mission" .yaml): $mode, interference $interference, $chain" --wall-ms "$wall_ms"
+  --title "$(basename "$mission" .yaml): $mode, interference $interference, $chain${turbulence:+, $turbulence turbulence}" --wall-ms "$wall_ms"
 echo "# wrote $out/flight.png, $out/summary.txt, $out/state.csv, $out/controller.csv"
 exit "$rc"

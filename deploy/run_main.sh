@@ -4,6 +4,7 @@
 # landing; paper 5.2, Fig. 21) with evtol_sim and the flight-control stub over DDS,
 # lockstep by default:
 # usage: deploy/run_main.sh [--realtime] [--interference off] [--chain dds|mavlink|can]
+#                           [--turbulence light|moderate|severe [--turbulence-seed N]]
 # Prints the stub's progress while it flies and writes out/flight/ (state and
 # controller logs as CSV, flight.png, summary.txt). The analysis tables of the earlier
 # main job are in deploy/run_analysis.sh.

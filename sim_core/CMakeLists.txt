@@ -22,6 +22,7 @@ add_library(sim_core
   aircraft/aircraft.cpp
   environment/turbulence_scales.cpp
   environment/turbulence_point.cpp
+  environment/airframe_turbulence.cpp
   environment/wind_field.cpp
   aircraft/aircraft_config.cpp
   config/rotor_config.cpp

@@ -4,6 +4,7 @@
 //
 //   evtol_fly --scenario FILE --controller FILE --mission FILE [--state-log CSV]
 //             [--controller-log CSV] [--max-s S] [--interference on|off]
+//             [--turbulence light|moderate|severe [--turbulence-seed N]]
 //             [--pulse-at S --elevator-deg D]
 // Exit 0: the mission finished (landed, or its last leg held); 1: aborted, not
 // finished in --max-s, or the controller commanded what the aircraft refuses; 2: bad
@@ -39,6 +40,8 @@ struct Options {
   std::string scenario, controller, mission, state_log, controller_log;
   double max_s = 1200.0;
   std::string interference = "on";
+  std::string turbulence;  // empty: the scenario's
+  std::uint64_t turbulence_seed = 1;
   double pulse_at_s = -1.0, elevator_deg = 0.0;
 };
 
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
   app.add_option("--interference", o.interference, "on (default) or off: every interference class off")
       ->check(cli::one_of({"on", "off"}))
       ->type_name("on|off");
+  app.add_turbulence(o.turbulence, o.turbulence_seed);
   app.add_option("--pulse-at", o.pulse_at_s,
                  "paper 5.3: the controller off for 1 s from S seconds of sim time, the controls frozen, and "
                  "the ruddervators --elevator-deg down for the first 0.5 s (default: no pulse)")
@@ -83,6 +87,7 @@ int main(int argc, char** argv) {
   try {
     evtol::Scenario sc = evtol::load_scenario_file(o.scenario);
     sc.interference_off = o.interference == "off";
+    if (!o.turbulence.empty()) evtol::set_turbulence(sc, o.turbulence, o.turbulence_seed);
     sim = std::make_unique<evtol::Simulation>(sc);
     fc = std::make_unique<evtol::fcs::FlightController>(evtol::fcs::load_controller_config(o.controller),
                                                         evtol::fcs::load_mission_file(o.mission));

@@ -66,6 +66,7 @@ Aircraft::Workspace Aircraft::make_workspace() const {
   w.joints.resize(rotors_.size());
   w.slipstreams.resize(rotors_.size());
   w.lattice_external.assign(lattice_ ? lattice_->panels().size() : 0, Vec3::Zero());
+  w.lattice_air = w.lattice_external;
   std::size_t most = 0;
   for (const Rotor& r : rotors_) most = std::max(most, static_cast<std::size_t>(r.params().blades * r.element_count()));
   w.element_pos.assign(most, Vec3::Zero());
@@ -233,6 +234,9 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   const AtmosphereSample air = isa(altitude, env.temperature_offset_k);
   const Vec3 wind_body = R_ned_body.transpose() * env.wind_ned_mps;
   const Vec3 vel_air_body = wind_body - s.vel_body_mps;  // air relative to the CG
+  // The wind's gradient over the airframe, body axes (Environment).
+  const bool graded = !env.wind_gradient_ned_per_s.isZero(0.0);
+  const Mat3 G_body = graded ? Mat3(R_ned_body.transpose() * env.wind_gradient_ned_per_s * R_ned_body) : Mat3::Zero();
   AircraftLoads loads;
   if (ws.rotor_thrust_n.size() != rotors_.size() || ws.joints.size() != rotors_.size()) {
     throw std::invalid_argument("aircraft '" + params_.name + "': workspace made for another aircraft");
@@ -316,8 +320,25 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
       if (any) external = ext;
       if (prof) prof->enter(ModelPart::kRotorAero);
     }
+    if (graded) {  // the gradient's wind at each element relative to the hub's, hub axes
+      std::vector<Vec3>& ext = ws.rotor_external[i];
+      if (external.empty()) std::fill(ext.begin(), ext.end(), Vec3::Zero());
+      const double azimuth = Rotor::read(rotor_slices_[i].data(x)).azimuth_rad;
+      const int nb = r.params().blades, ne = r.element_count();
+      const double sdir = static_cast<double>(static_cast<int>(r.params().direction));
+      const Mat3 G_hub = R_body_hub.transpose() * G_body * R_body_hub;
+      for (int b = 0; b < nb; ++b) {
+        const double psi = azimuth + 2.0 * std::numbers::pi * b / nb;
+        const Vec3 g = G_hub * Vec3(std::cos(psi), -sdir * std::sin(psi), 0.0);  // per metre of radius
+        for (int e = 0; e < ne; ++e) {
+          ext[static_cast<std::size_t>(b * ne + e)] += r.params().elements[static_cast<std::size_t>(e)].r_m * g;
+        }
+      }
+      external = ext;
+    }
+    const Vec3 wind_hub_body = graded ? Vec3(wind_body + G_body * j.hub_pos_body_m) : wind_body;
     const Vec3 vel_hub_body = s.vel_body_mps + s.omega_body_radps.cross(j.hub_pos_body_m) +
-                              j.hub_vel_rel_body_mps - wind_body;
+                              j.hub_vel_rel_body_mps - wind_hub_body;
     RotorInput in;
     in.omega_radps = governed ? c.rotor_speed_radps[i] : rotor_speed_radps(c, x, static_cast<int>(i));
     in.collective_rad = c.rotor_collective_rad[i];
@@ -362,6 +383,14 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
       lattice_wake_velocities(ws);
     }
     lattice_external = ws.lattice_external;
+  }
+  if (lattice_ && graded) {  // the gradient's wind at each control point
+    const auto& panels = lattice_->panels();
+    for (std::size_t q = 0; q < panels.size(); ++q) {
+      ws.lattice_air[q] = G_body * panels[q].control_point;
+      if (!lattice_external.empty()) ws.lattice_air[q] += lattice_external[q];
+    }
+    lattice_external = ws.lattice_air;
   }
   if (lattice_) {
     if (prof) prof->enter(ModelPart::kLattice);

@@ -92,7 +92,12 @@ class DerivativeProfiler {
 };
 
 struct Environment {
-  Vec3 wind_ned_mps = Vec3::Zero();
+  Vec3 wind_ned_mps = Vec3::Zero();  // at the centre of gravity
+  // The wind's gradient over the airframe (turbulence's angular components,
+  // environment/airframe_turbulence.h): the wind at r from the centre of gravity, NED, is
+  // wind_ned_mps + wind_gradient_ned_per_s r. Each rotor's blade elements and each lattice
+  // control point read it where they are; the fuselage reads the centre of gravity's.
+  Mat3 wind_gradient_ned_per_s = Mat3::Zero();
   double ground_z_ned_m = 0.0;
   double temperature_offset_k = 0.0;
   double origin_altitude_m = 0.0;  // ISA altitude of the NED origin (the atmosphere uses origin - z)
@@ -129,6 +134,7 @@ class Aircraft {
     std::vector<TiltJointOutput> joints;
     std::vector<Slipstream> slipstreams;
     std::vector<Vec3> lattice_external;
+    std::vector<Vec3> lattice_air;  // lattice_external plus the wind gradient's part
     std::vector<std::vector<Vec3>> rotor_external;
     std::vector<Vec3> element_pos;  // one rotor's blade elements, body axes
     // The per-step interference field (prepare_step): wakes frozen over one RK4 step,

@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   app.add_option("--interference", interference, "on (default) or off: every interference class off")
       ->check(cli::one_of({"on", "off"}))
       ->type_name("on|off");
+  app.add_turbulence(o.turbulence, o.turbulence_seed);
   app.add_option("--wait-state-readers", o.wait_state_readers,
                  "hold until N readers of the state topic are matched, 0-1000 (e.g. a recorder that must have "
                  "the run from frame 0; default 0)")

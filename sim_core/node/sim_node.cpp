@@ -625,6 +625,7 @@ int run_sim_node(const SimNodeOptions& options, const std::atomic<bool>& stop) {
   try {
     Scenario scenario = load_scenario_file(options.scenario_file);
     scenario.interference_off = options.interference_off;
+    if (!options.turbulence.empty()) set_turbulence(scenario, options.turbulence, options.turbulence_seed);
     SimNode node(options, scenario);
     return node.run(stop);
   } catch (const std::exception& e) {

@@ -38,6 +38,8 @@ struct SimNodeOptions {
   std::uint64_t max_frames = 0;     // stop after this many frames (0: run until stopped)
   double max_wall_s = 0.0;          // stop after this much wall time (0: no limit)
   bool interference_off = false;    // every interference class off (Scenario::interference_off)
+  std::string turbulence;           // light | moderate | severe: set_turbulence(); empty: the scenario's
+  std::uint64_t turbulence_seed = 1;
   int wait_state_readers = 0;       // hold until the state topic has this many readers (a recorder from frame 0)
 };
 

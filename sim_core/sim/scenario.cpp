@@ -67,7 +67,37 @@ WindFieldParams read_wind_field(const ConfigNode& node) {
   return p;
 }
 
+// The `turbulence:` block (scenario.h).
+AirframeTurbulenceParams read_turbulence(const ConfigNode& node) {
+  MapReader t(node);
+  AirframeTurbulenceParams p;
+  p.form = t.choice("model", {"dryden", "von_karman"}) == "dryden" ? TurbulenceForm::kDryden
+                                                                   : TurbulenceForm::kVonKarman;
+  const std::string level = t.choice("level", {"light", "moderate", "severe"});
+  p.level = level == "light" ? TurbulenceLevel::kLight
+            : level == "moderate" ? TurbulenceLevel::kModerate
+                                  : TurbulenceLevel::kSevere;
+  if (t.optional("wind_20ft_mps")) p.wind_at_20ft_mps = t.non_negative("wind_20ft_mps");
+  if (t.optional("min_speed_mps")) p.min_speed_mps = t.positive("min_speed_mps");
+  const ConfigNode n = t.required("seed");
+  const int seed = n.as_int();
+  if (seed < 0) n.fail("must be >= 0");
+  p.seed = static_cast<std::uint64_t>(seed);
+  t.finish();
+  return p;
+}
+
 }  // namespace
+
+void set_turbulence(Scenario& s, const std::string& level, std::uint64_t seed) {
+  AirframeTurbulenceParams p;
+  if (level == "light") p.level = TurbulenceLevel::kLight;
+  else if (level == "moderate") p.level = TurbulenceLevel::kModerate;
+  else if (level == "severe") p.level = TurbulenceLevel::kSevere;
+  else throw std::invalid_argument("turbulence: expected light, moderate or severe, got '" + level + "'");
+  p.seed = seed;
+  s.turbulence = p;
+}
 
 Scenario load_scenario_file(const std::string& path) {
   namespace fs = std::filesystem;
@@ -148,6 +178,7 @@ Scenario load_scenario_file(const std::string& path) {
       s.wind = read_wind_field(*field);
     }
   }
+  if (const auto t = m.optional("turbulence")) s.turbulence = read_turbulence(*t);
   s.temperature_offset_k = m.required_double("temperature_offset_k");
   {
     MapReader t(m.required("timing"));

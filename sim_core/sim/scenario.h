@@ -26,6 +26,13 @@
 //       gusts: [{start_s: 30, rise_s: 2, amplitude_ned_mps: [0, 0, -4], shape: pulse}]   # optional
 //                                    # (environment/wind_field.h; shear: none | power_law
 //                                    # with exponent | log with roughness_m)
+//     turbulence:                    # optional: MIL-F-8785C turbulence over the airframe
+//       model: dryden                #   | von_karman (environment/airframe_turbulence.h)
+//       level: moderate              #   light | moderate | severe (8785C Figs. 6-7)
+//       wind_20ft_mps: 10            #   optional: the low-altitude intensity's W20 instead
+//                                    #   of the level's (15 / 30 / 45 kt)
+//       min_speed_mps: 2             #   optional, default 2: the slowest the field passes
+//       seed: 7                      #   its own noise, apart from the sensors' seed
 //     temperature_offset_k: 0
 //     timing: {mode: lockstep, frame_s: 0.02, steps_per_frame: 4}
 //     lockstep: {command_timeout_s: 1.0, timeout_policy: hold_last}  # | hold_trim | stop
@@ -34,9 +41,11 @@
 //     faults: [...]                  # optional: faults at set times (sim/fault_script.h)
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim_core/environment/airframe_turbulence.h"
 #include "sim_core/environment/wind_field.h"
 #include "sim_core/math/frames.h"
 #include "sim_core/sensors/sensor_suite.h"
@@ -68,6 +77,8 @@ struct Scenario {
   InitialCondition initial;
   Vec3 wind_ned_mps = Vec3::Zero();  // wind_ned_mps: uniform and steady
   WindFieldParams wind;              // wind: (zero speed and no gusts when not given)
+  // turbulence: (the span is the aircraft's, filled in by the Simulation)
+  std::optional<AirframeTurbulenceParams> turbulence;
   double temperature_offset_k = 0.0;
   SimModeKind mode = SimModeKind::kLockstep;
   double frame_s = 0.02;
@@ -83,6 +94,11 @@ struct Scenario {
 };
 
 Scenario load_scenario_file(const std::string& path);
+
+// A run option (evtol_sim / evtol_fly --turbulence LEVEL [--turbulence-seed N]): Dryden
+// turbulence of that level with that seed, replacing the scenario's own block if it has
+// one. `level` is light, moderate or severe; anything else is std::invalid_argument.
+void set_turbulence(Scenario& s, const std::string& level, std::uint64_t seed);
 
 const char* to_string(SimModeKind m);
 const char* to_string(TimeoutPolicyKind p);

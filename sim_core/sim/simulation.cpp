@@ -52,6 +52,18 @@ std::string describe_controls(const AircraftControls& c) {
          " deg";
 }
 
+// The span in the turbulence's angular spectra: the widest lifting surface, else the
+// rotors' lateral extent (a wingless multirotor).
+double turbulence_span_m(const AircraftParams& p) {
+  double b = 0.0;
+  for (const LiftingSurfaceParams& s : p.surfaces) {
+    b = std::max(b, s.symmetric ? s.span_m : 2.0 * (std::abs(s.root_quarter_chord_body_m.y()) + s.span_m));
+  }
+  if (b > 0.0) return b;
+  for (const RotorMount& m : p.rotors) b = std::max(b, 2.0 * (std::abs(m.rotor.hub_pos_body_m.y()) + m.rotor.radius_m));
+  return b;
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario)
@@ -67,6 +79,10 @@ Simulation::Simulation(const Scenario& scenario)
       actuator_faults_(actuator_layout(aircraft_.params()), nominal_rates(aircraft_)),
       rotor_failed_(static_cast<std::size_t>(aircraft_.rotor_count()), false) {
   step_ns_ = std::llround(scenario.frame_s * 1e9 / scenario.steps_per_frame);
+  if (scenario_.turbulence) {
+    scenario_.turbulence->wing_span_m = turbulence_span_m(aircraft_.params());
+    AirframeTurbulence check(*scenario_.turbulence);  // a bad parameter fails here, not at the first step
+  }
   check_fault_script();
   // The simulation flies the powertrain's dynamics (aircraft.h, "Rotor speed").
   ws_.ideal_governor = truth_ws_.ideal_governor = false;
@@ -136,7 +152,9 @@ Simulation::Simulation(const Scenario& scenario)
 Environment Simulation::environment(const StateVector& x) const {
   Environment e;
   const double height_agl_m = e.ground_z_ned_m - RigidBody::read(aircraft_.body_slice().data(x)).pos_ned_m.z();
-  e.wind_ned_mps = scenario_.wind_ned_mps + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m);
+  e.wind_ned_mps = scenario_.wind_ned_mps + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m) +
+                   turbulent_air_.wind_ned_mps;
+  e.wind_gradient_ned_per_s = turbulent_air_.gradient_ned_per_s;
   e.temperature_offset_k = scenario_.temperature_offset_k;
   e.origin_altitude_m = scenario_.origin.altitude_msl_m;
   return e;
@@ -153,6 +171,8 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   powertrain_faults_ = PowertrainFaults{};
   actuator_faults_.clear();
   x_ = x0_;
+  if (scenario_.turbulence) turbulence_.emplace(*scenario_.turbulence);
+  turbulent_air_ = TurbulentAir{};
   controls_ = initial_controls_;
   effective_ = controls_;  // the actuators start where the initial condition has them
   frame_ = 0;
@@ -248,6 +268,7 @@ void Simulation::step() {
     actuator_faults_.step(actuator_target_, effective_, step_s());
     override_failed_rotors(effective_);
   }
+  advance_turbulence();
   AircraftSystem sys{aircraft_, effective_, environment(x_), ws_};
   sys.frame_start = step_ == 0;
   x_before_ = x_;  // same size: no allocation
@@ -269,6 +290,16 @@ void Simulation::step() {
     step_ = 0;
     ++frame_;
   }
+}
+
+void Simulation::advance_turbulence() {
+  if (!turbulence_) return;
+  const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
+  const double height_agl_m = Environment{}.ground_z_ned_m - b.pos_ned_m.z();
+  const Vec3 mean_wind_ned =
+      scenario_.wind_ned_mps + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m);
+  const Quat q = b.q_ned_body.normalized();
+  turbulent_air_ = turbulence_->step(step_s(), height_agl_m, q * b.vel_body_mps - mean_wind_ned, euler_from_quat(q).yaw_rad);
 }
 
 void Simulation::step_frame() {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,8 @@ class Simulation {
   // The same as the contract's plain values (PowertrainState over DDS); false without one.
   bool powertrain_truth(PowertrainTruth& out);
   void set_profiler(DerivativeProfiler* p) { ws_.profiler = p; }
+  // The scenario's turbulence over the step that ended last (zero without a turbulence block).
+  const TurbulentAir& turbulent_air() const { return turbulent_air_; }
 
  private:
   void apply_effective_controls();
@@ -117,8 +120,15 @@ class Simulation {
   void check_drive_index(const Powertrain& pt, int index) const;
   Environment environment(const StateVector& x) const;
 
+  // With a turbulence block: advances the field one step from x_ (the step's start).
+  void advance_turbulence();
+
   Scenario scenario_;
   WindField wind_field_;  // scenario_.wind
+  // scenario_.turbulence over this aircraft, restarted from its seed by restart(); the air it
+  // gave at the current step's start, held over the step (zero before the first step).
+  std::optional<AirframeTurbulence> turbulence_;
+  TurbulentAir turbulent_air_;
   Aircraft aircraft_;
   Rk4 rk4_;
   Aircraft::Workspace ws_;        // stepping (holds the wake field and the last stage's outputs)

@@ -21,6 +21,8 @@ struct InProcess {
       : sim(load_scenario_file(test::source_path(scenario))), fc(std::move(c), load_mission_file(test::source_path(mission))) {}
   InProcess(const std::string& scenario, ControllerConfig c, Mission mission)
       : sim(load_scenario_file(test::source_path(scenario))), fc(std::move(c), std::move(mission)) {}
+  InProcess(const Scenario& scenario, ControllerConfig c, const std::string& mission)
+      : sim(scenario), fc(std::move(c), load_mission_file(test::source_path(mission))) {}
   // One frame; `each` (if given) sees the simulation after it.
   void frame() {
     const ControllerOutput& out = fc.step(sim.sensors());

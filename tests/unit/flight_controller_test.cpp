@@ -235,6 +235,54 @@ TEST(FlightController, ThePaperProfilesModesComeOnceEachInOrder) {
   EXPECT_EQ(modes, expected);
 }
 
+// The paper profile in MIL-F-8785C light turbulence (Dryden, W20 = 15 kt: sigma_w 0.77 m/s
+// at 100 m; `deploy/run_main.sh --turbulence light`), seed 1, with the whole flight's
+// acceptance relaxed (docs/model/turbulence.md): it finishes and lands; cruise 80 +- 3 m/s
+// and height within 8 m once there (still air: +-2 m/s, 5 m); |q| in the transitions under
+// 6 deg/s (still air: 5); the touchdown under 1 m/s of sink. Moderate turbulence (W20 30 kt)
+// is beyond the stub today: in two of three seeds the pitch diverges in the fixed-wing leg
+// (docs/model/turbulence.md, "Flying in it").
+TEST(FlightController, ThePaperProfileFliesInLightTurbulence) {
+  Scenario sc = load_scenario_file(test::source_path("config/scenarios/paper_ground.yaml"));
+  set_turbulence(sc, "light", 1);
+  InProcess f(sc, paper_config(), "config/missions/paper_profile.yaml");
+  bool reached = false, airborne = false, touched = false;
+  double cruise_min = 1e9, cruise_max = 0.0, band = 0.0, q_max = 0.0, sink = 0.0;
+  for (long k = 0; k < std::lround(700.0 / 0.02) && !f.fc.telemetry().finished; ++k) {
+    f.frame();
+    const VehicleTruth& t = f.sim.truth();
+    const Telemetry& tel = f.fc.telemetry();
+    const Mode m = f.fc.output().mode;
+    if (m == Mode::kFixedWing && tel.target_speed_mps == 80.0) {
+      if (t.true_airspeed_mps > 79.0) reached = true;
+      if (reached) {
+        cruise_min = std::min(cruise_min, t.true_airspeed_mps);
+        cruise_max = std::max(cruise_max, t.true_airspeed_mps);
+        band = std::max(band, std::abs(f.fc.estimate().height_m - tel.target_height_m));
+      }
+    }
+    if (m == Mode::kTransition || m == Mode::kBackTransition) q_max = std::max(q_max, std::abs(t.omega_body_radps.y()));
+    const bool wow = t.loads.weight_on_wheels;
+    if (!wow) airborne = true;
+    if (airborne && wow && !touched) {
+      touched = true;
+      sink = t.vel_ned_mps.z();
+    }
+  }
+  std::printf("  light turbulence: cruise %.2f-%.2f m/s, height within %.2f m; transition |q| max %.2f deg/s; "
+              "touchdown sink %.2f m/s\n",
+              cruise_min, cruise_max, band, rad_to_deg(q_max), sink);
+  EXPECT_TRUE(f.fc.telemetry().finished);
+  EXPECT_FALSE(f.fc.telemetry().abort_reason.has_value());
+  EXPECT_TRUE(reached);
+  EXPECT_GT(cruise_min, 77.0);
+  EXPECT_LT(cruise_max, 83.0);
+  EXPECT_LT(band, 8.0);
+  EXPECT_LT(rad_to_deg(q_max), 6.0);
+  EXPECT_TRUE(touched);
+  EXPECT_LT(sink, 1.0);
+}
+
 TEST(FlightController, ALegThatOverrunsAbortsToAHoverWithTheReason) {
   ControllerConfig c = paper_config();
   c.envelope.max_leg_s = 8.0;  // the take-off to 30 m needs about 20 s
