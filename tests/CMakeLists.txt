@@ -66,6 +66,7 @@ evtol_gtest(validation_tests
   validation/prowim_wing_test.cpp
   validation/trim_test.cpp
   validation/modes_test.cpp
+  validation/gust_response_test.cpp
   validation/lateral_derivatives_test.cpp
   validation/propeller_propeller_test.cpp
   validation/interference_aircraft_test.cpp
