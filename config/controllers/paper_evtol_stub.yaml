@@ -69,7 +69,8 @@ controller:
     heading_to_roll: 1.0
     max_roll_deg: 20
     attitude_to_rate_per_s: 1.5
-    pitch_rate: {kp: 1.0, ki: 1.0, limit_deg: 12}   # rad per rad/s at the reference speed
+    pitch_rate: {kp: 1.0, ki: 1.0, limit_deg: 25}   # rad per rad/s at the reference speed; the limit scaled
+                                                    # by (60 / V)^2 too: 15 deg at 77 m/s, the surfaces' own limit
     roll_rate: {kp: 0.3, ki: 0.1, limit_deg: 12}
     yaw_damper: 0.5                 # rad per rad/s of yaw rate off a coordinated turn's
     sideslip_to_yaw: {kp: 1.0, ki: 0.5, limit_deg: 10}   # rad per rad of sideslip: coordinates the turn

@@ -110,7 +110,12 @@ void TurbulencePoint::discretise(double dt_s, double V, const TurbulenceScales& 
   Channel& v = channels_[1];
   Channel& w = channels_[2];
   Channel& p = channels_[3];
-  const Vec xu = u.x, xv = v.x, xw = w.x, xp = p.x;  // the state is kept across a change
+  // The state across a change, stationary-normalised (header): z = L_old^-1 x.
+  std::array<Eigen::VectorXd, 4> z;
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    const Channel& c = channels_[i];
+    if (started_) z[i] = c.chol.topLeftCorner(c.n, c.n).triangularView<Eigen::Lower>().solve(c.x.head(c.n));
+  }
   const double tu = s.length_u_m / V, tv = s.length_v_m / V, tw = s.length_w_m / V;
   if (params_.form == TurbulenceForm::kDryden) {
     set_shape(u, {1.0}, {1.0, tu});
@@ -131,22 +136,21 @@ void TurbulencePoint::discretise(double dt_s, double V, const TurbulenceScales& 
   const double var_p = 0.8 * s.sigma_w_mps * s.sigma_w_mps / s.length_w_m * std::cbrt(kPi * s.length_w_m / (4.0 * b)) *
                        kPi * kPi / (8.0 * b);
   scale_output(p, std::sqrt(var_p));
-  for (Channel* c : {&u, &v, &w, &p}) discretise_channel(*c, dt_s);
-  if (started_) {
-    u.x = xu;
-    v.x = xv;
-    w.x = xw;
-    p.x = xp;
-  } else {
-    for (Channel* c : {&u, &v, &w, &p}) {
-      const Dyn F = factor(stationary_covariance(*c));
-      Eigen::VectorXd z(c->n);
-      for (int i = 0; i < c->n; ++i) z(i) = rng_.normal();
-      c->x.setZero();
-      c->x.head(c->n) = F * z;
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    Channel& c = channels_[i];
+    discretise_channel(c, dt_s);
+    const Dyn P = stationary_covariance(c);
+    const Eigen::LLT<Dyn> llt(P);
+    if (llt.info() != Eigen::Success) throw std::logic_error("turbulence: a stationary covariance is not positive definite");
+    c.chol.topLeftCorner(c.n, c.n) = llt.matrixL();
+    if (!started_) {  // the first state: a draw from the stationary distribution
+      z[i] = Eigen::VectorXd(c.n);
+      for (int k = 0; k < c.n; ++k) z[i](k) = rng_.normal();
     }
-    started_ = true;
+    c.x.setZero();
+    c.x.head(c.n) = c.chol.topLeftCorner(c.n, c.n) * z[i];
   }
+  started_ = true;
   dt_s_ = dt_s;
   speed_mps_ = V;
   scales_ = s;

@@ -31,7 +31,11 @@
 // stationary distribution (the Lyapunov solution), so the first seconds are not calm.
 // The discretisation is recomputed when dt changes or the speed, a length or an intensity
 // moves by more than 0.5 % from the values it was computed for (piecewise-constant
-// coefficients while an aircraft climbs or accelerates).
+// coefficients while an aircraft climbs or accelerates). The state is carried across a
+// change in its stationary-normalised coordinates (z = L^-1 x, L L^T the stationary
+// covariance; L Cholesky's, continuous in the coefficients): the raw state of one
+// realisation means something else under new coefficients, and reinterpreted at every
+// step it pumps variance into the filter.
 //
 // Output axes: u along the point's velocity relative to the air, w down in the vertical
 // plane through it, v completing the right-handed set (8785C's). Speeds below
@@ -82,6 +86,7 @@ class TurbulencePoint {
     Vec C_rate = Vec::Zero();  // the cascaded rate (q on w, r on v), zero for u and p
     Mat phi = Mat::Zero();     // discrete transition over dt
     Mat noise = Mat::Zero();   // lower factor of the discrete noise covariance
+    Mat chol = Mat::Zero();    // lower Cholesky factor of the stationary covariance
     Vec x = Vec::Zero();
   };
 

@@ -235,19 +235,18 @@ TEST(FlightController, ThePaperProfilesModesComeOnceEachInOrder) {
   EXPECT_EQ(modes, expected);
 }
 
-// The paper profile in MIL-F-8785C light turbulence (Dryden, W20 = 15 kt: sigma_w 0.77 m/s
-// at 100 m; `deploy/run_main.sh --turbulence light`), seed 1, with the whole flight's
-// acceptance relaxed (docs/model/turbulence.md): it finishes and lands; cruise 80 +- 3 m/s
-// and height within 8 m once there (still air: +-2 m/s, 5 m); |q| in the transitions under
-// 6 deg/s (still air: 5); the touchdown under 1 m/s of sink. Moderate turbulence (W20 30 kt)
-// is beyond the stub today: in two of three seeds the pitch diverges in the fixed-wing leg
-// (docs/model/turbulence.md, "Flying in it").
-TEST(FlightController, ThePaperProfileFliesInLightTurbulence) {
+// The paper profile in MIL-F-8785C moderate turbulence (Dryden, W20 = 30 kt: sigma_w
+// 1.54 m/s below 1000 ft; `deploy/run_main.sh --turbulence moderate`), seed 1, with the whole
+// flight's acceptance relaxed (docs/model/turbulence.md, "Flying in it"): it finishes and
+// lands without an abort; cruise 80 +- 4 m/s and height within 12 m once there (still air:
+// +-2 m/s, 5 m); |q| in the transitions under 12 deg/s (still air: 5); the heading hold in
+// the cruise leg within 8 deg (still air: 3.5); the touchdown under 1 m/s of sink.
+TEST(FlightController, ThePaperProfileFliesInModerateTurbulence) {
   Scenario sc = load_scenario_file(test::source_path("config/scenarios/paper_ground.yaml"));
-  set_turbulence(sc, "light", 1);
+  set_turbulence(sc, "moderate", 1);
   InProcess f(sc, paper_config(), "config/missions/paper_profile.yaml");
   bool reached = false, airborne = false, touched = false;
-  double cruise_min = 1e9, cruise_max = 0.0, band = 0.0, q_max = 0.0, sink = 0.0;
+  double cruise_min = 1e9, cruise_max = 0.0, band = 0.0, q_max = 0.0, sink = 0.0, hold = 0.0;
   for (long k = 0; k < std::lround(700.0 / 0.02) && !f.fc.telemetry().finished; ++k) {
     f.frame();
     const VehicleTruth& t = f.sim.truth();
@@ -261,6 +260,7 @@ TEST(FlightController, ThePaperProfileFliesInLightTurbulence) {
         band = std::max(band, std::abs(f.fc.estimate().height_m - tel.target_height_m));
       }
     }
+    if (tel.leg == 2 && m == Mode::kFixedWing) hold = std::max(hold, std::abs(std::remainder(t.euler.yaw_rad, 2.0 * kPi)));
     if (m == Mode::kTransition || m == Mode::kBackTransition) q_max = std::max(q_max, std::abs(t.omega_body_radps.y()));
     const bool wow = t.loads.weight_on_wheels;
     if (!wow) airborne = true;
@@ -269,16 +269,17 @@ TEST(FlightController, ThePaperProfileFliesInLightTurbulence) {
       sink = t.vel_ned_mps.z();
     }
   }
-  std::printf("  light turbulence: cruise %.2f-%.2f m/s, height within %.2f m; transition |q| max %.2f deg/s; "
-              "touchdown sink %.2f m/s\n",
-              cruise_min, cruise_max, band, rad_to_deg(q_max), sink);
+  std::printf("  moderate turbulence: cruise %.2f-%.2f m/s, height within %.2f m; transition |q| max %.2f deg/s; "
+              "heading hold within %.2f deg; touchdown sink %.2f m/s\n",
+              cruise_min, cruise_max, band, rad_to_deg(q_max), rad_to_deg(hold), sink);
   EXPECT_TRUE(f.fc.telemetry().finished);
   EXPECT_FALSE(f.fc.telemetry().abort_reason.has_value());
   EXPECT_TRUE(reached);
-  EXPECT_GT(cruise_min, 77.0);
-  EXPECT_LT(cruise_max, 83.0);
-  EXPECT_LT(band, 8.0);
-  EXPECT_LT(rad_to_deg(q_max), 6.0);
+  EXPECT_GT(cruise_min, 76.0);
+  EXPECT_LT(cruise_max, 84.0);
+  EXPECT_LT(band, 12.0);
+  EXPECT_LT(rad_to_deg(q_max), 12.0);
+  EXPECT_LT(rad_to_deg(hold), 8.0);
   EXPECT_TRUE(touched);
   EXPECT_LT(sink, 1.0);
 }

@@ -253,6 +253,43 @@ TEST(TurbulencePoint, TheSameSeedGivesTheSameAirAndTheFirstStepIsAlreadyTurbulen
   }
 }
 
+// Coefficients that change at every step (a slow aircraft near the ground: the speed and
+// the low-altitude lengths move by more than the 0.5 % that re-discretises) must neither
+// pump variance into the filters nor drain it: the state is carried across each change in
+// its stationary-normalised coordinates. A kept raw state is reinterpreted by the new
+// coefficients and, changed every step, grows without bound (it reached w = 13 m/s and
+// r = -11 rad/s in 0.2 s, sigma_w 1.5 m/s, in a landing in moderate turbulence).
+// Over 200 s of speeds swinging 2-4 m/s and heights 3-6 m (and a descent from 20 m): each velocity's RMS within
+// 15 % of its (mean) sigma, the rates within 25 % of a steady run's.
+TEST(TurbulencePoint, CoefficientsChangingEveryStepKeepTheIntensities) {
+  const TurbulencePointParams p{TurbulenceForm::kDryden, 8.0, 2.0};
+  TurbulencePoint swinging(p, 21), steady(p, 21);
+  const int n = static_cast<int>(200.0 / kDt);
+  double su = 0.0, sv = 0.0, sw = 0.0, sr = 0.0, sr_steady = 0.0, sigma_u = 0.0, sigma_w = 0.0;
+  const TurbulenceScales mid = mil_f_8785c_scales(4.5, TurbulenceForm::kDryden, TurbulenceLevel::kModerate);
+  for (int i = 0; i < n; ++i) {
+    const double t = i * kDt;
+    const double V = 3.0 + std::sin(2.0 * kPi * t / 7.0), h = 4.5 + 1.5 * std::sin(2.0 * kPi * t / 11.0);
+    const TurbulenceScales s = mil_f_8785c_scales(h, TurbulenceForm::kDryden, TurbulenceLevel::kModerate);
+    const TurbulenceSample& x = swinging.step(kDt, V, s);
+    ASSERT_TRUE(x.velocity_mps.allFinite() && x.rate_radps.allFinite()) << i;
+    su += x.velocity_mps.x() * x.velocity_mps.x();
+    sv += x.velocity_mps.y() * x.velocity_mps.y();
+    sw += x.velocity_mps.z() * x.velocity_mps.z();
+    sr += x.rate_radps.z() * x.rate_radps.z();
+    sigma_u += s.sigma_u_mps * s.sigma_u_mps;
+    sigma_w += s.sigma_w_mps * s.sigma_w_mps;
+    const TurbulenceSample& y = steady.step(kDt, 3.0, mid);
+    sr_steady += y.rate_radps.z() * y.rate_radps.z();
+  }
+  const double ru = std::sqrt(su / sigma_u), rv = std::sqrt(sv / sigma_u), rw = std::sqrt(sw / sigma_w), rr = std::sqrt(sr / sr_steady);
+  std::printf("  coefficients changing every step: u RMS / sigma %.3f, v %.3f, w %.3f; r RMS / a steady run's %.3f\n", ru, rv, rw, rr);
+  EXPECT_NEAR(ru, 1.0, 0.15);
+  EXPECT_NEAR(rv, 1.0, 0.15);
+  EXPECT_NEAR(rw, 1.0, 0.15);
+  EXPECT_NEAR(rr, 1.0, 0.25);
+}
+
 TEST(TurbulencePoint, RefusesWhatItCannotModel) {
   EXPECT_THROW(TurbulencePoint({TurbulenceForm::kDryden, 0.0, 1.0}, 1), std::invalid_argument);
   EXPECT_THROW(TurbulencePoint({TurbulenceForm::kDryden, 8.0, 0.0}, 1), std::invalid_argument);
