@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(evtol_hil VERSION 0.3.0 LANGUAGES CXX)
+project(evtol_hil VERSION 0.4.0 LANGUAGES CXX)
 
 # Release unless the user asks otherwise: what a user builds with `cmake -S . -B build` is
 # what CI tests. (RelWithDebInfo gives callgrind annotations: tools/bench.)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -108,6 +110,41 @@ ControlEffect apply_sim_control(const msg::SimControl& c, Simulation& sim, Frame
     case msg::SIM_COMMAND_STOP:
       policy.stop("stop requested");
       break;
+    case msg::SIM_COMMAND_SET_WIND: {
+      sim.set_mean_wind(c.wind_speed_mps(), c.wind_from_deg());
+      char m[96];
+      std::snprintf(m, sizeof m, "wind %.1f m/s from %.0f deg", c.wind_speed_mps(), c.wind_from_deg());
+      e.message = m;
+      spdlog::info("{}", e.message);
+      break;
+    }
+    case msg::SIM_COMMAND_GUST: {
+      const msg::Vector3& a = c.gust_amplitude_ned_mps();
+      sim.add_gust(Vec3(a.x(), a.y(), a.z()), c.gust_rise_s(), c.gust_pulse() ? GustShape::kPulse : GustShape::kRamp);
+      char m[128];
+      std::snprintf(m, sizeof m, "gust [%.1f, %.1f, %.1f] m/s NED over %.2f s (%s)", a.x(), a.y(), a.z(), c.gust_rise_s(),
+                    c.gust_pulse() ? "pulse" : "ramp");
+      e.message = m;
+      spdlog::info("{}", e.message);
+      break;
+    }
+    case msg::SIM_COMMAND_SET_TURBULENCE: {
+      std::optional<AirframeTurbulenceParams> p;
+      switch (c.turbulence_level()) {
+        case msg::TURBULENCE_NONE: break;
+        case msg::TURBULENCE_LIGHT: p = AirframeTurbulenceParams{}; p->level = TurbulenceLevel::kLight; break;
+        case msg::TURBULENCE_MODERATE: p = AirframeTurbulenceParams{}; p->level = TurbulenceLevel::kModerate; break;
+        case msg::TURBULENCE_SEVERE: p = AirframeTurbulenceParams{}; p->level = TurbulenceLevel::kSevere; break;
+        default:
+          throw std::invalid_argument("SET_TURBULENCE: unknown turbulence level " + std::to_string(c.turbulence_level()));
+      }
+      if (p) p->seed = c.turbulence_seed();
+      sim.set_turbulence(p);
+      e.message = p ? std::string("turbulence ") + to_string(p->level) + ", seed " + std::to_string(c.turbulence_seed())
+                    : std::string("turbulence off");
+      spdlog::info("{}", e.message);
+      break;
+    }
     default:
       throw std::invalid_argument("unknown SimControl command " + std::to_string(c.command()));
   }

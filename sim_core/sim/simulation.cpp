@@ -68,6 +68,7 @@ double turbulence_span_m(const AircraftParams& p) {
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
+      uniform_wind_ned_mps_(scenario.wind_ned_mps),
       wind_field_(scenario.wind),
       aircraft_(aircraft_params(scenario)),
       rk4_(aircraft_.state_size()),
@@ -83,6 +84,7 @@ Simulation::Simulation(const Scenario& scenario)
     scenario_.turbulence->wing_span_m = turbulence_span_m(aircraft_.params());
     AirframeTurbulence check(*scenario_.turbulence);  // a bad parameter fails here, not at the first step
   }
+  turbulence_params_ = scenario_.turbulence;
   check_fault_script();
   // The simulation flies the powertrain's dynamics (aircraft.h, "Rotor speed").
   ws_.ideal_governor = truth_ws_.ideal_governor = false;
@@ -152,7 +154,7 @@ Simulation::Simulation(const Scenario& scenario)
 Environment Simulation::environment(const StateVector& x) const {
   Environment e;
   const double height_agl_m = e.ground_z_ned_m - RigidBody::read(aircraft_.body_slice().data(x)).pos_ned_m.z();
-  e.wind_ned_mps = scenario_.wind_ned_mps + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m) +
+  e.wind_ned_mps = uniform_wind_ned_mps_ + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m) +
                    turbulent_air_.wind_ned_mps;
   e.wind_gradient_ned_per_s = turbulent_air_.gradient_ned_per_s;
   e.temperature_offset_k = scenario_.temperature_offset_k;
@@ -171,7 +173,11 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   powertrain_faults_ = PowertrainFaults{};
   actuator_faults_.clear();
   x_ = x0_;
-  if (scenario_.turbulence) turbulence_.emplace(*scenario_.turbulence);
+  uniform_wind_ned_mps_ = scenario_.wind_ned_mps;
+  wind_field_ = WindField(scenario_.wind);
+  turbulence_params_ = scenario_.turbulence;
+  turbulence_.reset();
+  if (turbulence_params_) turbulence_.emplace(*turbulence_params_);
   turbulent_air_ = TurbulentAir{};
   controls_ = initial_controls_;
   effective_ = controls_;  // the actuators start where the initial condition has them
@@ -292,12 +298,48 @@ void Simulation::step() {
   }
 }
 
+void Simulation::set_mean_wind(double speed_mps, double from_deg) {
+  if (!(std::isfinite(speed_mps) && speed_mps >= 0.0 && speed_mps <= 100.0) || !std::isfinite(from_deg)) {
+    throw std::invalid_argument("wind: speed must be in [0, 100] m/s and the direction finite (got " +
+                                std::to_string(speed_mps) + " m/s from " + std::to_string(from_deg) + " deg)");
+  }
+  WindFieldParams p = wind_field_.params();
+  p.mean.speed_mps = speed_mps;
+  p.mean.from_deg = from_deg;
+  wind_field_ = WindField(p);
+  uniform_wind_ned_mps_ = Vec3::Zero();
+}
+
+void Simulation::add_gust(const Vec3& amplitude_ned_mps, double rise_s, GustShape shape) {
+  if (!amplitude_ned_mps.allFinite() || amplitude_ned_mps.norm() > 100.0 || !(rise_s > 0.0 && rise_s <= 600.0)) {
+    throw std::invalid_argument("gust: amplitude must be finite and at most 100 m/s, the rise in (0, 600] s (got |" +
+                                std::to_string(amplitude_ned_mps.norm()) + "| m/s over " + std::to_string(rise_s) + " s)");
+  }
+  WindFieldParams p = wind_field_.params();
+  p.gusts.push_back({1e-9 * static_cast<double>(time_ns()), rise_s, amplitude_ned_mps, shape});
+  wind_field_ = WindField(p);
+}
+
+void Simulation::set_turbulence(const std::optional<AirframeTurbulenceParams>& p) {
+  if (!p) {
+    turbulence_.reset();
+    turbulence_params_.reset();
+    turbulent_air_ = TurbulentAir{};
+    return;
+  }
+  AirframeTurbulenceParams q = *p;
+  q.wing_span_m = turbulence_span_m(aircraft_.params());
+  AirframeTurbulence fresh(q);  // a bad parameter throws here, before anything changed
+  turbulence_.emplace(q);
+  turbulence_params_ = q;
+}
+
 void Simulation::advance_turbulence() {
   if (!turbulence_) return;
   const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
   const double height_agl_m = Environment{}.ground_z_ned_m - b.pos_ned_m.z();
   const Vec3 mean_wind_ned =
-      scenario_.wind_ned_mps + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m);
+      uniform_wind_ned_mps_ + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m);
   const Quat q = b.q_ned_body.normalized();
   turbulent_air_ = turbulence_->step(step_s(), height_agl_m, q * b.vel_body_mps - mean_wind_ned, euler_from_quat(q).yaw_rad);
 }

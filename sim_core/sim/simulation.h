@@ -39,6 +39,17 @@ class Simulation {
   void reset();
   void reset_to_trim(double airspeed_mps, double altitude_m);
 
+  // The air at run time (SimControl), until the next reset, which goes back to the
+  // scenario's. Each throws std::invalid_argument naming the bad value and changes nothing.
+  // The mean wind from now on: speed at the reference height, blowing from from_deg; it
+  // replaces the scenario's uniform wind and its wind block's mean (shear and reference
+  // height stay the block's; none at 10 m without one).
+  void set_mean_wind(double speed_mps, double from_deg);
+  // A 1-cosine gust (wind_field.h) starting at the current time.
+  void add_gust(const Vec3& amplitude_ned_mps, double rise_s, GustShape shape);
+  // Turbulence from now on (a fresh field from its seed; the span is the aircraft's), or none.
+  void set_turbulence(const std::optional<AirframeTurbulenceParams>& p);
+
   // The controls of the current initial condition (trim, or idle on the ground).
   const AircraftControls& initial_controls() const { return initial_controls_; }
   const AircraftControls& controls() const { return controls_; }
@@ -124,7 +135,10 @@ class Simulation {
   void advance_turbulence();
 
   Scenario scenario_;
-  WindField wind_field_;  // scenario_.wind
+  // The air now: the scenario's, or what set_mean_wind / add_gust / set_turbulence made of it.
+  Vec3 uniform_wind_ned_mps_;
+  std::optional<AirframeTurbulenceParams> turbulence_params_;
+  WindField wind_field_;
   // scenario_.turbulence over this aircraft, restarted from its seed by restart(); the air it
   // gave at the current step's start, held over the step (zero before the first step).
   std::optional<AirframeTurbulence> turbulence_;

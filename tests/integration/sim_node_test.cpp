@@ -373,6 +373,17 @@ TEST_F(SimNodeTest, SimControlPausesStepsInjectsFaultsAndResets) {
   EXPECT_EQ(v->rotor_speed_radps()[2], 0.0);
   EXPECT_NEAR(v->rotor_thrust_n()[2], 0.0, 1.0);  // a stopped rotor: only what the slow air does to it
   EXPECT_NEAR(v->rotor_speed_radps()[1], 100.0, 0.05);  // its governor holds it
+  // The air at run time: a 6 m/s wind reaches the state's airspeed within a few frames.
+  const double still_airspeed = v->true_airspeed_mps();
+  probe.send(msg::SIM_COMMAND_SET_WIND, [](msg::SimControl& c) {
+    c.wind_speed_mps(6.0);
+    c.wind_from_deg(90.0);
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto windy = probe.state.last();
+  ASSERT_TRUE(windy);
+  EXPECT_GT(std::abs(windy->true_airspeed_mps() - still_airspeed), 3.0)
+      << still_airspeed << " m/s in still air, " << windy->true_airspeed_mps() << " in the wind";
   probe.send(msg::SIM_COMMAND_RESET);
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.frame() < 20; }, 20.0));
   probe.send(msg::SIM_COMMAND_STOP);

@@ -156,5 +156,50 @@ TEST_F(SimControlHandler, AnUnknownCommandIsRefused) {
   EXPECT_THROW(apply_sim_control(request(static_cast<msg::SimCommand>(200)), sim_, policy_), std::invalid_argument);
 }
 
+// The air at run time (docs/model/turbulence.md): the aircraft at rest on its gear feels
+// the wind a request sets, a gust that starts with the request, turbulence switched on and
+// off; a reset goes back to the scenario's still air; a bad value changes nothing.
+TEST_F(SimControlHandler, WindGustsAndTurbulenceChangeTheAirUntilAReset) {
+  msg::SimControl w = request(msg::SIM_COMMAND_SET_WIND);
+  w.wind_speed_mps(8.0);
+  w.wind_from_deg(270.0);
+  EXPECT_EQ(apply_sim_control(w, sim_, policy_).message, "wind 8.0 m/s from 270 deg");
+  sim_.step_frame();
+  EXPECT_NEAR(sim_.truth().true_airspeed_mps, 8.0, 0.05);  // no shear without a wind block
+  msg::SimControl g = request(msg::SIM_COMMAND_GUST);
+  g.gust_amplitude_ned_mps().z(-3.0);
+  g.gust_rise_s(0.1);
+  g.gust_pulse(false);
+  apply_sim_control(g, sim_, policy_);
+  for (int k = 0; k < 10; ++k) sim_.step_frame();
+  EXPECT_NEAR(sim_.truth().true_airspeed_mps, std::hypot(8.0, 3.0), 0.1);  // the ramp is up and holds
+  msg::SimControl t = request(msg::SIM_COMMAND_SET_TURBULENCE);
+  t.turbulence_level(msg::TURBULENCE_MODERATE);
+  t.turbulence_seed(4);
+  EXPECT_EQ(apply_sim_control(t, sim_, policy_).message, "turbulence moderate, seed 4");
+  sim_.step_frame();
+  EXPECT_GT(sim_.turbulent_air().wind_ned_mps.norm(), 0.0);
+  t.turbulence_level(msg::TURBULENCE_NONE);
+  EXPECT_EQ(apply_sim_control(t, sim_, policy_).message, "turbulence off");
+  sim_.step_frame();
+  EXPECT_EQ(sim_.turbulent_air().wind_ned_mps.norm(), 0.0);
+  // Refused, and nothing changed.
+  w.wind_speed_mps(-1.0);
+  EXPECT_THROW(apply_sim_control(w, sim_, policy_), std::invalid_argument);
+  w.wind_speed_mps(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_THROW(apply_sim_control(w, sim_, policy_), std::invalid_argument);
+  g.gust_rise_s(0.0);
+  EXPECT_THROW(apply_sim_control(g, sim_, policy_), std::invalid_argument);
+  t.turbulence_level(static_cast<msg::TurbulenceLevel>(9));
+  EXPECT_THROW(apply_sim_control(t, sim_, policy_), std::invalid_argument);
+  sim_.step_frame();
+  EXPECT_NEAR(sim_.truth().true_airspeed_mps, std::hypot(8.0, 3.0), 0.1);
+  msg::SimControl r = request(msg::SIM_COMMAND_RESET);
+  r.reset_trim_airspeed_mps(-1.0);  // the scenario's initial condition, and its air
+  apply_sim_control(r, sim_, policy_);
+  sim_.step_frame();
+  EXPECT_LT(sim_.truth().true_airspeed_mps, 0.05);
+}
+
 }  // namespace
 }  // namespace evtol
