@@ -15,6 +15,7 @@ add_library(sim_core
   components/annular_inflow.cpp
   components/pitt_peters_inflow.cpp
   components/rotor.cpp
+  components/ground_effect.cpp
   components/vortex_lattice.cpp
   components/tilt_joint.cpp
   components/landing_gear.cpp

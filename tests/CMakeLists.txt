@@ -69,6 +69,7 @@ evtol_gtest(validation_tests
   validation/propeller_propeller_test.cpp
   validation/interference_aircraft_test.cpp
   validation/prowim_propeller_wing_test.cpp
+  validation/ground_effect_test.cpp
 )
 
 # The vortex-particle tool (its own library: OpenMP).

@@ -45,6 +45,7 @@ Aircraft::Aircraft(AircraftParams p)
   if (!params_.surfaces.empty()) lattice_ = std::make_unique<VortexLattice>(params_.surfaces);
   for (const FuselageParams& f : params_.fuselages) fuselages_.emplace_back(f);
   for (const Rotor& r : rotors_) solidity_.push_back(r.params().solidity());
+  for (const LiftingSurfaceParams& sf : params_.surfaces) largest_span_m_ = std::max(largest_span_m_, sf.span_m);
   const auto& tails = params_.interference.tail_surfaces;
   for (const std::string& t : tails) {
     if (std::none_of(params_.surfaces.begin(), params_.surfaces.end(), [&](const auto& s) { return s.name == t; })) {
@@ -88,6 +89,8 @@ Aircraft::Workspace Aircraft::make_workspace() const {
   }
   w.rotor_grid_used.assign(rotors_.size(), false);
   w.rotor_torque_nm.assign(rotors_.size(), 0.0);
+  w.rotor_ground_factor.assign(rotors_.size(), 0.0);
+  w.lattice_ground.assign(lattice_ ? lattice_->panels().size() : 0, Vec3::Zero());
   if (powertrain_) w.powertrain_out = powertrain_->make_output();
   for (const Rotor& r : rotors_) {
     w.rotor_external.emplace_back(static_cast<std::size_t>(r.params().blades * r.element_count()), Vec3::Zero());
@@ -183,14 +186,46 @@ void Aircraft::wakes(const AircraftControls& c, const Environment& env, const St
   compute_wakes(c, x, s, wind_body, air.density_kgpm3, ws);
 }
 
+void Aircraft::ground_image(const Environment& env, const StateVector& x, Workspace& ws) const {
+  const RigidBodyState s = RigidBody::read(body_slice_.data(x));
+  const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
+  const Vec3 n_down_body = R_ned_body.transpose() * Vec3::UnitZ();
+  const double height = env.ground_z_ned_m - s.pos_ned_m.z();  // of the body origin
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const VortexPanel& p : lattice_->panels()) lowest = std::min(lowest, height - n_down_body.dot(p.control_point));
+  ws.wing_image_weight = largest_span_m_ > 0.0 ? wing_image_weight(std::max(lowest, 0.0) / largest_span_m_) : 0.0;
+  std::fill(ws.lattice_ground.begin(), ws.lattice_ground.end(), Vec3::Zero());
+  if (ws.wing_image_weight == 0.0 || ws.lattice_out.gamma.size() != lattice_->panel_count()) {
+    ws.wing_image_weight = 0.0;
+    return;
+  }
+  lattice_->add_ground_image_velocities(ws.lattice_out.gamma, n_down_body, height, ws.wing_image_weight,
+                                        ws.lattice_ground);
+}
+
 void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x,
                             Workspace& ws) const {
   ws.step_field_valid = false;
   const InterferenceParams& ip = params_.interference;
-  if (!ip.any()) return;
+  ws.wing_image_weight = 0.0;
+  if (lattice_ && params_.ground_effect.wing == WingGroundEffect::kImage) ground_image(env, x, ws);
+  if (!ip.any()) {
+    if (ws.wing_image_weight > 0.0) {
+      std::copy(ws.lattice_ground.begin(), ws.lattice_ground.end(), ws.lattice_external.begin());
+      ws.step_field_valid = true;
+    }
+    return;
+  }
   if (ws.profiler) ws.profiler->enter(ModelPart::kInterference);
   wakes(c, env, x, ws);
-  if (lattice_ && (ip.propeller_wing || ip.propeller_tail)) lattice_wake_velocities(ws);
+  if (lattice_ && (ip.propeller_wing || ip.propeller_tail)) {
+    lattice_wake_velocities(ws);
+    if (ws.wing_image_weight > 0.0) {
+      for (std::size_t q = 0; q < ws.lattice_external.size(); ++q) ws.lattice_external[q] += ws.lattice_ground[q];
+    }
+  } else if (lattice_ && ws.wing_image_weight > 0.0) {
+    std::copy(ws.lattice_ground.begin(), ws.lattice_ground.end(), ws.lattice_external.begin());
+  }
   // Each disc's wake velocities on a polar grid in its hub frame (radius x azimuth,
   // the blade-azimuth convention of Rotor::element_position_hub), for the blades to
   // read at their positions during the step.
@@ -327,6 +362,17 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     in.speed_of_sound_mps = air.speed_of_sound_mps;
     in.viscosity_pas = air.dynamic_viscosity_pas;
     in.vel_external_hub_mps = external;
+    if (params_.ground_effect.rotors != RotorGroundEffect::kOff) {
+      // The hub's height over the ground plane and its shaft's downstream axis from the
+      // downward vertical (ground_effect.h).
+      const double hub_z_ned = s.pos_ned_m.z() + R_ned_body.row(2).dot(j.hub_pos_body_m);
+      const double cos_tilt = R_ned_body.row(2).dot(R_body_hub.col(2));
+      const double induced = r.induced_velocity_mps(Rotor::read(rotor_slices_[i].data(x)), in.omega_radps, 0.0, 0.0);
+      in.ground_inflow_factor = rotor_ground_inflow_factor(
+          params_.ground_effect.rotors, env.ground_z_ned_m - hub_z_ned, r.params().radius_m, cos_tilt,
+          std::hypot(in.vel_hub_mps.x(), in.vel_hub_mps.y()), std::abs(induced));
+    }
+    ws.rotor_ground_factor[i] = in.ground_inflow_factor;
     RotorOutput o;
     r.evaluate(in, rotor_slices_[i].data(x), o, rotor_slices_[i].data(xdot));
     ws.rotor_thrust_n[i] = -o.force_hub_n.z();
@@ -355,12 +401,16 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     }
   }
   // The wakes at the lifting surfaces' control points.
+  // With the ground image on (the stepped simulation near the ground), prepare_step added
+  // its velocities to the wakes' (or wrote them alone).
   std::span<const Vec3> lattice_external;
   if (lattice_ && (ip.propeller_wing || ip.propeller_tail)) {
     if (!stepped) {
       if (prof) prof->enter(ModelPart::kInterference);
       lattice_wake_velocities(ws);
     }
+    lattice_external = ws.lattice_external;
+  } else if (lattice_ && stepped && ws.wing_image_weight > 0.0) {
     lattice_external = ws.lattice_external;
   }
   if (lattice_) {

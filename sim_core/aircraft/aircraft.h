@@ -24,6 +24,11 @@
 // height, ISA temperature offset.
 // Interference (interference/interference.h): the upstream rotors' slipstreams act on
 // the lifting surfaces and on the other rotors through their external-velocity hooks.
+// Ground effect (components/ground_effect.h): each rotor's inflow factor from its hub's
+// height above the ground, its shaft's tilt from the vertical and its in-plane speed, in
+// every derivative() (pure); the lattice's ground image only in the simulation's steps
+// (prepare_step: from the circulations of the last derivative(), held like the wake
+// field), so the analysis (trim, modes: free flight) sees no wing ground effect.
 
 #include <memory>
 #include <limits>
@@ -35,6 +40,7 @@
 #include "idl/contract/aircraft_controls.h"
 #include "idl/contract/loads.h"
 #include "sim_core/components/fuselage.h"
+#include "sim_core/components/ground_effect.h"
 #include "sim_core/components/landing_gear.h"
 #include "sim_core/components/rotor.h"
 #include "sim_core/components/tilt_joint.h"
@@ -64,6 +70,9 @@ struct AircraftParams {
   std::vector<double> tilt_schedule_speed_mps, tilt_schedule_rad;
   double scheduled_tilt_rad(double airspeed_mps) const;
   InterferenceParams interference;  // all classes off unless the config says otherwise
+  // Ground effect (components/ground_effect.h): the rotors' inflow and the lattice's
+  // image near the ground plane (Environment::ground_z_ned_m). Off unless the config says.
+  GroundEffectParams ground_effect;
   std::optional<PowertrainParams> powertrain;  // none: every rotor at its commanded speed
   // What a command may ask (idl/contract/command_limits.h): `command_limits`, and each
   // rotor's tilt joint range.
@@ -146,6 +155,11 @@ class Aircraft {
     std::vector<double> rotor_torque_nm;  // per rotor, the aerodynamic shaft torque, from the last derivative()
     PowertrainOutput powertrain_out;      // from the last derivative()
     AircraftLoads loads;                  // from the last derivative() (what it also writes to loads_out)
+    // Ground effect: each rotor's ground_inflow_factor in the last derivative(), and the
+    // lattice image's weight (0: none) and velocities of the last prepare_step.
+    std::vector<double> rotor_ground_factor;
+    double wing_image_weight = 0.0;
+    std::vector<Vec3> lattice_ground;
   };
   Workspace make_workspace() const;
 
@@ -172,6 +186,8 @@ class Aircraft {
   void compute_wakes(const AircraftControls& c, const StateVector& x, const RigidBodyState& s, const Vec3& wind_body,
                      double density, Workspace& ws) const;
   void lattice_wake_velocities(Workspace& ws) const;
+  // The lattice's ground image (ground_effect.h) into ws.lattice_ground and ws.wing_image_weight.
+  void ground_image(const Environment& env, const StateVector& x, Workspace& ws) const;
 
   AircraftParams params_;
   RigidBody body_;
@@ -183,6 +199,7 @@ class Aircraft {
   SlipstreamModel slipstream_model_;
   std::vector<bool> panel_is_tail_;
   std::vector<double> solidity_;
+  double largest_span_m_ = 0.0;  // for the wing image's h/b
   StateLayout layout_;
   StateSlice body_slice_;
   std::vector<StateSlice> rotor_slices_, joint_slices_;

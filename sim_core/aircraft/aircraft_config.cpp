@@ -191,6 +191,13 @@ AircraftParams load_aircraft_file(const std::string& path) {
     }
     ir.finish();
   }
+  // Ground effect (components/ground_effect.h); absent: off.
+  if (const auto ge = m.optional("ground_effect")) {
+    MapReader g(*ge);
+    a.ground_effect.rotors = rotor_ground_effect_from_name(g.choice("rotors", {"hayden", "cheeseman_bennett", "off"}));
+    a.ground_effect.wing = wing_ground_effect_from_name(g.choice("wing", {"image", "off"}));
+    g.finish();
+  }
   if (const auto pt = m.optional("powertrain")) {
     std::vector<std::string> names;
     for (const RotorMount& r : a.rotors) names.push_back(r.name);

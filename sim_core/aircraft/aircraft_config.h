@@ -24,6 +24,9 @@
 //         slip_speed_mps: 0.05
 //         contacts: [{position_body_m: [x, y, z], stiffness_npm: k, damping_nspm: c, friction: mu}]
 //     powertrain: {...}   # optional: motors, drives and a battery (config/powertrain_config.h)
+//     ground_effect: {rotors: hayden, wing: image}   # optional (absent: off); rotors
+//                    # hayden | cheeseman_bennett | off, wing image | off
+//                    # (components/ground_effect.h)
 //
 // Errors name file, key path and expectation; unknown keys and types are errors.
 

@@ -102,7 +102,9 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
   const Vec3 z_hub = Vec3::UnitZ();
   const Vec3 u_air = -in.vel_hub_mps;
   const Vec3 omega_t = in.omega_hub_radps - s * omega * z_hub;
-  const Vec3 u0 = u_air + (st.inflow.l0 * tip_speed) * z_hub;
+  // The ground's image cancels a fraction of the rotor's own inflow at the disc (rotor.h).
+  const double own = 1.0 - in.ground_inflow_factor;
+  const Vec3 u0 = u_air + (own * st.inflow.l0 * tip_speed) * z_hub;
   const bool has_ext = !in.vel_external_hub_mps.empty();
   const int ne = element_count();
   const double b = params_.blades;
@@ -115,7 +117,7 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
     const double spsi = spsi0 * cos_blade_[static_cast<std::size_t>(k)] + cpsi0 * sin_blade_[static_cast<std::size_t>(k)];
     const Vec3 e_r(cpsi, -s * spsi, 0.0);
     const Vec3 e_t(-spsi, -s * cpsi, 0.0);
-    const Vec3 u1 = -omega_t.cross(e_r) + ((st.inflow.lx * e_r.x() + st.inflow.ly * e_r.y()) / R * tip_speed) * z_hub;
+    const Vec3 u1 = -omega_t.cross(e_r) + (own * (st.inflow.lx * e_r.x() + st.inflow.ly * e_r.y()) / R * tip_speed) * z_hub;
     const double ut0 = -u0.dot(e_t), ut1 = -u1.dot(e_t);
     const double up0 = u0.z(), up1 = u1.z();
     double sum_ft = 0.0, sum_fn = 0.0, sum_rft = 0.0, sum_rfn = 0.0, sum_m = 0.0;
@@ -234,7 +236,7 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
   AnnulusSums ann;
   if (n_ann > 0) {
     for (int j = 0; j < n_ann; ++j) {
-      up_extra[j] = (lambda_ann[j] - st.inflow.l0) * tip_speed;
+      up_extra[j] = (1.0 - in.ground_inflow_factor) * (lambda_ann[j] - st.inflow.l0) * tip_speed;
       ut_extra[j] = swirl_ann[j] * tip_speed;
       ann_thrust[j] = 0.0;
       ann_torque[j] = 0.0;
@@ -284,7 +286,8 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
       const BladeElement& el = params_.elements[static_cast<std::size_t>(j)];
       const Vec3 arm = (el.r_m - e_hinge) * e_r;  // from the hinge
       const Vec3 p = hinge + arm;
-      const double lambda_i = st.inflow.l0 + (st.inflow.lx * p.x() + st.inflow.ly * p.y()) / R;
+      const double lambda_i = (1.0 - in.ground_inflow_factor) *
+                              (st.inflow.l0 + (st.inflow.lx * p.x() + st.inflow.ly * p.y()) / R);
       Vec3 U = u_air - (omega_vec + in.omega_hub_radps).cross(p) + (lambda_i * tip_speed) * z_hub;
       if (annular) U += up_extra[j] * z_hub + ut_extra[j] * e_t0;
       U -= zeta_dot * a_zeta.cross(arm) + beta_dot * a_beta.cross(arm);

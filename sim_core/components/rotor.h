@@ -67,6 +67,9 @@
 //   factor kappa = 1/B). With tip_loss none, B = 1 and the steady inflow is plain
 //   momentum theory. Both models take the harmonic loads over B^2.
 //
+//   Ground effect: lambda_i in U is (1 - k) lambda_i with RotorInput's
+//   ground_inflow_factor k (ground_effect.h); the inflow states are the wake's own.
+//
 //   Reynolds number of an element Re = rho W c / mu_air (RotorInput's viscosity).
 //
 // Config keys (YAML, see config/rotor_config.h and config/rotors/*.yaml): radius_m,
@@ -150,6 +153,10 @@ struct RotorInput {
   // [blade * elements + element]. Empty means none; any other size than
   // blades x elements is a programming error (std::invalid_argument).
   std::span<const Vec3> vel_external_hub_mps;
+  // Ground effect (ground_effect.h): the fraction k of the rotor's own induced velocity
+  // that the ground's image cancels at the disc; the elements see (1 - k) lambda_i, the
+  // momentum balance keeps lambda_i. 0: out of ground effect. 0 <= k < 1.
+  double ground_inflow_factor = 0.0;
 };
 
 struct RotorState {

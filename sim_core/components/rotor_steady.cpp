@@ -25,6 +25,7 @@ RotorInput input_for(const SteadyCondition& c) {
   in.density_kgpm3 = c.density_kgpm3;
   in.speed_of_sound_mps = c.speed_of_sound_mps;
   in.viscosity_pas = c.viscosity_pas;
+  in.ground_inflow_factor = c.ground_inflow_factor;
   return in;
 }
 

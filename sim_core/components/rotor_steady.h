@@ -22,6 +22,7 @@ struct SteadyCondition {
   double density_kgpm3 = 0.0;
   double speed_of_sound_mps = 0.0;
   double viscosity_pas = kSeaLevelViscosity_pas;  // rotor.h
+  double ground_inflow_factor = 0.0;  // RotorInput's (ground_effect.h)
   // Optional interference: the air velocity added at a hub-frame point (an upstream
   // rotor's slipstream, interference/slipstream.h), read at every blade element of
   // every azimuth sample. Rigid hubs only.

@@ -186,6 +186,10 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
     }
     areas_.push_back(area);
   }
+  for (const VortexStrip& st : strips_) {
+    const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
+    strip_image_point_.push_back(0.5 * (p0.a + p0.b));
+  }
 
   const int n = panel_count();
   Eigen::MatrixXd a0(n, n), b(n, n);
@@ -235,6 +239,31 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   }
   w_n_h_ = w_n_ * h_;
   w_m_h_ = w_m_ * h_;
+}
+
+void VortexLattice::add_ground_image_velocities(const Eigen::VectorXd& gamma, const Vec3& n_down_body,
+                                                double height_m, double weight, std::span<Vec3> out) const {
+  if (static_cast<int>(out.size()) != panel_count() || gamma.size() != panel_count()) {
+    throw std::invalid_argument("vortex lattice: ground image needs one circulation and one output per panel");
+  }
+  if (weight == 0.0) return;
+  const Vec3& n = n_down_body;
+  auto mirror = [&](const Vec3& p) { return p + (2.0 * (height_m - n.dot(p))) * n; };
+  const Vec3 leg = kDownstream - (2.0 * n.dot(kDownstream)) * n;
+  for (const VortexStrip& src : strips_) {
+    double g = 0.0;
+    for (int q = 0; q < src.panel_count; ++q) g += gamma[src.first_panel + q];
+    if (g == 0.0) continue;
+    const VortexPanel& p0 = panels_[static_cast<std::size_t>(src.first_panel)];
+    const Vec3 a = mirror(p0.a), b = mirror(p0.b);
+    const double strength = -weight * g;  // the image's circulation is reversed
+    for (std::size_t t = 0; t < strips_.size(); ++t) {
+      const Vec3& cp = strip_image_point_[t];
+      const Vec3 v = strength * (segment(a, b, cp) + semi_infinite(b, leg, cp) - semi_infinite(a, leg, cp));
+      const VortexStrip& dst = strips_[t];
+      for (int q = 0; q < dst.panel_count; ++q) out[static_cast<std::size_t>(dst.first_panel + q)] += v;
+    }
+  }
 }
 
 Vec3 VortexLattice::horseshoe_velocity(int j, const Vec3& p) const {

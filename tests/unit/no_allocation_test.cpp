@@ -64,6 +64,7 @@ TEST(NoAllocation, RotorEvaluationAndRk4StepDoNotAllocate) {
   in.speed_of_sound_mps = 340.0;
   std::vector<Vec3> ext(static_cast<std::size_t>(5 * 18), Vec3(0.0, 0.0, 1.0));
   in.vel_external_hub_mps = ext;
+  in.ground_inflow_factor = 0.05;
   RotorStand stand{rotor, in};
   StateVector x = StateVector::Zero(rotor.state_size());
   x[1] = 0.05;
@@ -106,10 +107,15 @@ TEST(NoAllocation, VortexLatticeEvaluationDoesNotAllocate) {
   VortexLatticeInput in;
   in.vel_air_body_mps = Vec3(-60.0, 0.0, -4.0);
   in.density_kgpm3 = 1.2;
+  // With the ground image (ground_effect.h) fed back through the external hook.
+  std::vector<Vec3> image(static_cast<std::size_t>(vl.panel_count()), Vec3::Zero());
   AllocationCounter c;
   for (int i = 0; i < 20; ++i) {
     in.deflection_rad = (i % 2) ? std::span<const double>(defl) : std::span<const double>(zero);
     vl.evaluate(in, ws, out);
+    std::fill(image.begin(), image.end(), Vec3::Zero());
+    vl.add_ground_image_velocities(out.gamma, Vec3(0.0, 0.0, 1.0), 2.0, 1.0, image);
+    in.vel_external_body_mps = image;
   }
   EXPECT_EQ(c.count(), 0);
 }
