@@ -199,7 +199,7 @@ void Aircraft::ground_image(const Environment& env, const StateVector& x, Worksp
     ws.wing_image_weight = 0.0;
     return;
   }
-  lattice_->add_ground_image_velocities(ws.lattice_out.gamma, n_down_body, height, ws.wing_image_weight,
+  lattice_->ground_image_velocities(ws.lattice_out.gamma, n_down_body, height, ws.wing_image_weight,
                                         ws.lattice_ground);
 }
 

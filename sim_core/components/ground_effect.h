@@ -36,9 +36,9 @@
 // circulations reversed, induces at every panel; its velocity enters the lattice
 // through the external-velocity hook (vortex_lattice.h, ground_image_velocities), from
 // the circulations of the last evaluation (explicit, one RK4 step or frame behind; the
-// image's gain on the circulation is far below 1, so the lag converges). The image is
-// lumped per spanwise strip (one horseshoe with the strip's total circulation on its
-// first bound vortex, read at the strip's mean control point) and weighted by
+// image's gain on the circulation is far below 1, so the lag converges). The image is a
+// lifting line's: each spanwise strip's total circulation, the image's trailing legs
+// only, read at each strip's first bound-vortex midpoint (vortex_lattice.h) and weighted by
 // wing_image_weight(h / b): full below h/b = 1, faded linearly to none at h/b = 1.5,
 // with h the lowest control point's height above the ground and b the largest span,
 // where the classical induced-drag reduction (Wieselsberger) is under 2 %.

@@ -1,5 +1,6 @@
 #include "sim_core/components/vortex_lattice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -186,9 +187,24 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
     }
     areas_.push_back(area);
   }
-  for (const VortexStrip& st : strips_) {
-    const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
+  // The ground image's trailing legs (ground_image_velocities): each strip's lumped
+  // horseshoe leaves legs at its first bound vortex's ends, +Gamma at b and -Gamma at a;
+  // where neighbouring strips share an end the two legs are one line of the net strength.
+  for (std::size_t si = 0; si < strips_.size(); ++si) {
+    const VortexPanel& p0 = panels_[static_cast<std::size_t>(strips_[si].first_panel)];
     strip_image_point_.push_back(0.5 * (p0.a + p0.b));
+    for (const auto& [point, sign] : {std::pair{p0.a, -1.0}, std::pair{p0.b, 1.0}}) {
+      auto it = std::find_if(trailing_nodes_.begin(), trailing_nodes_.end(), [&](const TrailingNode& t) {
+        return t.count < 2 && (t.point - point).norm() < 1e-9;
+      });
+      if (it == trailing_nodes_.end()) {
+        trailing_nodes_.push_back({point, {static_cast<int>(si), 0}, {sign, 0.0}, 1});
+      } else {
+        it->strip[1] = static_cast<int>(si);
+        it->sign[1] = sign;
+        it->count = 2;
+      }
+    }
   }
 
   const int n = panel_count();
@@ -241,27 +257,36 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   w_m_h_ = w_m_ * h_;
 }
 
-void VortexLattice::add_ground_image_velocities(const Eigen::VectorXd& gamma, const Vec3& n_down_body,
-                                                double height_m, double weight, std::span<Vec3> out) const {
+void VortexLattice::ground_image_velocities(const Eigen::VectorXd& gamma, const Vec3& n_down_body, double height_m,
+                                            double weight, std::span<Vec3> out) const {
   if (static_cast<int>(out.size()) != panel_count() || gamma.size() != panel_count()) {
     throw std::invalid_argument("vortex lattice: ground image needs one circulation and one output per panel");
   }
-  if (weight == 0.0) return;
   const Vec3& n = n_down_body;
-  auto mirror = [&](const Vec3& p) { return p + (2.0 * (height_m - n.dot(p))) * n; };
-  const Vec3 leg = kDownstream - (2.0 * n.dot(kDownstream)) * n;
-  for (const VortexStrip& src : strips_) {
+  const Vec3 leg = kDownstream - (2.0 * n.dot(kDownstream)) * n;  // the mirrored wake direction
+  auto strip_gamma = [&](int s) {
+    const VortexStrip& st = strips_[static_cast<std::size_t>(s)];
     double g = 0.0;
-    for (int q = 0; q < src.panel_count; ++q) g += gamma[src.first_panel + q];
-    if (g == 0.0) continue;
-    const VortexPanel& p0 = panels_[static_cast<std::size_t>(src.first_panel)];
-    const Vec3 a = mirror(p0.a), b = mirror(p0.b);
-    const double strength = -weight * g;  // the image's circulation is reversed
-    for (std::size_t t = 0; t < strips_.size(); ++t) {
-      const Vec3& cp = strip_image_point_[t];
-      const Vec3 v = strength * (segment(a, b, cp) + semi_infinite(b, leg, cp) - semi_infinite(a, leg, cp));
-      const VortexStrip& dst = strips_[t];
-      for (int q = 0; q < dst.panel_count; ++q) out[static_cast<std::size_t>(dst.first_panel + q)] += v;
+    for (int q = 0; q < st.panel_count; ++q) g += gamma[st.first_panel + q];
+    return g;
+  };
+  for (const VortexStrip& t : strips_) out[static_cast<std::size_t>(t.first_panel)] = Vec3::Zero();
+  if (weight != 0.0) {
+    for (const TrailingNode& node : trailing_nodes_) {
+      // The net trailing circulation leaving this point, reversed in the image.
+      double g = 0.0;
+      for (int c = 0; c < node.count; ++c) g += node.sign[c] * strip_gamma(node.strip[c]);
+      if (g == 0.0) continue;
+      const Vec3 p = node.point + (2.0 * (height_m - n.dot(node.point))) * n;
+      const double strength = -weight * g;
+      for (std::size_t t = 0; t < strips_.size(); ++t) {
+        out[static_cast<std::size_t>(strips_[t].first_panel)] += strength * semi_infinite(p, leg, strip_image_point_[t]);
+      }
+    }
+  }
+  for (const VortexStrip& t : strips_) {
+    for (int q = 1; q < t.panel_count; ++q) {
+      out[static_cast<std::size_t>(t.first_panel + q)] = out[static_cast<std::size_t>(t.first_panel)];
     }
   }
 }

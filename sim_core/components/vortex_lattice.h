@@ -200,20 +200,24 @@ class VortexLattice {
   // Unit-circulation horseshoe velocity of panel j at point p (Biot-Savart).
   Vec3 horseshoe_velocity(int j, const Vec3& p) const;
 
-  // Ground effect (ground_effect.h, wing: image): adds to out[i] (one per panel, body
+  // Ground effect (ground_effect.h, wing: image): writes to out[i] (one per panel, body
   // axes) `weight` times the velocity that the lattice's mirror image about the ground
   // plane induces at panel i, for circulations `gamma`. The plane holds the points p
   // with n_down_body . p = height_m (n_down_body the unit downward vertical in body
   // axes, height_m the body origin's height above it). The image of a vortex line is the
   // mirrored line with the circulation reversed (so the velocity normal to the plane
-  // cancels on it). Lumped per strip, as a lifting line: one horseshoe with the strip's
-  // total circulation on its first panel's bound vortex and mirrored trailing legs, read
-  // at that bound vortex's midpoint and given to every panel of the strip (tangency and
-  // Kutta-Joukowski alike): strips^2 horseshoes, no allocation. Read at the control
-  // points instead, the image's bound vortex would put its chordwise gradient into the
-  // Kutta-Joukowski force at the bound vortex (a spurious thrust at h/c below 1).
-  void add_ground_image_velocities(const Eigen::VectorXd& gamma, const Vec3& n_down_body, double height_m,
-                                   double weight, std::span<Vec3> out) const;
+  // cancels on it). As a lifting line: each strip's total circulation as one horseshoe on
+  // its first bound vortex, of whose image only the trailing legs are taken (their
+  // upwash is the induced-drag and lift effect of Wieselsberger's theory; the image's
+  // bound vortex adds a streamwise velocity of order CL c / (8 pi h) of the free stream,
+  // about 1 % of the lift at the paper wing's height on the gear, and cost half the work),
+  // legs shared by neighbouring strips merged into one of the net strength, read at each
+  // strip's first bound-vortex midpoint and given to every panel of the strip (tangency
+  // and Kutta-Joukowski alike): (strips + halves) x strips semi-infinite lines, no
+  // allocation. Read at the control points instead, the image put its chordwise gradient
+  // into the Kutta-Joukowski force at the bound vortex (a spurious thrust at h/c below 1).
+  void ground_image_velocities(const Eigen::VectorXd& gamma, const Vec3& n_down_body, double height_m,
+                               double weight, std::span<Vec3> out) const;
 
  private:
   StripFlow strip_flow(const VortexStrip& st, const Vec3& u_full, double speed_of_sound_mps) const;
@@ -221,6 +225,13 @@ class VortexLattice {
   std::vector<VortexPanel> panels_;
   std::vector<VortexStrip> strips_;
   std::vector<Vec3> strip_image_point_;  // where the ground image is read: each strip's first bound midpoint
+  struct TrailingNode {  // a trailing leg's start, shared by at most two strips' horseshoes
+    Vec3 point;
+    int strip[2];
+    double sign[2];
+    int count;
+  };
+  std::vector<TrailingNode> trailing_nodes_;
   std::vector<std::shared_ptr<const AirfoilTable>> airfoils_;  // per surface (may be null)
   std::vector<double> alpha0_;                                 // per surface
   std::vector<std::vector<SectionStall>> stall_;               // per surface, per Mach table

@@ -113,8 +113,7 @@ TEST(NoAllocation, VortexLatticeEvaluationDoesNotAllocate) {
   for (int i = 0; i < 20; ++i) {
     in.deflection_rad = (i % 2) ? std::span<const double>(defl) : std::span<const double>(zero);
     vl.evaluate(in, ws, out);
-    std::fill(image.begin(), image.end(), Vec3::Zero());
-    vl.add_ground_image_velocities(out.gamma, Vec3(0.0, 0.0, 1.0), 2.0, 1.0, image);
+    vl.ground_image_velocities(out.gamma, Vec3(0.0, 0.0, 1.0), 2.0, 1.0, image);
     in.vel_external_body_mps = image;
   }
   EXPECT_EQ(c.count(), 0);

@@ -202,8 +202,7 @@ WingForces wing_in_ground_effect(const VortexLattice& vl, double alpha_rad, doub
     // alpha (the free stream is horizontal).
     const Vec3 n_down(-std::sin(alpha_rad), 0.0, std::cos(alpha_rad));
     for (int it = 0; it < 40; ++it) {
-      std::fill(ext.begin(), ext.end(), Vec3::Zero());
-      vl.add_ground_image_velocities(out.gamma, n_down, height_m, 1.0, ext);
+      vl.ground_image_velocities(out.gamma, n_down, height_m, 1.0, ext);
       in.vel_external_body_mps = ext;
       vl.evaluate(in, ws, out);
     }
@@ -230,8 +229,8 @@ TEST(GroundEffect, WingInducedDragAgainstWieselsberger) {
     EXPECT_GT(g.lift, free.lift);  // more lift at the same angle
   }
   std::printf("  worst |ratio - (1 - sigma)| %.3f\n", worst);
-  // Stated in docs/validation.md: within 0.032 of 1 - sigma over 0.08 <= h/b <= 0.25.
-  EXPECT_LT(worst, 0.035);
+  // Stated in docs/validation.md: within 0.010 of 1 - sigma over 0.08 <= h/b <= 0.25.
+  EXPECT_LT(worst, 0.015);
   // Far from the ground the image weighs nothing.
   EXPECT_EQ(wing_image_weight(1.5), 0.0);
   EXPECT_EQ(wing_image_weight(0.9), 1.0);
