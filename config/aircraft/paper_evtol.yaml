@@ -64,6 +64,10 @@ aircraft:
                  profile_drag_coefficient: 0.01,
                  coflow_spread: velocity_ratio}
     correction: none
+  # Ground effect (sim_core/components/ground_effect.h, docs/model/ground_effect.md): the
+  # rotors' inflow by Hayden's fit (induced power at constant thrust, from flight tests;
+  # or cheeseman_bennett, or off), the lattice's mirror image below h/b 1.5 (or off).
+  ground_effect: {rotors: hayden, wing: image}
   components:
     - type: rotor
       name: outer_front_right

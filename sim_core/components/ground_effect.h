@@ -40,8 +40,8 @@
 // lifting line's: each spanwise strip's total circulation, the image's trailing legs
 // only, read at each strip's first bound-vortex midpoint (vortex_lattice.h) and weighted by
 // wing_image_weight(h / b): full below h/b = 1, faded linearly to none at h/b = 1.5,
-// with h the lowest control point's height above the ground and b the largest span,
-// where the classical induced-drag reduction (Wieselsberger) is under 2 %.
+// with h the lowest control point's height above the ground and b the largest span (the
+// full image there: induced drag -3.0 % at h/b 1, -1.4 % at 1.5; lift +0.6 %, +0.3 %).
 
 #include <string>
 

@@ -168,6 +168,46 @@ std::string error_with_replaced(const std::string& key, const std::string& bad) 
   return err;
 }
 
+TEST(Aircraft, UnknownGroundEffectIsNamed) {
+  const std::string err = error_with_replaced("rotors: hayden", "rotors: prouty");
+  EXPECT_NE(err.find("aircraft.ground_effect.rotors: must be one of {hayden, cheeseman_bennett, off}, got 'prouty'"),
+            std::string::npos)
+      << err;
+  const std::string wing = error_with_replaced("wing: image", "wing: mirror");
+  EXPECT_NE(wing.find("aircraft.ground_effect.wing: must be one of {image, off}, got 'mirror'"), std::string::npos)
+      << wing;
+}
+
+// Ground effect (components/ground_effect.h) in the paper aircraft: on the gear every
+// rotor's inflow factor is Hayden's at its hub's height (hubs 1.1-2.36 m above the CG);
+// 30 m up, or with the nacelles at 90 deg (wakes parallel to the ground), none.
+TEST(Aircraft, RotorGroundEffectFromHubHeightAndTilt) {
+  Hover h;
+  ASSERT_EQ(h.aircraft.params().ground_effect.rotors, RotorGroundEffect::kHayden);
+  auto ws = h.aircraft.make_workspace();
+  StateVector xd(h.aircraft.state_size());
+  auto at = [&](double cg_height_m, double tilt_deg) {
+    RigidBodyState s = RigidBody::read(h.aircraft.body_slice().data(h.x));
+    s.pos_ned_m = Vec3(0.0, 0.0, -cg_height_m);
+    RigidBody::write(s, h.aircraft.body_slice().data(h.x));
+    for (int i = 0; i < h.aircraft.rotor_count(); ++i) h.aircraft.joint_slice(i).data(h.x)[0] = deg_to_rad(tilt_deg);
+    h.aircraft.derivative(h.controls, {}, h.x, xd, ws);
+  };
+  at(1.1, 0.0);
+  for (int i = 0; i < h.aircraft.rotor_count(); ++i) {
+    const RotorParams& r = h.aircraft.rotor(i).params();
+    const double z = 1.1 - r.hub_pos_body_m.z();
+    EXPECT_NEAR(ws.rotor_ground_factor[static_cast<std::size_t>(i)],
+                rotor_ground_inflow_factor_hover(RotorGroundEffect::kHayden, z / r.radius_m), 1e-12)
+        << i;
+    EXPECT_GT(ws.rotor_ground_factor[static_cast<std::size_t>(i)], 0.02) << i;
+  }
+  at(30.0, 0.0);
+  for (double k : ws.rotor_ground_factor) EXPECT_EQ(k, 0.0);
+  at(1.1, 90.0);
+  for (double k : ws.rotor_ground_factor) EXPECT_EQ(k, 0.0);
+}
+
 TEST(Aircraft, UnknownFieldUpdateIsNamed) {
   const std::string err = error_with_replaced("field_update: frame", "field_update: hourly");
   EXPECT_NE(err.find("aircraft.interference.field_update: must be one of {step, frame}, got 'hourly'"),

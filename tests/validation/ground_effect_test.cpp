@@ -229,6 +229,13 @@ TEST(GroundEffect, WingInducedDragAgainstWieselsberger) {
     EXPECT_GT(g.lift, free.lift);  // more lift at the same angle
   }
   std::printf("  worst |ratio - (1 - sigma)| %.3f\n", worst);
+  // What the fade leaves out (docs/model/ground_effect.md): the image's effect where its
+  // weight falls to zero, h/b 1 to 1.5 (printed; McCormick's fit does not reach there).
+  for (double hb : {0.5, 1.0, 1.5}) {
+    const WingForces g = wing_in_ground_effect(vl, alpha, hb * b);
+    std::printf("  h/b %.1f: L/L_inf %.4f, CDi/CL^2 ratio %.4f\n", hb, g.lift / free.lift,
+                g.drag / (g.lift * g.lift) / k_free);
+  }
   // Stated in docs/validation.md: within 0.010 of 1 - sigma over 0.08 <= h/b <= 0.25.
   EXPECT_LT(worst, 0.015);
   // Far from the ground the image weighs nothing.
