@@ -69,6 +69,11 @@ ConfigNode ConfigNode::from_string(const std::string& text, const std::string& f
   }
 }
 
+ConfigNode ConfigNode::from_node(YAML::Node root, const std::string& file_label) {
+  check_unique_keys(root, file_label, "", 0);
+  return ConfigNode(std::move(root), std::make_shared<const std::string>(file_label), "");
+}
+
 std::string ConfigNode::where() const {
   std::string w = *file_ + ": " + (path_.empty() ? "(top level)" : path_);
   return w;

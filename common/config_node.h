@@ -29,6 +29,9 @@ class ConfigNode {
   static ConfigNode load_file(const std::string& path);
   // For tests and generated configs.
   static ConfigNode from_string(const std::string& text, const std::string& file_label);
+  // A document read and then changed in memory (a campaign's run): `file_label` names it
+  // in errors (the file it came from); the lines are the file's where a node kept its mark.
+  static ConfigNode from_node(YAML::Node root, const std::string& file_label);
 
   const std::string& file() const { return *file_; }
   const std::string& path() const { return path_; }

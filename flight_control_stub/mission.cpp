@@ -26,8 +26,10 @@ const char* to_string(LegKind k) {
   return "?";
 }
 
-Mission load_mission_file(const std::string& path) {
-  const ConfigNode root = ConfigNode::load_file(path);
+Mission load_mission_file(const std::string& path) { return load_mission(ConfigNode::load_file(path)); }
+
+Mission load_mission(const ConfigNode& root) {
+  const std::string& path = root.file();
   MapReader top(root);
   MapReader r(top.required("mission"));
   top.finish();

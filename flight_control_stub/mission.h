@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config_node.h"
 #include "flight_control_stub/controller_config.h"
 
 namespace evtol::fcs {
@@ -49,6 +50,8 @@ struct Mission {
 };
 
 Mission load_mission_file(const std::string& path);  // throws ConfigError
+// The same from a document already read (a campaign's run): root.file() names it in errors.
+Mission load_mission(const evtol::ConfigNode& root);
 // Throws ConfigError ("<file>: legs[3] (line 12): speed_mps 95 is above ...").
 void validate_mission(const Mission& m, const ControllerConfig& c);
 

@@ -97,8 +97,10 @@ const std::map<std::string, Reader>& registry() {
 
 }  // namespace
 
-AircraftParams load_aircraft_file(const std::string& path) {
-  const ConfigNode root = ConfigNode::load_file(path);
+AircraftParams load_aircraft_file(const std::string& path) { return load_aircraft(ConfigNode::load_file(path)); }
+
+AircraftParams load_aircraft(const ConfigNode& root) {
+  const std::string& path = root.file();
   MapReader top(root);
   MapReader m(top.required("aircraft"));
   const std::string base = fs::path(path).parent_path().string();

@@ -33,6 +33,11 @@
 
 namespace evtol {
 
+class ConfigNode;
+
 AircraftParams load_aircraft_file(const std::string& path);
+// The same from a document already read (a campaign's run, its values changed in memory):
+// root.file() is the aircraft file's path, for the relative paths and in every error.
+AircraftParams load_aircraft(const ConfigNode& root);
 
 }  // namespace evtol

@@ -69,9 +69,11 @@ WindFieldParams read_wind_field(const ConfigNode& node) {
 
 }  // namespace
 
-Scenario load_scenario_file(const std::string& path) {
+Scenario load_scenario_file(const std::string& path) { return load_scenario(ConfigNode::load_file(path)); }
+
+Scenario load_scenario(const ConfigNode& root) {
   namespace fs = std::filesystem;
-  const ConfigNode root = ConfigNode::load_file(path);
+  const std::string& path = root.file();
   const std::string base = fs::path(path).parent_path().string();
   auto relative = [&](const std::string& p) { return (fs::path(base) / p).lexically_normal().string(); };
 

@@ -44,6 +44,8 @@
 
 namespace evtol {
 
+class ConfigNode;
+
 enum class SimModeKind { kLockstep, kRealtime };
 enum class TimeoutPolicyKind { kHoldLast, kHoldTrim, kStop };
 enum class NoControllerPolicy { kHold, kFreeRun };
@@ -83,6 +85,9 @@ struct Scenario {
 };
 
 Scenario load_scenario_file(const std::string& path);
+// The same from a document already read (a campaign's run, its values changed in memory):
+// root.file() is the scenario's path, for the relative paths and in every error.
+Scenario load_scenario(const ConfigNode& root);
 
 const char* to_string(SimModeKind m);
 const char* to_string(TimeoutPolicyKind p);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <utility>
 
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/trim.h"
@@ -16,8 +17,7 @@
 namespace evtol {
 namespace {
 
-AircraftParams aircraft_params(const Scenario& s) {
-  AircraftParams p = load_aircraft_file(s.aircraft_file);
+AircraftParams with_run_options(const Scenario& s, AircraftParams p) {
   if (s.interference_off) {
     p.interference.propeller_wing = p.interference.propeller_tail = p.interference.propeller_propeller = false;
   }
@@ -54,10 +54,12 @@ std::string describe_controls(const AircraftControls& c) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario)
+Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, load_aircraft_file(scenario.aircraft_file)) {}
+
+Simulation::Simulation(const Scenario& scenario, AircraftParams aircraft)
     : scenario_(scenario),
       wind_field_(scenario.wind),
-      aircraft_(aircraft_params(scenario)),
+      aircraft_(with_run_options(scenario, std::move(aircraft))),
       rk4_(aircraft_.state_size()),
       ws_(aircraft_.make_workspace()),
       truth_ws_(aircraft_.make_workspace()),

@@ -26,6 +26,9 @@ namespace evtol {
 class Simulation {
  public:
   explicit Simulation(const Scenario& scenario);
+  // With the aircraft given instead of read from scenario.aircraft_file (a campaign's run:
+  // its mass or centre of gravity changed); the scenario's run options still apply.
+  Simulation(const Scenario& scenario, AircraftParams aircraft);
 
   const Scenario& scenario() const { return scenario_; }
   const Aircraft& aircraft() const { return aircraft_; }
