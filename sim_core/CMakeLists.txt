@@ -23,7 +23,7 @@ add_library(sim_core
   environment/turbulence_scales.cpp
   environment/turbulence_point.cpp
   environment/wind_field.cpp
-  aircraft/aircraft_config.cpp
+  aircraft/aircraft_config.cpp aircraft/cg_shift.cpp
   config/rotor_config.cpp
   config/lifting_surface_config.cpp
   config/fuselage_config.cpp

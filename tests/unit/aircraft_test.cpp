@@ -13,6 +13,7 @@
 
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/aircraft/aircraft_config.h"
+#include "sim_core/aircraft/cg_shift.h"
 #include "sim_core/components/rotor_steady.h"
 #include "sim_core/config/rotor_config.h"
 #include "sim_core/dynamics/rk4.h"
@@ -336,6 +337,30 @@ TEST(Aircraft, AKeyGivenTwiceIsAnErrorNotTheFirstValue) {
   EXPECT_NE(r.find("rotor.yaml: rotor.radius_m: the key is given twice (lines 9 and 10); each key may appear once"),
             std::string::npos)
       << r;
+}
+
+// A campaign's CG shift (aircraft/cg_shift.h): every position moves by -d, so the same state
+// gives the same force and, about the new CG, the moment M - d x F (exact: no geometry is
+// rebuilt differently). Interference off, still air: the hover's loads are the rotors'.
+TEST(Aircraft, ACentreOfGravityShiftMovesTheMomentByDCrossF) {
+  Hover h(false);
+  AircraftParams shifted = paper_params(false);
+  const Vec3 d(0.05, -0.02, 0.03);
+  shift_centre_of_gravity(shifted, d);
+  EXPECT_EQ(shifted.rotors[0].rotor.hub_pos_body_m, h.aircraft.params().rotors[0].rotor.hub_pos_body_m - d);
+  EXPECT_EQ(shifted.gear.contacts[0].pos_body_m, h.aircraft.params().gear.contacts[0].pos_body_m - d);
+  const Aircraft b(shifted);
+  auto ws_a = h.aircraft.make_workspace();
+  auto ws_b = b.make_workspace();
+  StateVector xd(h.aircraft.state_size());
+  AircraftLoads la, lb;
+  h.aircraft.derivative(h.controls, {}, h.x, xd, ws_a, &la);
+  b.derivative(h.controls, {}, h.x, xd, ws_b, &lb);
+  const RigidBodyLoads ta = la.total(), tb = lb.total();
+  EXPECT_LT((tb.force_body_n - ta.force_body_n).norm(), 1e-9 * ta.force_body_n.norm());
+  const Vec3 expected = ta.moment_body_nm - d.cross(ta.force_body_n);
+  // |d x F| is about 600 N m here (0.03 m x 19.6 kN); the check is to 1e-9 of it.
+  EXPECT_LT((tb.moment_body_nm - expected).norm(), 1e-9 * d.cross(ta.force_body_n).norm()) << tb.moment_body_nm.transpose();
 }
 
 }  // namespace
