@@ -143,8 +143,13 @@ inline std::vector<std::string> option_items(const CLI::App& app) {
   std::vector<std::string> required, optional;
   for (const CLI::Option* o : app.get_options()) {
     if (o == app.get_help_ptr() || o == app.get_help_all_ptr() || o == app.get_version_ptr()) continue;
-    std::string item = o->get_lnames().empty() ? "-" + o->get_snames().front() : "--" + o->get_lnames().front();
-    if (o->get_type_size() != 0 && !o->get_type_name().empty()) item += " " + o->get_type_name();
+    std::string item;
+    if (o->get_lnames().empty() && o->get_snames().empty()) {  // a positional: its type name (FILE)
+      item = o->get_type_name().empty() ? o->get_name() : o->get_type_name();
+    } else {
+      item = o->get_lnames().empty() ? "-" + o->get_snames().front() : "--" + o->get_lnames().front();
+      if (o->get_type_size() != 0 && !o->get_type_name().empty()) item += " " + o->get_type_name();
+    }
     if (o->get_required()) required.push_back(item);
     else optional.push_back("[" + item + "]");
   }
