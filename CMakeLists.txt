@@ -50,6 +50,7 @@ add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(sim_core)
 add_subdirectory(flight_control_stub)
+add_subdirectory(campaign)
 add_subdirectory(io_adapters)
 add_subdirectory(tests)
 

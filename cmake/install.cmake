@@ -12,7 +12,7 @@ include(CMakePackageConfigHelpers)
 
 set(EVTOL_PROGRAMS
   evtol_sim evtol_analyze evtol_fit_correction evtol_vpm_tool
-  evtol_stub evtol_stub_fc evtol_fly
+  evtol_stub evtol_stub_fc evtol_fly evtol_campaign
   mavlink_serial_adapter can_adapter flightgear_bridge evtol_record evtol_replay evtol_monitor)
 install(TARGETS ${EVTOL_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 

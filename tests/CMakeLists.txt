@@ -83,6 +83,13 @@ target_link_libraries(vpm_benchmark PRIVATE evtol_vpm evtol_warnings benchmark::
 evtol_gtest(controller_tests unit/flight_controller_test.cpp validation/coordinated_turn_test.cpp)
 target_link_libraries(controller_tests PRIVATE evtol_fcs)
 
+# Campaigns (campaign/): the library without flying, and evtol_campaign flying the hover hop's
+# 20-run campaign, its shards merged, its report in headless Chromium.
+evtol_gtest(campaign_tests unit/campaign_spec_test.cpp integration/campaign_test.cpp)
+target_link_libraries(campaign_tests PRIVATE evtol_campaign_core)
+target_compile_definitions(campaign_tests PRIVATE EVTOL_CAMPAIGN_EXE="$<TARGET_FILE:evtol_campaign>")
+add_dependencies(campaign_tests evtol_campaign)
+
 add_executable(rotor_benchmark benchmarks/rotor_benchmark.cpp)
 target_link_libraries(rotor_benchmark PRIVATE sim_core evtol_warnings benchmark::benchmark)
 target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})

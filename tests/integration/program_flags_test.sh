@@ -24,6 +24,7 @@ programs=(
   io_adapters/mavlink_serial_adapter io_adapters/can_adapter io_adapters/flightgear_bridge
   io_adapters/evtol_record io_adapters/evtol_replay io_adapters/evtol_monitor
   flight_control_stub/evtol_fly flight_control_stub/evtol_stub io_adapters/evtol_stub_fc
+  campaign/evtol_campaign
 )
 
 failures=0
@@ -125,6 +126,7 @@ done
 # of the command line is what the program requires (needs, above, and these).
 needs[flight_control_stub/evtol_fly]="--scenario $cfg/scenarios/paper_ground.yaml --controller $cfg/controllers/paper_evtol_stub.yaml --mission $cfg/missions/hover_hop.yaml"
 needs[sim_core/evtol_vpm]="--config $cfg/vpm/paper_rotor_transition.yaml --out $tmp/vpm"
+needs[campaign/evtol_campaign]="run $cfg/campaigns/hover_hop_wind.yaml --out $tmp/campaign"
 needs[sim_core/evtol_analyze]="rotor --config $cfg/rotors/paper_rotor.yaml --tip-speed-mps 150"
 bad_numbers=(
   "sim_core/evtol_sim --domain 12abc" "sim_core/evtol_sim --domain 300" "sim_core/evtol_sim --wall-s -1"
@@ -132,6 +134,7 @@ bad_numbers=(
   "sim_core/evtol_analyze --collective-deg 3x" "sim_core/evtol_analyze --rpm -5"
   "sim_core/evtol_vpm --case -1" "sim_core/evtol_vpm --threads 2x"
   "flight_control_stub/evtol_fly --max-s -1" "flight_control_stub/evtol_fly --pulse-at 5s"
+  "campaign/evtol_campaign --threads -1" "campaign/evtol_campaign --threads 2x"
   "flight_control_stub/evtol_stub --vehicle -1" "flight_control_stub/evtol_stub --domain 12abc"
   "flight_control_stub/evtol_stub --domain 300" "flight_control_stub/evtol_stub --wall-s -1"
   "io_adapters/evtol_stub_fc --wall-s -1" "io_adapters/evtol_stub_fc --connect-s -1"

@@ -21,6 +21,7 @@ import tempfile
 # Targets by role (docs/design.md, "Layers").
 PHYSICS = {"sim_core", "evtol_vpm"}
 CONTROLLER = {"evtol_fcs"}
+CAMPAIGN = {"evtol_campaign_core", "evtol_campaign"}  # in-process flights on worker threads
 CONTRACT = {"evtol_contract"}  # the plain types every side shares (idl/contract)
 FOUNDATION = {"evtol_environment", "evtol_config", "evtol_common"}  # standard relations, YAML, program info
 DDS = {"evtol_msgs", "evtol_dds", "evtol_conversions", "fastrtps", "fastcdr"}
@@ -34,6 +35,7 @@ ADAPTERS_AND_CLIENTS = {"mavlink_serial_adapter", "can_adapter", "flightgear_bri
 RULES = [
     (PHYSICS, DDS | WIRE | NODE, "physics has no DDS, sockets or wire code"),
     (CONTROLLER, DDS | WIRE | NODE, "the controller library has no DDS and no adapter or wire code"),
+    (CAMPAIGN, DDS | WIRE | NODE, "campaigns fly in process: no DDS, wire code or the sim's node"),
     (WIRE, DDS | NODE, "wire protocols are libraries without DDS"),
     (ADAPTERS_AND_CLIENTS, PHYSICS, "adapters and clients do not link the physics library"),
     (ADAPTERS_AND_CLIENTS | {"evtol_stub", "evtol_stub_fc", "evtol_fly"}, NODE, "only evtol_sim links the sim's node"),

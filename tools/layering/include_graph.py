@@ -4,11 +4,12 @@
     tools/layering/include_graph.py [--source DIR] [--check] [--edges]
 
 Reads every #include "..." of the C++ sources under sim_core/, flight_control_stub/,
-io_adapters/, idl/ and common/ (tests and tools left out), maps each file to its folder
+io_adapters/, idl/, common/ and campaign/ (tests and tools left out), maps each file to its folder
 (sim_core/aero, io_adapters/can, flight_control_stub, ...; generated evtol_msgs/ headers
 count as idl), and with --check reports
   - forbidden arrows: physics to DDS or wire code, the controller library to DDS or any
-    adapter or wire code, wire codecs to DDS or the sim's node;
+    adapter or wire code, wire codecs to DDS or the sim's node, the campaign library to DDS,
+    adapter, wire or app code;
   - folder-level loops (a cycle of two or more folders).
 Exit 0 when every finding is in KNOWN (today's, which the layering work removes) and every
 KNOWN one is still found; 1 otherwise. tools/layering/deps_graph.py does the same for the
@@ -19,7 +20,7 @@ import os
 import re
 import sys
 
-ROOTS = ["sim_core", "flight_control_stub", "io_adapters", "idl", "common"]
+ROOTS = ["sim_core", "flight_control_stub", "io_adapters", "idl", "common", "campaign"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 
@@ -33,6 +34,8 @@ def folder_of(path):
         return "idl"
     if parts[0] == "evtol":  # generated build info (common/)
         return "common"
+    if parts[0] == "campaign":
+        return "campaign/apps" if len(parts) > 2 and parts[1] == "apps" else "campaign"
     if parts[0] == "flight_control_stub":
         return "flight_control_stub/" + parts[1] if len(parts) > 2 else "flight_control_stub"
     if parts[0] in ("sim_core", "io_adapters") and len(parts) > 2:
@@ -45,6 +48,7 @@ CONTROLLER = lambda f: f == "flight_control_stub"
 WIRE = lambda f: f.startswith("io_adapters/") and f != "io_adapters/nodes"
 DDS = lambda f: f in ("idl", "sim_core/node", "io_adapters/nodes")
 ADAPTER_OR_WIRE = lambda f: f.startswith("io_adapters/")
+CAMPAIGN = lambda f: f == "campaign"
 
 CONTRACT = lambda f: f == "idl/contract"
 FOUNDATION = lambda f: f in ("common", "sim_core/math", "sim_core/environment")
@@ -55,6 +59,8 @@ RULES = [
     (PHYSICS, lambda t: DDS(t) or ADAPTER_OR_WIRE(t), "physics includes no DDS, node or wire code"),
     (CONTROLLER, lambda t: DDS(t) or ADAPTER_OR_WIRE(t), "the controller library includes no DDS, adapter or wire code"),
     (WIRE, DDS, "wire codecs include no DDS or node code"),
+    (CAMPAIGN, lambda t: DDS(t) or ADAPTER_OR_WIRE(t) or t == "sim_core/apps",
+     "the campaign library flies in process: no DDS, adapter, wire or app code"),
 ]
 
 # Findings accepted for now (none: a new one fails the test).
