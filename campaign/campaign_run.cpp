@@ -27,7 +27,7 @@ RunResult fly_run(const CampaignSpec& spec, int index) {
   RunResult r;
   r.index = index;
   r.seed = run_seed(spec.seed, static_cast<std::uint64_t>(index));
-  r.values.resize(spec.dispersions.size());
+  r.values = draw_values(spec, index);  // the draws, should the set-up refuse one of them
   r.metrics.assign(metric_definitions().size(), std::numeric_limits<double>::quiet_NaN());
   FlightMetrics metrics;
   bool finished = false;

@@ -18,7 +18,7 @@ namespace evtol::campaign {
 struct RunResult {
   int index = 0;
   std::uint64_t seed = 0;
-  std::vector<Draw> values;     // per dispersion (empty texts when the set-up failed early)
+  std::vector<Draw> values;     // per dispersion, as flown (the raw draws when the set-up refused one)
   std::vector<double> metrics;  // metric_definitions() order; NaN: not measured
   std::vector<std::string> failed_criteria;
   std::string error;            // why the flight failed (empty when it finished)

@@ -23,7 +23,7 @@ const std::vector<MetricDefinition>& metric_definitions() {
       {"cruise_height_error_m", "max |height - target| in fixed-wing flight once at the target speed, m"},
       {"max_abs_roll_deg", "max |roll| airborne, deg"},
       {"max_abs_pitch_deg", "max |pitch| airborne, deg"},
-      {"touchdown_sink_rate_mps", "sink rate in the frame before the first touchdown, m/s"},
+      {"touchdown_sink_rate_mps", "sink rate in the frame before the first touchdown after 2 m up, m/s"},
       {"touchdown_distance_m", "horizontal distance of the touchdown from the start, m"},
       {"final_state_of_charge", "the pack's state of charge at the end, 0..1"},
       {"energy_used_kwh", "energy the pack delivered, kWh"},
@@ -79,7 +79,9 @@ void FlightMetrics::record(double t_s, const VehicleTruth& truth, fcs::Mode mode
     }
   }
   if (!wow) {
-    airborne_ = true;
+    // The gear may leave and touch the ground again in the lift-off: the touchdown is the
+    // first contact after the aircraft has been 2 m up.
+    if (h > 2.0) airborne_ = true;
     max_roll_ = std::max(max_roll_, std::abs(rad_to_deg(truth.euler.roll_rad)));
     max_pitch_ = std::max(max_pitch_, std::abs(rad_to_deg(truth.euler.pitch_rad)));
   } else if (airborne_ && !touched_) {

@@ -15,7 +15,8 @@
 //   cruise_height_error_m                  max |height - target| over the same frames
 //   max_abs_roll_deg, max_abs_pitch_deg    airborne (gear off the ground)
 //   touchdown_sink_rate_mps                sink (NED down speed) in the frame before the first
-//                                          touchdown after being airborne
+//                                          touchdown after having been 2 m up (the gear may
+//                                          bounce in the lift-off)
 //   touchdown_distance_m                   horizontal distance of that touchdown from the start
 //   final_state_of_charge                  the pack's, 0..1, at the end
 //   energy_used_kwh                        what the pack delivered

@@ -209,6 +209,9 @@ TEST(Campaign, ARunWhoseValueTheLoaderRefusesIsAFailedRow) {
   EXPECT_NE(r.error.find("paper_evtol.yaml: aircraft.mass_kg: must be > 0, got -1"), std::string::npos) << r.error;
   EXPECT_EQ(r.failed_criteria, (std::vector<std::string>{"touchdown_sink_rate_mps"}));  // not measured
   EXPECT_TRUE(std::isnan(r.metrics[0]));
+  ASSERT_EQ(r.values.size(), 1u);  // the row says which value it was
+  EXPECT_EQ(r.values[0].text, draw_values(spec, 0)[0].text);
+  EXPECT_LT(r.values[0].number, -10.0);
 }
 
 TEST(Campaign, JudgeMissesLimitsAndUnmeasuredMetrics) {
