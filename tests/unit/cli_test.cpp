@@ -226,5 +226,17 @@ TEST(Cli, TheSynopsisWrapsUnderItsFirstOption) {
   EXPECT_GT(n, 3);
 }
 
+// A positional argument stands in the synopsis as its type name; a bad command line of a
+// program with one said so instead of crashing (evtol_campaign run FILE).
+TEST(Cli, APositionalArgumentIsItsTypeNameInTheSynopsis) {
+  CLI::App app("", "prog");
+  configure(app, [] { return std::string("v"); });
+  std::string file, out;
+  CLI::App* run = app.add_subcommand("run", "run a file");
+  run->add_option("file", file, "the file")->required()->type_name("FILE");
+  run->add_option("--out", out, "where")->type_name("DIR");
+  EXPECT_EQ(synopsis(*run, "prog run").rfind("usage: prog run FILE [--out DIR]", 0), 0u) << synopsis(*run, "prog run");
+}
+
 }  // namespace
 }  // namespace evtol::cli
