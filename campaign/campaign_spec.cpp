@@ -1,5 +1,6 @@
 #include "campaign/campaign_spec.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>

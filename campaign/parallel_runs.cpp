@@ -11,7 +11,7 @@
 namespace evtol::campaign {
 
 std::vector<RunResult> run_parallel(const CampaignSpec& spec, const std::vector<int>& indices, int threads,
-                                    const std::function<void(const RunResult&, int done, int total)>& on_done) {
+                                    const std::function<void(RunResult&, int done, int total)>& on_done) {
   std::vector<RunResult> results(indices.size());
   const int total = static_cast<int>(indices.size());
   int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -128,16 +128,20 @@ std::string runs_csv_row(const RunResult& r) {
   return s + "," + (r.pass ? "1" : "0") + "," + quoted(failed) + "," + quoted(r.error);
 }
 
-void write_results(const CampaignSpec& spec, const std::vector<RunResult>& results, const std::string& dir) {
+void start_results(const std::string& dir) {
   fs::remove_all(fs::path(dir) / "traces");  // a former campaign's in the same folder
   fs::create_directories(fs::path(dir) / "traces");
+}
+
+void write_trace(const std::string& dir, const RunResult& r) {
+  write_text(fs::path(dir) / "traces" / trace_name(r.index), trace_csv(r.trace));
+}
+
+void write_results(const CampaignSpec& spec, const std::vector<RunResult>& results, const std::string& dir) {
   std::map<int, const RunResult*> by_index;
   for (const RunResult& r : results) by_index[r.index] = &r;
   std::string csv = runs_csv_header(spec) + "\n";
-  for (const auto& [index, r] : by_index) {
-    csv += runs_csv_row(*r) + "\n";
-    write_text(fs::path(dir) / "traces" / trace_name(index), trace_csv(r->trace));
-  }
+  for (const auto& [index, r] : by_index) csv += runs_csv_row(*r) + "\n";
   write_text(fs::path(dir) / "runs.csv", csv);
   write_text(fs::path(dir) / "criteria.csv", criteria_csv(spec));
   write_text(fs::path(dir) / "dispersions.csv", dispersions_csv(spec));

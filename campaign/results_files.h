@@ -23,8 +23,12 @@ namespace evtol::campaign {
 std::string runs_csv_header(const CampaignSpec& spec);
 std::string runs_csv_row(const RunResult& r);
 
-// Writes every file above for `results` (any subset of the runs), creating `dir`.
-// Throws std::runtime_error naming a file it cannot write.
+// Before a campaign's runs: creates `dir` and empties its traces/ (a former campaign's).
+void start_results(const std::string& dir);
+// A run's time history, as soon as it has flown (so a long campaign keeps no traces in memory).
+void write_trace(const std::string& dir, const RunResult& r);
+// Every other file above for `results` (any subset of the runs). Throws std::runtime_error
+// naming a file it cannot write.
 void write_results(const CampaignSpec& spec, const std::vector<RunResult>& results, const std::string& dir);
 
 // Merges shard folders into `out`: the same campaign file in each (else an error naming the

@@ -103,12 +103,27 @@ int run(const RunArgs& a) {
     return 2;
   }
   const std::string out = a.out.empty() ? "out/campaigns/" + spec.name : a.out;
+  try {
+    cmp::start_results(out);
+  } catch (const std::exception& e) {
+    std::cerr << "evtol_campaign: " << out << ": " << e.what() << "\n";
+    return 2;
+  }
   std::printf("campaign %s: %zu of %d runs -> %s\n", spec.name.c_str(), indices.size(), spec.runs, out.c_str());
   std::fflush(stdout);
   Progress progress(static_cast<int>(indices.size()));
-  const auto results =
-      cmp::run_parallel(spec, indices, a.threads, [&](const cmp::RunResult& r, int done, int) { progress.done(r, done); });
+  std::string write_error;
+  const auto results = cmp::run_parallel(spec, indices, a.threads, [&](cmp::RunResult& r, int done, int) {
+    try {
+      cmp::write_trace(out, r);
+    } catch (const std::exception& e) {
+      write_error = e.what();
+    }
+    r.trace = {};  // written: a long campaign keeps no histories in memory
+    progress.done(r, done);
+  });
   try {
+    if (!write_error.empty()) throw std::runtime_error(write_error);
     cmp::write_results(spec, results, out);
   } catch (const std::exception& e) {
     std::cerr << "evtol_campaign: " << e.what() << "\n";
