@@ -151,6 +151,11 @@ void write_results(const CampaignSpec& spec, const std::vector<RunResult>& resul
 
 int merge_results(const std::vector<std::string>& shards, const std::string& out) {
   if (shards.empty()) throw std::runtime_error("no shard folders to merge");
+  for (const std::string& shard : shards) {
+    if (fs::weakly_canonical(shard) == fs::weakly_canonical(out)) {
+      throw std::runtime_error("--out " + out + " is one of the shards: merge into a folder of its own");
+    }
+  }
   const char* same[] = {"campaign.yaml", "criteria.csv", "dispersions.csv", "info.csv"};
   std::map<std::string, std::string> first;
   for (const char* f : same) first[f] = read_text(fs::path(shards.front()) / f);

@@ -153,6 +153,10 @@ TEST(CampaignProgram, ShardsMergedAreTheWholeCampaignByteForByte) {
                         "traces/run_000001.csv", "plots/worst_runs.png", "plots/criterion_touchdown_sink_rate_mps.png"}) {
     EXPECT_EQ(test::read_file(d / (std::string("merged/") + f)), test::read_file(d / (std::string("whole/") + f))) << f;
   }
+  // Into one of its own shards: refused before anything is written.
+  EXPECT_EQ(campaign({"merge", d / "a", d / "b", "--out", d / "a"}, d / "self.log", 60.0), 2);
+  EXPECT_NE(test::read_file(d / "self.log").find("is one of the shards"), std::string::npos) << test::read_file(d / "self.log");
+  EXPECT_TRUE(fs::exists(d / "a/traces/run_000002.csv"));
   // A shard of another campaign file is refused, naming both folders.
   {
     std::ofstream f(d / "a/campaign.yaml", std::ios::app);
