@@ -25,7 +25,7 @@ add_library(sim_core
   environment/turbulence_point.cpp
   environment/airframe_turbulence.cpp
   environment/wind_field.cpp
-  aircraft/aircraft_config.cpp
+  aircraft/aircraft_config.cpp aircraft/cg_shift.cpp
   config/rotor_config.cpp
   config/lifting_surface_config.cpp
   config/fuselage_config.cpp

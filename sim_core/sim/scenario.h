@@ -53,6 +53,8 @@
 
 namespace evtol {
 
+class ConfigNode;
+
 enum class SimModeKind { kLockstep, kRealtime };
 enum class TimeoutPolicyKind { kHoldLast, kHoldTrim, kStop };
 enum class NoControllerPolicy { kHold, kFreeRun };
@@ -94,6 +96,9 @@ struct Scenario {
 };
 
 Scenario load_scenario_file(const std::string& path);
+// The same from a document already read (a campaign's run, its values changed in memory):
+// root.file() is the scenario's path, for the relative paths and in every error.
+Scenario load_scenario(const ConfigNode& root);
 
 // A run option (evtol_sim / evtol_fly --turbulence LEVEL [--turbulence-seed N]): Dryden
 // turbulence of that level with that seed, replacing the scenario's own block if it has
