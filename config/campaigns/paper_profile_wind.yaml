@@ -1,16 +1,11 @@
 # The paper's whole profile (config/missions/paper_profile.yaml, paper 5.2 / Fig. 21: take-off,
 # climb, transition, 80 m/s cruise with a 90 deg heading change, back-transition, landing)
-# flown 40 times over the mean wind, its shear, a vertical gust in the cruise, mass, centre
-# of gravity and sensor noise. Each run is about 480 s of flight, some 20 s of one core.
+# flown 40 times over the mean wind, its shear, a vertical gust in the cruise, MIL-F-8785C
+# turbulence (light or moderate, docs/model/turbulence.md), mass, centre of gravity and sensor
+# noise. Each run is about 480 s of flight, some 20 s of one core.
 #   build/campaign/evtol_campaign run config/campaigns/paper_profile_wind.yaml
 # (report: out/campaigns/paper_profile_wind/report.html; docs/campaigns.md)
 #
-# TODO(issue 26, item 1): once the scenario's turbulence: block is merged, add to `set`
-#   scenario.turbulence: {model: dryden, level: light, seed: 1}
-# and to `dispersions`
-#   - {path: scenario.turbulence.level, choice: [light, moderate, severe]}
-#   - {path: scenario.turbulence.seed, seed: {}}
-# (key paths reach the block as they reach any scenario key: no code to add).
 campaign:
   name: paper_profile_wind
   scenario: ../scenarios/paper_ground.yaml
@@ -24,6 +19,7 @@ campaign:
     scenario.wind:
       mean: {speed_mps: 0, from_deg: 0, reference_height_m: 10, shear: power_law, exponent: 0.143}
       gusts: [{start_s: 200, rise_s: 3, amplitude_ned_mps: [0, 0, 0], shape: pulse}]
+    scenario.turbulence: {model: dryden, level: light, seed: 1}
   dispersions:
     - {path: scenario.wind.mean.speed_mps, uniform: {min: 0, max: 8}}      # at 10 m; x1.4 at 100 m
     - {path: scenario.wind.mean.from_deg, uniform: {min: 0, max: 360}}
@@ -35,6 +31,8 @@ campaign:
     - cg_shift_body_m:
         x: {normal: {mean: 0, sigma: 0.03, min: -0.08, max: 0.08}}
     - {path: scenario.seed, seed: {}}                                      # sensor noise
+    - {path: scenario.turbulence.level, choice: [light, moderate]}
+    - {path: scenario.turbulence.seed, seed: {}}
   criteria:
     touchdown_sink_rate_mps: {max: 1.0}               # flight_test.cpp's landing
     transition_max_abs_pitch_rate_deg_s: {max: 8.0}   # paper 5.2's still-air 5, relaxed for wind

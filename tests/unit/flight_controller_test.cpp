@@ -263,7 +263,7 @@ TEST(FlightController, ThePaperProfileFliesInModerateTurbulence) {
     if (tel.leg == 2 && m == Mode::kFixedWing) hold = std::max(hold, std::abs(std::remainder(t.euler.yaw_rad, 2.0 * kPi)));
     if (m == Mode::kTransition || m == Mode::kBackTransition) q_max = std::max(q_max, std::abs(t.omega_body_radps.y()));
     const bool wow = t.loads.weight_on_wheels;
-    if (!wow) airborne = true;
+    if (f.fc.estimate().height_m > 2.0) airborne = true;  // not a bounce at lift-off
     if (airborne && wow && !touched) {
       touched = true;
       sink = t.vel_ned_mps.z();
