@@ -192,6 +192,11 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   sensors_ = std::make_unique<SensorSuite>(scenario_.sensors, scenario_.origin, scenario_.frame_s, scenario_.seed);
   sensors_->set_utc_start_usec(scenario_.start_utc_usec);
   apply_effective_controls();
+  // What the stepping workspace carries from one step to the next (the wing's ground image
+  // reads the last circulations, aircraft.h) is primed from this state, so a reset flies as
+  // a fresh start does, bit for bit.
+  ws_.step_field_valid = false;
+  aircraft_.derivative(effective_, environment(x_), x_, xdot_, ws_);
 }
 
 void Simulation::reset_to_trim(double airspeed_mps, double altitude_m) {

@@ -339,10 +339,10 @@ TEST_F(CyclonePeer, ProgramsRefuseToStartWithoutTheLoopbackConfiguration) {
 // controller's seat on Cyclone (cyclone_stub: Cyclone's API and idlc types, our controller
 // library) against the shipped ground scenario in lockstep, then the same with evtol_stub on
 // Fast DDS: the samples carry the same bits both ways, so the flights are byte-identical up
-// to the touchdown (docs/design.md, "Behaviour fingerprint": frames 0..2114), and the hop
+// to the touchdown (docs/design.md, "Behaviour fingerprint": frames 0..2163), and the hop
 // lands.
 TEST_F(CyclonePeer, TheStubsLawOnCycloneFliesTheHoverHopBitForBitAsEvtolStub) {
-  constexpr int kHopFrames = 2115;
+  constexpr int kHopFrames = 2170;
   const std::string scenario = kSource + "/config/scenarios/paper_ground.yaml";
   const std::vector<std::string> law = {"--controller", kSource + "/config/controllers/paper_evtol_stub.yaml",
                                         "--mission", kSource + "/config/missions/hover_hop.yaml"};
