@@ -259,10 +259,10 @@ void check_paper_profile(const Flight& f) {
   EXPECT_TRUE(heading_done);
   std::printf("  heading hold in the cruise leg within %.2f deg of 0\n", hold_error);
   EXPECT_LT(hold_error, 3.5);
-  // Touchdown under 1 m/s of sink, then at rest on the gear.
+  // Touchdown under 1 m/s of sink (the first contact after 2 m up), then at rest on the gear.
   bool airborne = false, touched = false;
   for (std::size_t i = 1; i < r.t.size(); ++i) {
-    if (!r.wow[i]) airborne = true;
+    if (!r.wow[i] && r.h[i] > 2.0) airborne = true;  // 2 m up: not a bounce of the gear at lift-off
     if (airborne && r.wow[i] && !touched) {
       touched = true;
       std::printf("  touchdown at t %.1f s, sink %.3f m/s\n", r.t[i], -r.climb[i - 1]);
