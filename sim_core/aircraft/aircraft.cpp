@@ -299,13 +299,13 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     const TiltJointOutput& j = joint_now[i];
     const Mat3 R_body_hub = j.q_body_hub.toRotationMatrix();
     const Rotor& r = rotors_[i];
+    const double azimuth = Rotor::read(rotor_slices_[i].data(x)).azimuth_rad;
+    const int nb = r.params().blades, ne = r.element_count();
+    const double sdir = static_cast<double>(static_cast<int>(r.params().direction));
     std::span<const Vec3> external;
     if (ip.propeller_propeller) {
       if (prof) prof->enter(ModelPart::kInterference);
       std::vector<Vec3>& ext = ws.rotor_external[i];
-      const double azimuth = Rotor::read(rotor_slices_[i].data(x)).azimuth_rad;
-      const int nb = r.params().blades, ne = r.element_count();
-      const double sdir = static_cast<double>(static_cast<int>(r.params().direction));
       bool any = false;
       if (stepped) {
         if (ws.rotor_grid_used[i]) {  // read the step's grid at each element
@@ -358,9 +358,6 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     if (graded) {  // the gradient's wind at each element relative to the hub's, hub axes
       std::vector<Vec3>& ext = ws.rotor_external[i];
       if (external.empty()) std::fill(ext.begin(), ext.end(), Vec3::Zero());
-      const double azimuth = Rotor::read(rotor_slices_[i].data(x)).azimuth_rad;
-      const int nb = r.params().blades, ne = r.element_count();
-      const double sdir = static_cast<double>(static_cast<int>(r.params().direction));
       const Mat3 G_hub = R_body_hub.transpose() * G_body * R_body_hub;
       for (int b = 0; b < nb; ++b) {
         const double psi = azimuth + 2.0 * std::numbers::pi * b / nb;

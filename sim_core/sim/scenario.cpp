@@ -67,16 +67,20 @@ WindFieldParams read_wind_field(const ConfigNode& node) {
   return p;
 }
 
+TurbulenceLevel turbulence_level(const std::string& name) {
+  if (name == "light") return TurbulenceLevel::kLight;
+  if (name == "moderate") return TurbulenceLevel::kModerate;
+  if (name == "severe") return TurbulenceLevel::kSevere;
+  throw std::invalid_argument("turbulence: expected light, moderate or severe, got '" + name + "'");
+}
+
 // The `turbulence:` block (scenario.h).
 AirframeTurbulenceParams read_turbulence(const ConfigNode& node) {
   MapReader t(node);
   AirframeTurbulenceParams p;
   p.form = t.choice("model", {"dryden", "von_karman"}) == "dryden" ? TurbulenceForm::kDryden
                                                                    : TurbulenceForm::kVonKarman;
-  const std::string level = t.choice("level", {"light", "moderate", "severe"});
-  p.level = level == "light" ? TurbulenceLevel::kLight
-            : level == "moderate" ? TurbulenceLevel::kModerate
-                                  : TurbulenceLevel::kSevere;
+  p.level = turbulence_level(t.choice("level", {"light", "moderate", "severe"}));
   if (t.optional("wind_20ft_mps")) p.wind_at_20ft_mps = t.non_negative("wind_20ft_mps");
   if (t.optional("min_speed_mps")) p.min_speed_mps = t.positive("min_speed_mps");
   const ConfigNode n = t.required("seed");
@@ -91,10 +95,7 @@ AirframeTurbulenceParams read_turbulence(const ConfigNode& node) {
 
 void set_turbulence(Scenario& s, const std::string& level, std::uint64_t seed) {
   AirframeTurbulenceParams p;
-  if (level == "light") p.level = TurbulenceLevel::kLight;
-  else if (level == "moderate") p.level = TurbulenceLevel::kModerate;
-  else if (level == "severe") p.level = TurbulenceLevel::kSevere;
-  else throw std::invalid_argument("turbulence: expected light, moderate or severe, got '" + level + "'");
+  p.level = turbulence_level(level);
   p.seed = seed;
   s.turbulence = p;
 }

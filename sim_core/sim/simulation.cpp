@@ -86,7 +86,6 @@ Simulation::Simulation(const Scenario& scenario, AircraftParams aircraft)
     scenario_.turbulence->wing_span_m = turbulence_span_m(aircraft_.params());
     AirframeTurbulence check(*scenario_.turbulence);  // a bad parameter fails here, not at the first step
   }
-  turbulence_params_ = scenario_.turbulence;
   check_fault_script();
   // The simulation flies the powertrain's dynamics (aircraft.h, "Rotor speed").
   ws_.ideal_governor = truth_ws_.ideal_governor = false;
@@ -156,12 +155,15 @@ Simulation::Simulation(const Scenario& scenario, AircraftParams aircraft)
 Environment Simulation::environment(const StateVector& x) const {
   Environment e;
   const double height_agl_m = e.ground_z_ned_m - RigidBody::read(aircraft_.body_slice().data(x)).pos_ned_m.z();
-  e.wind_ned_mps = uniform_wind_ned_mps_ + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m) +
-                   turbulent_air_.wind_ned_mps;
+  e.wind_ned_mps = mean_wind_ned_mps(height_agl_m) + turbulent_air_.wind_ned_mps;
   e.wind_gradient_ned_per_s = turbulent_air_.gradient_ned_per_s;
   e.temperature_offset_k = scenario_.temperature_offset_k;
   e.origin_altitude_m = scenario_.origin.altitude_msl_m;
   return e;
+}
+
+Vec3 Simulation::mean_wind_ned_mps(double height_agl_m) const {
+  return uniform_wind_ned_mps_ + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m);
 }
 
 void Simulation::reset() { restart(scenario_x0_, scenario_controls_); }
@@ -177,9 +179,8 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   x_ = x0_;
   uniform_wind_ned_mps_ = scenario_.wind_ned_mps;
   wind_field_ = WindField(scenario_.wind);
-  turbulence_params_ = scenario_.turbulence;
   turbulence_.reset();
-  if (turbulence_params_) turbulence_.emplace(*turbulence_params_);
+  if (scenario_.turbulence) turbulence_.emplace(*scenario_.turbulence);
   turbulent_air_ = TurbulentAir{};
   controls_ = initial_controls_;
   effective_ = controls_;  // the actuators start where the initial condition has them
@@ -330,25 +331,21 @@ void Simulation::add_gust(const Vec3& amplitude_ned_mps, double rise_s, GustShap
 void Simulation::set_turbulence(const std::optional<AirframeTurbulenceParams>& p) {
   if (!p) {
     turbulence_.reset();
-    turbulence_params_.reset();
     turbulent_air_ = TurbulentAir{};
     return;
   }
   AirframeTurbulenceParams q = *p;
   q.wing_span_m = turbulence_span_m(aircraft_.params());
-  AirframeTurbulence fresh(q);  // a bad parameter throws here, before anything changed
-  turbulence_.emplace(q);
-  turbulence_params_ = q;
+  turbulence_ = AirframeTurbulence(q);  // a bad parameter throws before anything changed
 }
 
 void Simulation::advance_turbulence() {
   if (!turbulence_) return;
   const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
   const double height_agl_m = Environment{}.ground_z_ned_m - b.pos_ned_m.z();
-  const Vec3 mean_wind_ned =
-      uniform_wind_ned_mps_ + wind_field_.wind_ned_mps(1e-9 * static_cast<double>(time_ns()), height_agl_m);
   const Quat q = b.q_ned_body.normalized();
-  turbulent_air_ = turbulence_->step(step_s(), height_agl_m, q * b.vel_body_mps - mean_wind_ned, euler_from_quat(q).yaw_rad);
+  turbulent_air_ = turbulence_->step(step_s(), height_agl_m, q * b.vel_body_mps - mean_wind_ned_mps(height_agl_m),
+                                     euler_from_quat(q).yaw_rad);
 }
 
 void Simulation::step_frame() {

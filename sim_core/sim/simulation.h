@@ -133,6 +133,8 @@ class Simulation {
   const Powertrain& powertrain_for_fault(const char* what) const;
   void check_drive_index(const Powertrain& pt, int index) const;
   Environment environment(const StateVector& x) const;
+  // The wind without turbulence at the current time and a height above the ground.
+  Vec3 mean_wind_ned_mps(double height_agl_m) const;
 
   // With a turbulence block: advances the field one step from x_ (the step's start).
   void advance_turbulence();
@@ -140,7 +142,6 @@ class Simulation {
   Scenario scenario_;
   // The air now: the scenario's, or what set_mean_wind / add_gust / set_turbulence made of it.
   Vec3 uniform_wind_ned_mps_;
-  std::optional<AirframeTurbulenceParams> turbulence_params_;
   WindField wind_field_;
   // scenario_.turbulence over this aircraft, restarted from its seed by restart(); the air it
   // gave at the current step's start, held over the step (zero before the first step).
