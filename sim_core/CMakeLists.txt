@@ -22,6 +22,8 @@ add_library(sim_core
   components/fuselage.cpp
   aircraft/aircraft.cpp
   environment/turbulence_scales.cpp
+  environment/isotropic_spectrum.cpp
+  environment/turbulence_field.cpp
   environment/turbulence_point.cpp
   environment/airframe_turbulence.cpp
   environment/wind_field.cpp

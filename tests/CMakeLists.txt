@@ -39,6 +39,7 @@ evtol_gtest(unit_tests
   unit/sensor_models_test.cpp
   unit/turbulence_test.cpp
   unit/airframe_turbulence_test.cpp
+  unit/turbulence_field_test.cpp
   unit/wind_field_test.cpp
   unit/sensor_suite_test.cpp
   unit/pressure_air_data_gnss_test.cpp
