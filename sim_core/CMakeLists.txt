@@ -26,6 +26,7 @@ add_library(sim_core
   environment/turbulence_field.cpp
   environment/turbulence_point.cpp
   environment/airframe_turbulence.cpp
+  environment/field_turbulence.cpp
   environment/wind_field.cpp
   aircraft/aircraft_config.cpp aircraft/cg_shift.cpp
   config/rotor_config.cpp

@@ -40,6 +40,7 @@ evtol_gtest(unit_tests
   unit/turbulence_test.cpp
   unit/airframe_turbulence_test.cpp
   unit/turbulence_field_test.cpp
+  unit/field_turbulence_test.cpp
   unit/wind_field_test.cpp
   unit/sensor_suite_test.cpp
   unit/pressure_air_data_gnss_test.cpp
@@ -73,6 +74,7 @@ evtol_gtest(validation_tests
   validation/interference_aircraft_test.cpp
   validation/prowim_propeller_wing_test.cpp
   validation/ground_effect_test.cpp
+  validation/rotational_sampling_test.cpp
 )
 
 # The vortex-particle tool (its own library: OpenMP).
@@ -98,6 +100,10 @@ add_executable(rotor_benchmark benchmarks/rotor_benchmark.cpp)
 target_link_libraries(rotor_benchmark PRIVATE sim_core evtol_warnings benchmark::benchmark)
 target_compile_definitions(rotor_benchmark PRIVATE ${EVTOL_TEST_DEFS})
 # What the sim runs frame after frame in the flown paper profile (tools/bench/flight_instructions.sh).
+add_executable(turbulence_benchmark benchmarks/turbulence_benchmark.cpp)
+target_link_libraries(turbulence_benchmark PRIVATE sim_core evtol_common evtol_warnings benchmark::benchmark)
+target_compile_definitions(turbulence_benchmark PRIVATE ${EVTOL_TEST_DEFS})
+
 add_executable(flight_benchmark benchmarks/flight_benchmark.cpp)
 target_link_libraries(flight_benchmark PRIVATE sim_core evtol_fcs evtol_warnings benchmark::benchmark)
 target_compile_definitions(flight_benchmark PRIVATE ${EVTOL_TEST_DEFS})

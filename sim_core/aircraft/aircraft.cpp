@@ -12,6 +12,7 @@
 namespace evtol {
 namespace {
 constexpr int kGridRadii = 6, kGridAzimuths = 10;  // the per-step wake grid on each disc
+constexpr int kMaxBladeFieldReads = 64;              // a frozen field read along one blade
 }  // namespace
 
 double AircraftParams::scheduled_tilt_rad(double airspeed_mps) const {
@@ -180,7 +181,13 @@ void Aircraft::wakes(const AircraftControls& c, const Environment& env, const St
   const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
   const double altitude = std::clamp(env.origin_altitude_m - s.pos_ned_m.z(), -2000.0, 32000.0);
   const AtmosphereSample air = isa(altitude, env.temperature_offset_k);
-  const Vec3 wind_body = R_ned_body.transpose() * env.wind_ned_mps;
+  // A frozen field's wind at the stage's centre of gravity, relative to the reference the
+  // environment's wind holds (Environment).
+  const TurbulenceFieldView& field = env.turbulence_field;
+  const Vec3 field_cg_ned = field ? field.wind_ned_mps(s.pos_ned_m) : Vec3::Zero();
+  const Vec3 wind_body =
+      R_ned_body.transpose() * (field ? Vec3(env.wind_ned_mps + field_cg_ned - field.reference_wind_ned_mps)
+                                      : env.wind_ned_mps);
   for (std::size_t i = 0; i < rotors_.size(); ++i) {
     joints_[i].evaluate({c.tilt_cmd_rad[i], 0.0}, joint_slices_[i].data(x), ws.joints[i], nullptr);
   }
@@ -267,7 +274,13 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
   const double altitude = std::clamp(env.origin_altitude_m - s.pos_ned_m.z(), -2000.0, 32000.0);
   const AtmosphereSample air = isa(altitude, env.temperature_offset_k);
-  const Vec3 wind_body = R_ned_body.transpose() * env.wind_ned_mps;
+  // A frozen field's wind at the stage's centre of gravity, relative to the reference the
+  // environment's wind holds (Environment).
+  const TurbulenceFieldView& field = env.turbulence_field;
+  const Vec3 field_cg_ned = field ? field.wind_ned_mps(s.pos_ned_m) : Vec3::Zero();
+  const Vec3 wind_body =
+      R_ned_body.transpose() * (field ? Vec3(env.wind_ned_mps + field_cg_ned - field.reference_wind_ned_mps)
+                                      : env.wind_ned_mps);
   const Vec3 vel_air_body = wind_body - s.vel_body_mps;  // air relative to the CG
   // The wind's gradient over the airframe, body axes (Environment).
   const bool graded = !env.wind_gradient_ned_per_s.isZero(0.0);
@@ -368,7 +381,37 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
       }
       external = ext;
     }
-    const Vec3 wind_hub_body = graded ? Vec3(wind_body + G_body * j.hub_pos_body_m) : wind_body;
+    Vec3 wind_hub_body = graded ? Vec3(wind_body + G_body * j.hub_pos_body_m) : wind_body;
+    if (field) {  // the field at the hub, and at each element relative to the hub's, hub axes
+      const Vec3 hub_ned = s.pos_ned_m + R_ned_body * j.hub_pos_body_m;
+      const Vec3 field_hub_ned = field.wind_ned_mps(hub_ned);
+      wind_hub_body += R_ned_body.transpose() * (field_hub_ned - field_cg_ned);
+      std::vector<Vec3>& ext = ws.rotor_external[i];
+      if (external.empty()) std::fill(ext.begin(), ext.end(), Vec3::Zero());
+      const Mat3 R_hub_ned = (R_ned_body * R_body_hub).transpose();
+      // Read every half cell along the blade, from the hub to the tip, and linearly between:
+      // the trilinear field is itself linear within a cell.
+      const double tip_m = r.params().elements.back().r_m;
+      const int reads = std::clamp(static_cast<int>(std::ceil(2.0 * tip_m / field.field->params().spacing_m)) + 1, 2,
+                                   kMaxBladeFieldReads);
+      std::array<Vec3, kMaxBladeFieldReads> along;
+      for (int b = 0; b < nb; ++b) {
+        const double psi = azimuth + 2.0 * std::numbers::pi * b / nb;
+        const Vec3 dir_ned = R_ned_body * (R_body_hub * Vec3(std::cos(psi), -sdir * std::sin(psi), 0.0));
+        for (int k = 0; k < reads; ++k) {
+          along[static_cast<std::size_t>(k)] =
+              R_hub_ned * (field.wind_ned_mps(hub_ned + (tip_m * k / (reads - 1)) * dir_ned) - field_hub_ned);
+        }
+        for (int e = 0; e < ne; ++e) {
+          const double u = std::clamp(r.params().elements[static_cast<std::size_t>(e)].r_m / tip_m, 0.0, 1.0) * (reads - 1);
+          const int k0 = std::min(static_cast<int>(u), reads - 2);
+          const double w = u - k0;
+          ext[static_cast<std::size_t>(b * ne + e)] +=
+              (1.0 - w) * along[static_cast<std::size_t>(k0)] + w * along[static_cast<std::size_t>(k0 + 1)];
+        }
+      }
+      external = ext;
+    }
     const Vec3 vel_hub_body = s.vel_body_mps + s.omega_body_radps.cross(j.hub_pos_body_m) +
                               j.hub_vel_rel_body_mps - wind_hub_body;
     RotorInput in;
@@ -431,10 +474,14 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   } else if (lattice_ && stepped && ws.wing_image_weight > 0.0) {
     lattice_external = ws.lattice_external;
   }
-  if (lattice_ && graded) {  // the gradient's wind at each control point
+  if (lattice_ && (graded || field)) {  // the gradient's or the field's wind at each control point
     const auto& panels = lattice_->panels();
     for (std::size_t q = 0; q < panels.size(); ++q) {
-      ws.lattice_air[q] = G_body * panels[q].control_point;
+      const Vec3& cp = panels[q].control_point;
+      ws.lattice_air[q] = graded ? Vec3(G_body * cp) : Vec3::Zero();
+      if (field) {
+        ws.lattice_air[q] += R_ned_body.transpose() * (field.wind_ned_mps(s.pos_ned_m + R_ned_body * cp) - field_cg_ned);
+      }
       if (!lattice_external.empty()) ws.lattice_air[q] += lattice_external[q];
     }
     lattice_external = ws.lattice_air;

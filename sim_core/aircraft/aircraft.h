@@ -48,6 +48,7 @@
 #include "sim_core/components/powertrain.h"
 #include "sim_core/dynamics/rigid_body.h"
 #include "sim_core/dynamics/state_layout.h"
+#include "sim_core/environment/turbulence_field.h"
 #include "sim_core/interference/interference.h"
 
 namespace evtol {
@@ -107,6 +108,11 @@ struct Environment {
   // wind_ned_mps + wind_gradient_ned_per_s r. Each rotor's blade elements and each lattice
   // control point read it where they are; the fuselage reads the centre of gravity's.
   Mat3 wind_gradient_ned_per_s = Mat3::Zero();
+  // A frozen turbulence field (environment/turbulence_field.h), when set: each blade element
+  // (read every half cell along the blade, linear between), each lattice control point, each
+  // hub and the centre of gravity read it where they are at the stage's state, adding
+  // wind(p) - the view's reference (which wind_ned_mps already holds).
+  TurbulenceFieldView turbulence_field;
   double ground_z_ned_m = 0.0;
   double temperature_offset_k = 0.0;
   double origin_altitude_m = 0.0;  // ISA altitude of the NED origin (the atmosphere uses origin - z)

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "sim_core/environment/turbulence_field.h"
 #include "sim_core/environment/turbulence_point.h"
 #include "sim_core/environment/turbulence_scales.h"
 #include "sim_core/math/frames.h"
@@ -38,6 +39,8 @@ struct AirframeTurbulenceParams {
   double wing_span_m = 0.0;                // b of the angular spectra, > 0
   double min_speed_mps = 2.0;              // > 0
   std::uint64_t seed = 0;
+  // Set: a frozen field instead of the point model (field_turbulence.h).
+  std::optional<TurbulenceFieldGrid> field;
 };
 
 struct TurbulentAir {

@@ -19,7 +19,9 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-void check_params(const TurbulenceFieldParams& p) {
+}  // namespace
+
+void check_turbulence_field_params(const TurbulenceFieldParams& p) {
   const char* axis[3] = {"x", "y", "z"};
   long long n = 1;
   for (int i = 0; i < 3; ++i) {
@@ -37,8 +39,9 @@ void check_params(const TurbulenceFieldParams& p) {
     throw std::invalid_argument("turbulence field: line_cells must be even, >= the box's cells along x and <= 2^22 (got " +
                                 std::to_string(p.line_cells) + ")");
   }
-  if (!(p.spacing_m > 0.0) || !std::isfinite(p.spacing_m)) {
-    throw std::invalid_argument("turbulence field: spacing_m must be positive (got " + std::to_string(p.spacing_m) + ")");
+  if (!(p.spacing_m >= 0.01 && p.spacing_m <= 1000.0)) {
+    throw std::invalid_argument("turbulence field: spacing_m must be within 0.01..1000 m (got " +
+                                std::to_string(p.spacing_m) + ")");
   }
   const TurbulenceScales& s = p.scales;
   for (double l : {s.length_u_m, s.length_v_m, s.length_w_m}) {
@@ -48,6 +51,8 @@ void check_params(const TurbulenceFieldParams& p) {
     if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument("turbulence field: intensities must be >= 0");
   }
 }
+
+namespace {
 
 int signed_index(int m, int n) { return m < n / 2 ? m : m - n; }
 
@@ -148,18 +153,26 @@ void inverse_along(std::vector<Complex>& grid, int n, std::size_t stride, std::s
 //   E_t |(1 - t) + t e^(i kd)|^2 = 1 - 2 E[t (1 - t)] (1 - cos kd) = 1 - (1 - cos kd) / 3.
 double interpolation_gain(double kd) { return 1.0 - (1.0 - std::cos(kd)) / 3.0; }
 
+// The cell below x_cells (wrapped into 0..n-1) and the place within it: a mask where n is
+// a power of two (the defaults; an integer division costs as much as the rest of a read).
 double wrap_cell(double x_cells, long long n, long long& i0) {
-  const double f = std::floor(x_cells);
-  long long i = static_cast<long long>(f) % n;
-  if (i < 0) i += n;
-  i0 = i;
+  if (!(std::abs(x_cells) < 1e15)) x_cells = 0.0;  // no cast out of range (a NaN is the caller's divergence)
+  long long i = static_cast<long long>(x_cells);  // floor, without a library call
+  if (static_cast<double>(i) > x_cells) --i;
+  const double f = static_cast<double>(i);
+  if ((n & (n - 1)) == 0) {
+    i0 = i & (n - 1);
+  } else {
+    i0 = i % n;
+    if (i0 < 0) i0 += n;
+  }
   return x_cells - f;
 }
 
 }  // namespace
 
 FrozenTurbulenceField::FrozenTurbulenceField(const TurbulenceFieldParams& p) : p_(p) {
-  check_params(p);
+  check_turbulence_field_params(p);
   const int nx = p.cells[0], ny = p.cells[1], nz = p.cells[2];
   const double d = p.spacing_m;
   const double dk1 = kTwoPi / (nx * d), dk2 = kTwoPi / (ny * d), dk3 = kTwoPi / (nz * d);

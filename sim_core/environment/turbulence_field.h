@@ -56,16 +56,28 @@ struct TurbulenceFieldParams {
   TurbulenceForm form = TurbulenceForm::kVonKarman;
   TurbulenceScales scales;                  // lengths and intensities the field is drawn with
   std::array<int, 3> cells = {1024, 32, 32};  // box, along x, y, z: each even and >= 4
-  double spacing_m = 1.0;                   // > 0, the same along each axis
+  double spacing_m = 1.0;                   // 0.01..1000 m, the same along each axis
   int line_cells = 1 << 18;                 // the uniform line along x: even, >= cells[0]
   std::uint64_t seed = 0;
 };
 
+// The grid a scenario asks for (the scales come from its level at reference_height_m).
+struct TurbulenceFieldGrid {
+  double reference_height_m = 0.0;             // > 0
+  std::array<int, 3> cells = {1024, 32, 32};
+  double spacing_m = 1.0;
+  int line_cells = 1 << 18;
+  bool operator==(const TurbulenceFieldGrid&) const = default;
+};
+
+// Throws std::invalid_argument as the constructor below would, without drawing anything.
+void check_turbulence_field_params(const TurbulenceFieldParams& p);
+
 class FrozenTurbulenceField {
  public:
   // Draws the field. Throws std::invalid_argument naming the parameter (a count odd, < 4,
-  // or the box over 2^24 cells, the line over 2^22, a spacing, length or intensity not
-  // positive and finite).
+  // or the box over 2^24 cells, the line over 2^22, a spacing out of range, a length not
+  // positive or an intensity negative or not finite).
   explicit FrozenTurbulenceField(const TurbulenceFieldParams& p);
 
   // The turbulence velocity (u, v, w), m/s, at a point in box axes (m; any point: the

@@ -74,6 +74,38 @@ TurbulenceLevel turbulence_level(const std::string& name) {
   throw std::invalid_argument("turbulence: expected light, moderate or severe, got '" + name + "'");
 }
 
+// The `turbulence: {field: ...}` block (scenario.h): checked here as the field would be
+// when drawn, so a bad grid names its key at load.
+TurbulenceFieldGrid read_turbulence_field(const ConfigNode& node) {
+  MapReader f(node);
+  TurbulenceFieldGrid g;
+  g.reference_height_m = f.positive("reference_height_m");
+  if (f.optional("spacing_m")) g.spacing_m = f.positive("spacing_m");
+  if (const auto c = f.optional("cells")) {
+    const std::vector<double> v = c->as_doubles();
+    if (v.size() != 3) c->fail("expected three cell counts [x, y, z]");
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (v[i] != std::floor(v[i]) || v[i] < 4 || v[i] > (1 << 24) || static_cast<long long>(v[i]) % 2 != 0) {
+        c->fail("expected even whole counts >= 4");
+      }
+      g.cells[i] = static_cast<int>(v[i]);
+    }
+  }
+  if (f.optional("line_cells")) g.line_cells = f.positive_int("line_cells");
+  TurbulenceFieldParams check;
+  check.scales = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  check.cells = g.cells;
+  check.spacing_m = g.spacing_m;
+  check.line_cells = g.line_cells;
+  try {
+    check_turbulence_field_params(check);
+  } catch (const std::invalid_argument& e) {
+    node.fail(e.what());
+  }
+  f.finish();
+  return g;
+}
+
 // The `turbulence:` block (scenario.h).
 AirframeTurbulenceParams read_turbulence(const ConfigNode& node) {
   MapReader t(node);
@@ -87,6 +119,7 @@ AirframeTurbulenceParams read_turbulence(const ConfigNode& node) {
   const int seed = n.as_int();
   if (seed < 0) n.fail("must be >= 0");
   p.seed = static_cast<std::uint64_t>(seed);
+  if (const auto f = t.optional("field")) p.field = read_turbulence_field(*f);
   t.finish();
   return p;
 }

@@ -33,6 +33,11 @@
 //                                    #   of the level's (15 / 30 / 45 kt)
 //       min_speed_mps: 2             #   optional, default 2: the slowest the field passes
 //       seed: 7                      #   its own noise, apart from the sensors' seed
+//       field:                       #   optional: a frozen field sampled at every blade
+//         reference_height_m: 30     #   element and control point (environment/
+//         spacing_m: 1.0             #   field_turbulence.h, turbulence_field.h); the
+//         cells: [1024, 32, 32]      #   scales are the level's at this height; defaults
+//         line_cells: 262144         #   as shown
 //     temperature_offset_k: 0
 //     timing: {mode: lockstep, frame_s: 0.02, steps_per_frame: 4}
 //     lockstep: {command_timeout_s: 1.0, timeout_policy: hold_last}  # | hold_trim | stop

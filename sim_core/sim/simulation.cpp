@@ -157,6 +157,7 @@ Environment Simulation::environment(const StateVector& x) const {
   const double height_agl_m = e.ground_z_ned_m - RigidBody::read(aircraft_.body_slice().data(x)).pos_ned_m.z();
   e.wind_ned_mps = mean_wind_ned_mps(height_agl_m) + turbulent_air_.wind_ned_mps;
   e.wind_gradient_ned_per_s = turbulent_air_.gradient_ned_per_s;
+  if (field_turbulence_) e.turbulence_field = field_turbulence_->view();
   e.temperature_offset_k = scenario_.temperature_offset_k;
   e.origin_altitude_m = scenario_.origin.altitude_msl_m;
   return e;
@@ -180,7 +181,17 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   uniform_wind_ned_mps_ = scenario_.wind_ned_mps;
   wind_field_ = WindField(scenario_.wind);
   turbulence_.reset();
-  if (scenario_.turbulence) turbulence_.emplace(*scenario_.turbulence);
+  const std::optional<AirframeTurbulenceParams>& t = scenario_.turbulence;
+  if (t && !t->field) turbulence_.emplace(*t);
+  if (t && t->field) {
+    if (field_turbulence_ && field_turbulence_->params().field == t->field) {
+      field_turbulence_->restart();
+    } else {
+      field_turbulence_.emplace(*t, mean_wind_ned_mps(t->field->reference_height_m));
+    }
+  } else {
+    field_turbulence_.reset();
+  }
   turbulent_air_ = TurbulentAir{};
   controls_ = initial_controls_;
   effective_ = controls_;  // the actuators start where the initial condition has them
@@ -331,18 +342,30 @@ void Simulation::add_gust(const Vec3& amplitude_ned_mps, double rise_s, GustShap
 void Simulation::set_turbulence(const std::optional<AirframeTurbulenceParams>& p) {
   if (!p) {
     turbulence_.reset();
+    field_turbulence_.reset();
     turbulent_air_ = TurbulentAir{};
     return;
   }
   AirframeTurbulenceParams q = *p;
   q.wing_span_m = turbulence_span_m(aircraft_.params());
-  turbulence_ = AirframeTurbulence(q);  // a bad parameter throws before anything changed
+  if (q.field) {  // a bad parameter throws before anything changed
+    field_turbulence_.emplace(FieldTurbulence(q, mean_wind_ned_mps(q.field->reference_height_m)));
+    turbulence_.reset();
+  } else {
+    turbulence_ = AirframeTurbulence(q);
+    field_turbulence_.reset();
+  }
 }
 
 void Simulation::advance_turbulence() {
-  if (!turbulence_) return;
+  if (!turbulence_ && !field_turbulence_) return;
   const RigidBodyState b = RigidBody::read(aircraft_.body_slice().data(x_));
   const double height_agl_m = Environment{}.ground_z_ned_m - b.pos_ned_m.z();
+  if (field_turbulence_) {
+    turbulent_air_ = field_turbulence_->step(step_s(), height_agl_m, b.pos_ned_m,
+                                             mean_wind_ned_mps(field_turbulence_->params().field->reference_height_m));
+    return;
+  }
   const Quat q = b.q_ned_body.normalized();
   turbulent_air_ = turbulence_->step(step_s(), height_agl_m, q * b.vel_body_mps - mean_wind_ned_mps(height_agl_m),
                                      euler_from_quat(q).yaw_rad);

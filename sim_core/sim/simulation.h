@@ -16,6 +16,7 @@
 
 #include "sim_core/aircraft/aircraft.h"
 #include "sim_core/dynamics/rk4.h"
+#include "sim_core/environment/field_turbulence.h"
 #include "sim_core/sim/actuator_faults.h"
 #include "sim_core/sensors/sensor_suite.h"
 #include "sim_core/sim/scenario.h"
@@ -50,7 +51,8 @@ class Simulation {
   void set_mean_wind(double speed_mps, double from_deg);
   // A 1-cosine gust (wind_field.h) starting at the current time.
   void add_gust(const Vec3& amplitude_ned_mps, double rise_s, GustShape shape);
-  // Turbulence from now on (a fresh field from its seed; the span is the aircraft's), or none.
+  // Turbulence from now on (a fresh field from its seed; the span is the aircraft's; a
+  // frozen field when p->field is set, drawn now), or none.
   void set_turbulence(const std::optional<AirframeTurbulenceParams>& p);
 
   // The controls of the current initial condition (trim, or idle on the ground).
@@ -146,6 +148,9 @@ class Simulation {
   // scenario_.turbulence over this aircraft, restarted from its seed by restart(); the air it
   // gave at the current step's start, held over the step (zero before the first step).
   std::optional<AirframeTurbulence> turbulence_;
+  // Or, with a field: grid (turbulence: {field: ...}), the frozen field, drawn once and
+  // restarted (the same field, the air back at the start) at each reset.
+  std::optional<FieldTurbulence> field_turbulence_;
   TurbulentAir turbulent_air_;
   Aircraft aircraft_;
   Rk4 rk4_;
