@@ -389,8 +389,8 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
       std::vector<Vec3>& ext = ws.rotor_external[i];
       if (external.empty()) std::fill(ext.begin(), ext.end(), Vec3::Zero());
       const Mat3 R_hub_ned = (R_ned_body * R_body_hub).transpose();
-      // Read every half cell along the blade, from the hub to the tip, and linearly between:
-      // the trilinear field is itself linear within a cell.
+      // Read every half cell along the blade, from the hub to the tip (at most
+      // kMaxBladeFieldReads), and linearly between: the field varies on the scale of its cells.
       const double tip_m = r.params().elements.back().r_m;
       const int reads = std::clamp(static_cast<int>(std::ceil(2.0 * tip_m / field.field->params().spacing_m)) + 1, 2,
                                    kMaxBladeFieldReads);
@@ -398,7 +398,8 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
       for (int b = 0; b < nb; ++b) {
         const double psi = azimuth + 2.0 * std::numbers::pi * b / nb;
         const Vec3 dir_ned = R_ned_body * (R_body_hub * Vec3(std::cos(psi), -sdir * std::sin(psi), 0.0));
-        for (int k = 0; k < reads; ++k) {
+        along[0] = Vec3::Zero();  // the hub's own
+        for (int k = 1; k < reads; ++k) {
           along[static_cast<std::size_t>(k)] =
               R_hub_ned * (field.wind_ned_mps(hub_ned + (tip_m * k / (reads - 1)) * dir_ned) - field_hub_ned);
         }

@@ -109,7 +109,7 @@ struct Environment {
   // control point read it where they are; the fuselage reads the centre of gravity's.
   Mat3 wind_gradient_ned_per_s = Mat3::Zero();
   // A frozen turbulence field (environment/turbulence_field.h), when set: each blade element
-  // (read every half cell along the blade, linear between), each lattice control point, each
+  // (read every half cell along the blade, at most 64 reads, linear between), each lattice control point, each
   // hub and the centre of gravity read it where they are at the stage's state, adding
   // wind(p) - the view's reference (which wind_ned_mps already holds).
   TurbulenceFieldView turbulence_field;

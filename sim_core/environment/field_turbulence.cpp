@@ -23,8 +23,8 @@ FieldTurbulence::FieldTurbulence(const AirframeTurbulenceParams& p, const Vec3& 
                                 std::to_string(p.field->reference_height_m) + ")");
   }
   if (!(p.min_speed_mps > 0.0)) throw std::invalid_argument("turbulence: min_speed_mps must be positive");
-  if (p.wind_at_20ft_mps && !(*p.wind_at_20ft_mps >= 0.0)) {
-    throw std::invalid_argument("turbulence: wind_20ft_mps must be >= 0");
+  if (p.wind_at_20ft_mps && !(*p.wind_at_20ft_mps >= 0.0 && std::isfinite(*p.wind_at_20ft_mps))) {
+    throw std::invalid_argument("turbulence: wind_20ft_mps must be finite and >= 0");
   }
   reference_ = scales_at(p.field->reference_height_m);
   TurbulenceFieldParams f;

@@ -28,7 +28,8 @@
 //
 // Resolution: wavenumbers up to pi / spacing_m along each axis (Nyquist); the trilinear
 // read attenuates near it (a mode of wavenumber k keeps 1 - (1 - cos k d) / 3 of its
-// variance per axis, on average over the read point: 2/3 at Nyquist). The part of each
+// variance per axis, on average over the read point: 2/3 at 4 cells a wavelength, 1/3 at
+// Nyquist). The part of each
 // component's variance the grid holds is represented_fraction(), the part a read sees
 // read_fraction(); what is missing is the spectrum beyond Nyquist (subgrid) and the
 // interpolation's loss, none of it silently rescaled.
@@ -38,7 +39,7 @@
 // intensity by the ratio of 8785C's intensity at the sampling aircraft's height to the
 // reference's, the lengths stay the reference's.
 //
-// Generation costs O(N log N) for N cells (about 1 s for 2^20 cells on this machine) and
+// Generation costs O(N log N) for N cells (0.8 s for 2^20 cells on this machine) and
 // 16 N bytes while drawing; the field keeps 12 N + 12 line_cells bytes. A read is a
 // trilinear interpolation of three floats plus a linear one on the line.
 

@@ -180,23 +180,26 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   x_ = x0_;
   uniform_wind_ned_mps_ = scenario_.wind_ned_mps;
   wind_field_ = WindField(scenario_.wind);
+  controls_ = initial_controls_;
+  effective_ = controls_;  // the actuators start where the initial condition has them
+  frame_ = 0;
+  step_ = 0;
+  // The scenario's turbulence, from its start (the mean wind read at time 0). The scenario's
+  // field is drawn once and restarted; one set_turbulence() drew is not the scenario's.
   turbulence_.reset();
   const std::optional<AirframeTurbulenceParams>& t = scenario_.turbulence;
   if (t && !t->field) turbulence_.emplace(*t);
   if (t && t->field) {
-    if (field_turbulence_ && field_turbulence_->params().field == t->field) {
+    if (field_turbulence_ && field_is_scenarios_) {
       field_turbulence_->restart();
     } else {
       field_turbulence_.emplace(*t, mean_wind_ned_mps(t->field->reference_height_m));
+      field_is_scenarios_ = true;
     }
   } else {
     field_turbulence_.reset();
   }
   turbulent_air_ = TurbulentAir{};
-  controls_ = initial_controls_;
-  effective_ = controls_;  // the actuators start where the initial condition has them
-  frame_ = 0;
-  step_ = 0;
   next_script_event_ = 0;
   sensors_frame_ = ~0ULL;
   truth_valid_ = false;
@@ -348,13 +351,17 @@ void Simulation::set_turbulence(const std::optional<AirframeTurbulenceParams>& p
   }
   AirframeTurbulenceParams q = *p;
   q.wing_span_m = turbulence_span_m(aircraft_.params());
+  const bool had_field = field_turbulence_.has_value();
   if (q.field) {  // a bad parameter throws before anything changed
     field_turbulence_.emplace(FieldTurbulence(q, mean_wind_ned_mps(q.field->reference_height_m)));
+    field_is_scenarios_ = false;
     turbulence_.reset();
   } else {
     turbulence_ = AirframeTurbulence(q);
     field_turbulence_.reset();
   }
+  // The held air of the model switched from (until the next step) is not the new model's.
+  if (had_field || q.field) turbulent_air_ = TurbulentAir{};
 }
 
 void Simulation::advance_turbulence() {

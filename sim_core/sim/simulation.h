@@ -151,6 +151,7 @@ class Simulation {
   // Or, with a field: grid (turbulence: {field: ...}), the frozen field, drawn once and
   // restarted (the same field, the air back at the start) at each reset.
   std::optional<FieldTurbulence> field_turbulence_;
+  bool field_is_scenarios_ = false;  // field_turbulence_ is the scenario's (else set_turbulence's)
   TurbulentAir turbulent_air_;
   Aircraft aircraft_;
   Rk4 rk4_;

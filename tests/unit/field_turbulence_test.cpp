@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include "sim_core/analysis/trim.h"
 #include "sim_core/sim/scenario.h"
 #include "sim_core/sim/simulation.h"
+#include "sim_core/sim/state_log.h"
 #include "support/config_error.h"
 #include "support/scenario_variant.h"
 
@@ -178,6 +181,48 @@ TEST(FieldTurbulence, TheScenariosFieldIsSeededAndRepeatsBitForBit) {
   one.reset();
   for (int k = 0; k < 100; ++k) one.step_frame();
   EXPECT_EQ(one.truth().pos_ned_m, after_100);
+  // A field set at run time (the same grid, another seed) is not the scenario's: a reset
+  // flies the scenario's again.
+  AirframeTurbulenceParams other = *sc.turbulence;
+  other.seed = 6;
+  two.set_turbulence(other);
+  for (int k = 0; k < 20; ++k) two.step_frame();
+  two.reset();
+  for (int k = 0; k < 100; ++k) two.step_frame();
+  EXPECT_EQ(two.truth().pos_ned_m, after_100);
+}
+
+// The reproducibility: the same seed writes the same state log, byte for byte, with
+// either turbulence model (the node's CSV, sim/state_log.h); another seed another log.
+TEST(FieldTurbulence, TheSameSeedWritesTheSameStateLogByteForByte) {
+  const std::string point = "turbulence: {model: dryden, level: moderate, seed: SEED}\n  temperature_offset_k";
+  const std::string field =
+      "turbulence: {model: von_karman, level: moderate, seed: SEED,"
+      " field: {reference_height_m: 100, cells: [64, 16, 16], line_cells: 4096}}\n  temperature_offset_k";
+  auto log_of = [](std::string block, const std::string& seed, const std::string& tag) {
+    block.replace(block.find("SEED"), 4, seed);
+    const Scenario sc = load_scenario_file(test::scenario_variant("paper_hover.yaml", "temperature_offset_k", block));
+    Simulation sim(sc);
+    const std::string path = ::testing::TempDir() + "field_turbulence_log_" + tag + ".csv";
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    write_state_log_header(f, sim.aircraft());
+    for (int k = 0; k < 100; ++k) {
+      sim.step_frame();
+      write_state_log_row(f, sim, sim.controls());
+    }
+    std::fclose(f);
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  for (const auto& [name, block] : {std::pair{"point", point}, std::pair{"field", field}}) {
+    const std::string a = log_of(block, "3", std::string(name) + "_a"), b = log_of(block, "3", std::string(name) + "_b");
+    const std::string c = log_of(block, "4", std::string(name) + "_c");
+    EXPECT_GT(a.size(), 10000u) << name;
+    EXPECT_TRUE(a == b) << name << ": the same seed wrote another log";
+    EXPECT_FALSE(a == c) << name << ": another seed wrote the same log";
+  }
 }
 
 // The shipped scenario: its field is the one its header describes, and it flies.
