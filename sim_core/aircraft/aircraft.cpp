@@ -475,14 +475,14 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   } else if (lattice_ && stepped && ws.wing_image_weight > 0.0) {
     lattice_external = ws.lattice_external;
   }
-  if (lattice_ && (graded || field)) {  // the gradient's or the field's wind at each control point
+  // The gradient's wind at each control point goes to the lattice as its own input
+  // (vortex_lattice.h: nine precomputed columns, not the n x n external part); a field's is
+  // read at each control point.
+  if (lattice_ && field) {
     const auto& panels = lattice_->panels();
     for (std::size_t q = 0; q < panels.size(); ++q) {
       const Vec3& cp = panels[q].control_point;
-      ws.lattice_air[q] = graded ? Vec3(G_body * cp) : Vec3::Zero();
-      if (field) {
-        ws.lattice_air[q] += R_ned_body.transpose() * (field.wind_ned_mps(s.pos_ned_m + R_ned_body * cp) - field_cg_ned);
-      }
+      ws.lattice_air[q] = R_ned_body.transpose() * (field.wind_ned_mps(s.pos_ned_m + R_ned_body * cp) - field_cg_ned);
       if (!lattice_external.empty()) ws.lattice_air[q] += lattice_external[q];
     }
     lattice_external = ws.lattice_air;
@@ -496,6 +496,7 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
     in.speed_of_sound_mps = air.speed_of_sound_mps;
     in.deflection_rad = c.deflection_rad;
     in.vel_external_body_mps = lattice_external;
+    if (graded) in.wind_gradient_body_per_s = G_body;
     lattice_->evaluate(in, ws.lattice, ws.lattice_out);
     loads.surfaces.force_body_n = ws.lattice_out.force_body_n;
     loads.surfaces.moment_body_nm = ws.lattice_out.moment_body_nm;

@@ -149,7 +149,7 @@ class Aircraft {
     std::vector<TiltJointOutput> joints;
     std::vector<Slipstream> slipstreams;
     std::vector<Vec3> lattice_external;
-    std::vector<Vec3> lattice_air;  // lattice_external plus the wind gradient's part
+    std::vector<Vec3> lattice_air;  // lattice_external plus a frozen field's part
     std::vector<std::vector<Vec3>> rotor_external;
     std::vector<Vec3> element_pos;  // one rotor's blade elements, body axes
     // The per-step interference field (prepare_step): wakes frozen over one RK4 step,

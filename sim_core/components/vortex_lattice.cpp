@@ -255,6 +255,17 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   }
   w_n_h_ = w_n_ * h_;
   w_m_h_ = w_m_ * h_;
+  Eigen::Matrix<double, Eigen::Dynamic, 9> r9(n, 9);
+  for (int i = 0; i < n; ++i) {
+    const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
+    for (int a = 0; a < 3; ++a) {
+      for (int b2 = 0; b2 < 3; ++b2) r9(i, 3 * a + b2) = -p.normal(a) * p.control_point(b2);
+    }
+  }
+  y9_ = a0_inv_ * r9;
+  w_n_y9_ = w_n_ * y9_;
+  w_m_y9_ = w_m_ * y9_;
+  bs_y9_ = b_s_ * y9_;
 }
 
 void VortexLattice::ground_image_velocities(const Eigen::VectorXd& gamma, const Vec3& n_down_body, double height_m,
@@ -319,6 +330,8 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   w.v_n6.setZero(n, 6);
   w.v_m6.setZero(n, 6);
   w.y_ext_d = w.v_n_ext_d = w.v_m_ext_d = Eigen::VectorXd::Zero(n);
+  w.y_ext_g = w.v_n_ext_g = w.v_m_ext_g = Eigen::VectorXd::Zero(n);
+  w.bs_ext_g = Eigen::VectorXd::Zero(k);
   w.strip_flow.assign(strips_.size(), StripFlow{});
   w.scaled_panels = Eigen::VectorXi::Zero(n);
   w.dgamma = Eigen::VectorXd::Zero(n);
@@ -363,9 +376,12 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   if (ext && static_cast<int>(in.vel_external_body_mps.size()) != n) {
     throw std::invalid_argument("vortex lattice: vel_external_body_mps needs one entry per panel");
   }
+  const Mat3& G = in.wind_gradient_body_per_s;
+  const bool graded = !G.isZero(0.0);
   auto onset = [&](const Vec3& p, int i) {
     Vec3 u = in.vel_air_body_mps - in.omega_body_radps.cross(p);
     if (ext) u += in.vel_external_body_mps[static_cast<std::size_t>(i)];
+    if (graded) u += G * panels_[static_cast<std::size_t>(i)].control_point;
     return u;
   };
   // Flow tangency at the undeflected normals: A0 gamma = r = N6 q + r_ext (header).
@@ -387,6 +403,28 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     ws.v_m_ext.noalias() = w_m_ * ws.y_ext;
     ws.bs_ext.noalias() = b_s_ * ws.y_ext;
     ws.valid_external = true;
+    ws.ext_d_valid = false;  // the deflected rows' part was for another external field
+  }
+  // The external part with the gradient's (the wind_gradient input, header).
+  const Eigen::VectorXd* y_ext = &ws.y_ext;
+  const Eigen::VectorXd* v_n_ext = &ws.v_n_ext;
+  const Eigen::VectorXd* v_m_ext = &ws.v_m_ext;
+  const Eigen::VectorXd* bs_ext = &ws.bs_ext;
+  if (graded) {
+    Eigen::Matrix<double, 9, 1> g;
+    g << G(0, 0), G(0, 1), G(0, 2), G(1, 0), G(1, 1), G(1, 2), G(2, 0), G(2, 1), G(2, 2);
+    ws.y_ext_g = ws.y_ext;
+    ws.y_ext_g.noalias() += y9_ * g;
+    ws.v_n_ext_g = ws.v_n_ext;
+    ws.v_n_ext_g.noalias() += w_n_y9_ * g;
+    ws.v_m_ext_g = ws.v_m_ext;
+    ws.v_m_ext_g.noalias() += w_m_y9_ * g;
+    ws.bs_ext_g = ws.bs_ext;
+    ws.bs_ext_g.noalias() += bs_y9_ * g;
+    y_ext = &ws.y_ext_g;
+    v_n_ext = &ws.v_n_ext_g;
+    v_m_ext = &ws.v_m_ext_g;
+    bs_ext = &ws.bs_ext_g;
   }
   ws.q << in.vel_air_body_mps, in.omega_body_radps;
   bool deflected = false;
@@ -425,21 +463,23 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
       ws.v_m6.noalias() -= w_m_h_ * ws.z6;
       ws.valid_capacitance = true;
     }
-    if (!same_deflections || !same_external) {
+    if (!same_deflections || !ws.ext_d_valid || graded || ws.ext_d_graded) {
       for (int r = 0; r < k; ++r) {
         const int i = control_rows_[static_cast<std::size_t>(r)];
-        const double u_m = ext ? in.vel_external_body_mps[static_cast<std::size_t>(i)].dot(
-                                     panels_[static_cast<std::size_t>(i)].normal_rate)
-                               : 0.0;
-        ws.vy[r] = ws.sin_d[r] * (ws.bs_ext[r] + u_m);
+        const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
+        double u_m = ext ? in.vel_external_body_mps[static_cast<std::size_t>(i)].dot(p.normal_rate) : 0.0;
+        if (graded) u_m += (G * p.control_point).dot(p.normal_rate);
+        ws.vy[r] = ws.sin_d[r] * ((*bs_ext)[r] + u_m);
       }
       ws.z = ws.lu.solve(ws.vy);
-      ws.y_ext_d = ws.y_ext;
+      ws.y_ext_d = *y_ext;
       ws.y_ext_d.noalias() -= h_ * ws.z;
-      ws.v_n_ext_d = ws.v_n_ext;
+      ws.v_n_ext_d = *v_n_ext;
       ws.v_n_ext_d.noalias() -= w_n_h_ * ws.z;
-      ws.v_m_ext_d = ws.v_m_ext;
+      ws.v_m_ext_d = *v_m_ext;
       ws.v_m_ext_d.noalias() -= w_m_h_ * ws.z;
+      ws.ext_d_valid = true;
+      ws.ext_d_graded = graded;  // a gradient's part holds for this call only
     }
     ws.y.noalias() = ws.y6 * ws.q;
     ws.y += ws.y_ext_d;
@@ -449,11 +489,11 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     ws.v_m += ws.v_m_ext_d;
   } else {
     ws.y.noalias() = p6_ * ws.q;
-    ws.y += ws.y_ext;
+    ws.y += *y_ext;
     ws.v_n.noalias() = w_n_p6_ * ws.q;
-    ws.v_n += ws.v_n_ext;
+    ws.v_n += *v_n_ext;
     ws.v_m.noalias() = w_m_p6_ * ws.q;
-    ws.v_m += ws.v_m_ext;
+    ws.v_m += *v_m_ext;
   }
   out.gamma = ws.y;
 

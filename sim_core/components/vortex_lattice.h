@@ -131,6 +131,12 @@ struct VortexLatticeInput {
   double speed_of_sound_mps = 340.294;  // for the section tables' Mach number
   std::span<const double> deflection_rad;            // one per control surface
   std::span<const Vec3> vel_external_body_mps;       // one per panel, or empty
+  // A linear wind over the wing (turbulence's gradient, environment/airframe_turbulence.h):
+  // the air at panel i moves by G p_i more, p_i its control point, as an external velocity
+  // G p_i would move it. Its part of the right-hand side is linear in G's nine entries, so
+  // it is solved through nine precomputed columns (A0^-1 R9, and the induced velocities of
+  // those) instead of the n x n external part: O(9 n) per evaluation, not O(n^2).
+  Mat3 wind_gradient_body_per_s = Mat3::Zero();
 };
 
 struct VortexLatticeOutput {
@@ -186,6 +192,9 @@ class VortexLattice {
     Eigen::MatrixXd capacitance;
     Eigen::Matrix<double, Eigen::Dynamic, 6> s_d6, z6, y6, v_n6, v_m6;  // with the deflections
     Eigen::VectorXd y_ext_d, v_n_ext_d, v_m_ext_d;                 // and the external field
+    Eigen::VectorXd y_ext_g, v_n_ext_g, v_m_ext_g, bs_ext_g;       // the external part with the gradient's
+    bool ext_d_valid = false;   // y_ext_d etc. are for the kept external field (r_ext)
+    bool ext_d_graded = false;  // and hold a gradient's part
     std::vector<StripFlow> strip_flow;
     Eigen::VectorXi scaled_panels;  // panels whose strip the section correction scaled
     Eigen::VectorXd dgamma;         // their circulation change (zero elsewhere)
@@ -250,6 +259,9 @@ class VortexLattice {
   Eigen::MatrixXd w_n_, w_m_;
   Eigen::Matrix<double, Eigen::Dynamic, 6> w_n_p6_, w_m_p6_;
   Eigen::MatrixXd w_n_h_, w_m_h_;
+  // The gradient's nine right-hand sides (column 3 a + b: -n_i,a p_i,b) solved, and their
+  // induced velocities and control rows: y = Y9 g, v_n = W_n Y9 g, ... (g = G row-major).
+  Eigen::Matrix<double, Eigen::Dynamic, 9> y9_, w_n_y9_, w_m_y9_, bs_y9_;
 };
 
 }  // namespace evtol

@@ -107,11 +107,15 @@ TEST(NoAllocation, VortexLatticeEvaluationDoesNotAllocate) {
   VortexLatticeInput in;
   in.vel_air_body_mps = Vec3(-60.0, 0.0, -4.0);
   in.density_kgpm3 = 1.2;
-  // With the ground image (ground_effect.h) fed back through the external hook.
+  // With the ground image (ground_effect.h) fed back through the external hook, and a
+  // turbulence gradient on two calls in three.
   std::vector<Vec3> image(static_cast<std::size_t>(vl.panel_count()), Vec3::Zero());
+  Mat3 gradient;
+  gradient << 0.0, 0.0, 0.0, -0.02, 0.0, 0.0, 0.05, 0.03, 0.0;
   AllocationCounter c;
   for (int i = 0; i < 20; ++i) {
     in.deflection_rad = (i % 2) ? std::span<const double>(defl) : std::span<const double>(zero);
+    in.wind_gradient_body_per_s = (i % 3) ? gradient : Mat3::Zero();
     vl.evaluate(in, ws, out);
     vl.ground_image_velocities(out.gamma, Vec3(0.0, 0.0, 1.0), 2.0, 1.0, image);
     in.vel_external_body_mps = image;

@@ -380,6 +380,64 @@ TEST(VortexLattice, KeptPartsFollowTheirInputsAndEqualADirectSolve) {
   }
 }
 
+// A linear wind over the wing given as the gradient input (solved through nine precomputed
+// columns) is the same air as the external velocities G p_i at the control points (the
+// n x n external part): equal to rounding, with and without deflections and a further
+// external field, whatever the workspace kept from the calls before (gradient on, off,
+// changed).
+TEST(VortexLattice, AWindGradientIsTheSameAirAsItsExternalVelocities) {
+  LiftingSurfaceParams s = rectangular(7.5, 12, 2);
+  s.control_chord_fraction = 0.3;
+  s.dihedral_rad = deg_to_rad(5.0);
+  s.controls = {{"aileron_right", 0.6, 0.9, ControlSurfaceParams::Side::kRight},
+                {"aileron_left", 0.6, 0.9, ControlSurfaceParams::Side::kLeft}};
+  const VortexLattice vl({s});
+  const std::size_t n = static_cast<std::size_t>(vl.panel_count());
+  std::vector<Vec3> other(n);
+  for (std::size_t i = 0; i < n; ++i) other[i] = Vec3(0.2, -0.1 * std::sin(0.5 * static_cast<double>(i)), -1.0);
+  Mat3 G1, G2;
+  G1 << 0.01, -0.02, 0.0, 0.03, 0.0, 0.01, 0.2, -0.15, 0.05;
+  G2 << 0.0, 0.0, 0.0, -0.1, 0.0, 0.0, 0.05, 0.3, 0.0;
+  const double d1[2] = {deg_to_rad(6.0), deg_to_rad(-2.0)}, d0[2] = {0.0, 0.0};
+  struct Case {
+    Mat3 G;
+    const double* defl;
+    bool other;
+  };
+  // The last three: deflected in one field, undeflected in another, deflected again in that
+  // other with the same deflections (the deflected rows' kept part must follow the field).
+  const std::vector<Case> cases = {{G1, d1, false}, {G1, d1, false}, {G2, d1, true}, {Mat3::Zero(), d1, true},
+                                   {G1, d0, false}, {G2, d0, true},  {Mat3::Zero(), d1, false}, {G2, d1, false},
+                                   {Mat3::Zero(), d1, true}, {Mat3::Zero(), d0, false}, {Mat3::Zero(), d1, false}};
+  auto ws_g = vl.make_workspace();
+  auto ws_e = vl.make_workspace();
+  auto out_g = vl.make_output();
+  auto out_e = vl.make_output();
+  std::vector<Vec3> ext(n);
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    VortexLatticeInput in = at_alpha(deg_to_rad(3.0 + static_cast<double>(c)));
+    in.omega_body_radps = Vec3(0.05, -0.02, 0.01);
+    in.deflection_rad = std::span<const double>(cases[c].defl, 2);
+    VortexLatticeInput by_ext = in;
+    for (std::size_t i = 0; i < n; ++i) {
+      ext[i] = cases[c].G * vl.panels()[i].control_point + (cases[c].other ? other[i] : Vec3::Zero());
+    }
+    by_ext.vel_external_body_mps = ext;
+    if (cases[c].other) in.vel_external_body_mps = other;
+    in.wind_gradient_body_per_s = cases[c].G;
+    vl.evaluate(in, ws_g, out_g);
+    vl.evaluate(by_ext, ws_e, out_e);
+    auto fresh_ws = vl.make_workspace();
+    auto fresh = vl.make_output();
+    vl.evaluate(by_ext, fresh_ws, fresh);
+    EXPECT_TRUE(out_e.gamma == fresh.gamma) << "case " << c << ": the kept parts are another call's";
+    EXPECT_LT((out_g.gamma - out_e.gamma).cwiseAbs().maxCoeff(), 1e-10 * out_e.gamma.cwiseAbs().maxCoeff()) << "case " << c;
+    EXPECT_LT((out_g.force_body_n - out_e.force_body_n).norm(), 1e-10 * out_e.force_body_n.norm()) << "case " << c;
+    EXPECT_LT((out_g.moment_body_nm - out_e.moment_body_nm).norm(), 1e-10 * out_e.moment_body_nm.norm() + 1e-9)
+        << "case " << c;
+  }
+}
+
 TEST(VortexLatticeSections, ScaledStripsInduceWithTheirScaledCirculation) {
   // Past the section's CLmax the strip correction scales circulations; the induced
   // velocity at the other panels must be that of the scaled ones. The aft panel of
