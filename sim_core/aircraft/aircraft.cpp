@@ -69,6 +69,7 @@ Aircraft::Workspace Aircraft::make_workspace() const {
   w.slipstreams.resize(rotors_.size());
   w.lattice_external.assign(lattice_ ? lattice_->panels().size() : 0, Vec3::Zero());
   w.lattice_air = w.lattice_external;
+  w.lattice_field = w.lattice_external;
   std::size_t most = 0;
   for (const Rotor& r : rotors_) most = std::max(most, static_cast<std::size_t>(r.params().blades * r.element_count()));
   w.element_pos.assign(most, Vec3::Zero());
@@ -209,6 +210,21 @@ void Aircraft::ground_image(const Environment& env, const StateVector& x, Worksp
   }
   lattice_->ground_image_velocities(ws.lattice_out.gamma, n_down_body, height, ws.wing_image_weight,
                                         ws.lattice_ground);
+}
+
+void Aircraft::prepare_turbulence_step(const Environment& env, const StateVector& x, Workspace& ws) const {
+  ws.lattice_field_held = false;
+  const TurbulenceFieldView& field = env.turbulence_field;
+  if (!lattice_ || !field) return;
+  const RigidBodyState s = RigidBody::read(body_slice_.data(x));
+  const Mat3 R_ned_body = s.q_ned_body.normalized().toRotationMatrix();
+  const Vec3 field_cg_ned = field.wind_ned_mps(s.pos_ned_m);
+  const auto& panels = lattice_->panels();
+  for (std::size_t q = 0; q < panels.size(); ++q) {
+    ws.lattice_field[q] =
+        R_ned_body.transpose() * (field.wind_ned_mps(s.pos_ned_m + R_ned_body * panels[q].control_point) - field_cg_ned);
+  }
+  ws.lattice_field_held = true;
 }
 
 void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x,
@@ -477,12 +493,14 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
   }
   // The gradient's wind at each control point goes to the lattice as its own input
   // (vortex_lattice.h: nine precomputed columns, not the n x n external part); a field's is
-  // read at each control point.
+  // read at each control point, or held from the step's start (prepare_turbulence_step).
   if (lattice_ && field) {
     const auto& panels = lattice_->panels();
     for (std::size_t q = 0; q < panels.size(); ++q) {
-      const Vec3& cp = panels[q].control_point;
-      ws.lattice_air[q] = R_ned_body.transpose() * (field.wind_ned_mps(s.pos_ned_m + R_ned_body * cp) - field_cg_ned);
+      ws.lattice_air[q] = ws.lattice_field_held ? ws.lattice_field[q]
+                                                : Vec3(R_ned_body.transpose() *
+                                                       (field.wind_ned_mps(s.pos_ned_m + R_ned_body * panels[q].control_point) -
+                                                        field_cg_ned));
       if (!lattice_external.empty()) ws.lattice_air[q] += lattice_external[q];
     }
     lattice_external = ws.lattice_air;

@@ -150,6 +150,10 @@ class Aircraft {
     std::vector<Slipstream> slipstreams;
     std::vector<Vec3> lattice_external;
     std::vector<Vec3> lattice_air;  // lattice_external plus a frozen field's part
+    // A frozen field's wind at each control point relative to the centre of gravity's, body
+    // axes, read at the step's start (prepare_turbulence_step) and held over its stages.
+    bool lattice_field_held = false;
+    std::vector<Vec3> lattice_field;
     std::vector<std::vector<Vec3>> rotor_external;
     std::vector<Vec3> element_pos;  // one rotor's blade elements, body axes
     // The per-step interference field (prepare_step): wakes frozen over one RK4 step,
@@ -186,7 +190,16 @@ class Aircraft {
   void derivative(const AircraftControls& c, const Environment& env, const StateVector& x,
                   StateVector& xdot, Workspace& ws, AircraftLoads* loads = nullptr) const;
   void prepare_step(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const;
-  static void clear_step(Workspace& ws) { ws.step_field_valid = false; }
+  static void clear_step(Workspace& ws) {
+    ws.step_field_valid = false;
+    ws.lattice_field_held = false;
+  }
+  // At each RK4 step's start (AircraftSystem::pre_step, whatever the interference's
+  // field_update): a frozen field's wind at the lattice's control points at x, held over
+  // the step, so the lattice's external part is solved once a step, not at every stage (the
+  // blade elements still read the field at each stage: they move by a blade's chord or
+  // more within a step). Without it (analysis) every derivative reads its own.
+  void prepare_turbulence_step(const Environment& env, const StateVector& x, Workspace& ws) const;
   // Every rotor's wake at this state, whichever interference classes are on: fills
   // ws.joints and ws.slipstreams (each wake keeps its SlipstreamInput). For tools.
   void wakes(const AircraftControls& c, const Environment& env, const StateVector& x, Workspace& ws) const;
@@ -234,6 +247,7 @@ struct AircraftSystem {
   void pre_step(const StateVector& x) const {
     const bool held = aircraft.params().interference.field_update == InterferenceParams::FieldUpdate::kFrame;
     if (frame_start || !held || !workspace.step_field_valid) aircraft.prepare_step(controls, environment, x, workspace);
+    aircraft.prepare_turbulence_step(environment, x, workspace);
   }
   void post_step(StateVector& x) const { RigidBody::normalize(aircraft.body_slice().data(x)); }
 };

@@ -210,7 +210,7 @@ void Simulation::restart(const StateVector& x0, const AircraftControls& u0) {
   // What the stepping workspace carries from one step to the next (the wing's ground image
   // reads the last circulations, aircraft.h) is primed from this state, so a reset flies as
   // a fresh start does, bit for bit.
-  ws_.step_field_valid = false;
+  Aircraft::clear_step(ws_);
   aircraft_.derivative(effective_, environment(x_), x_, xdot_, ws_);
 }
 

@@ -148,6 +148,68 @@ TEST(FieldTurbulence, EveryComponentReadsTheFieldWhereItIs) {
   }
 }
 
+// The simulation's step holds the field at the lattice's control points from the step's
+// start (Aircraft::prepare_turbulence_step) while the blades read it at every stage: one
+// 5 ms step at 60 m/s (0.3 m of flight in 0.5 m cells) against a step whose every stage
+// reads its own. The field's part of the step's velocity and rate changes differs by 0.6 %
+// and 3.3 % (bound 5 %).
+TEST(FieldTurbulence, TheLatticesFieldHeldOverAStepIsTheStagesOwnToAFewPercent) {
+  const Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml"));
+  TurbulenceFieldParams fp;
+  fp.form = TurbulenceForm::kVonKarman;
+  fp.scales = {20.0, 20.0, 20.0, 3.0, 3.0, 3.0};
+  fp.cells = {128, 32, 32};
+  fp.spacing_m = 0.5;
+  fp.line_cells = 1024;
+  fp.seed = 8;
+  const auto field = std::make_shared<const FrozenTurbulenceField>(fp);
+  TrimRequest r;
+  r.airspeed_mps = 60.0;
+  r.altitude_m = 500.0;
+  r.tilt_rad = a.params().scheduled_tilt_rad(60.0);
+  r.rotor_speed_radps = 100.0;
+  const TrimResult t = trim_level_flight(a, r);
+  ASSERT_TRUE(t.converged);
+  const Vec3 cg = RigidBody::read(a.body_slice().data(t.state)).pos_ned_m;
+  Environment env;
+  env.turbulence_field.field = field;
+  env.turbulence_field.reference_wind_ned_mps = env.turbulence_field.wind_ned_mps(cg);
+  env.wind_ned_mps = env.turbulence_field.reference_wind_ned_mps;
+  struct PerStage {  // no pre_step: each stage reads the field itself
+    const Aircraft& a;
+    const AircraftControls& c;
+    Environment env;
+    Aircraft::Workspace& ws;
+    void derivative(double, const StateVector& x, StateVector& xd) const { a.derivative(c, env, x, xd, ws); }
+  };
+  struct LatticeHeld : PerStage {  // only the lattice's field held from the step's start
+    void pre_step(const StateVector& x) const { a.prepare_turbulence_step(env, x, ws); }
+  };
+  // The field's part of the step, each way (the simulation's step also holds the wakes: the
+  // same step in uniform air is taken off each).
+  Environment calm;
+  calm.wind_ned_mps = env.wind_ned_mps;
+  auto ws1 = a.make_workspace(), ws2 = a.make_workspace(), ws3 = a.make_workspace(), ws4 = a.make_workspace();
+  Rk4 rk(a.state_size());
+  StateVector held = t.state, held_calm = t.state, stage = t.state, stage_calm = t.state;
+  rk.step(LatticeHeld{{a, t.controls, env, ws1}}, 0.0, 0.005, held);
+  rk.step(LatticeHeld{{a, t.controls, calm, ws2}}, 0.0, 0.005, held_calm);
+  rk.step(PerStage{a, t.controls, env, ws3}, 0.0, 0.005, stage);
+  rk.step(PerStage{a, t.controls, calm, ws4}, 0.0, 0.005, stage_calm);
+  const auto vel = [&](const StateVector& x) { return RigidBody::read(a.body_slice().data(x)).vel_body_mps; };
+  const auto rate = [&](const StateVector& x) { return RigidBody::read(a.body_slice().data(x)).omega_body_radps; };
+  const Vec3 v_held = vel(held) - vel(held_calm), v_stage = vel(stage) - vel(stage_calm);
+  const Vec3 q_held = rate(held) - rate(held_calm), q_stage = rate(stage) - rate(stage_calm);
+  const double dv = (v_held - v_stage).norm(), v_field = v_stage.norm();
+  const double dq = (q_held - q_stage).norm(), q_field = q_stage.norm();
+  std::printf("  the field's part of one step: velocity %.2e m/s (held - per stage %.2e), rate %.2e rad/s (%.2e)\n",
+              v_field, dv, q_field, dq);
+  EXPECT_GT(v_field, 1e-4);
+  EXPECT_GT(q_field, 1e-4);
+  EXPECT_LT(dv, 0.05 * v_field);
+  EXPECT_LT(dq, 0.05 * q_field);
+}
+
 const std::string kBlock =
     "turbulence:\n"
     "    model: von_karman\n"
