@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <mutex>
@@ -61,7 +62,9 @@ double last_height_m(const std::string& csv) {
   const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
   std::vector<double> cols;
   std::stringstream ss(last);
-  for (std::string c; std::getline(ss, c, ',');) cols.push_back(std::stod(c));
+  // strtod, not stod: a state at rest decays to subnormal numbers (2.5e-323), which stod
+  // refuses as out of range.
+  for (std::string c; std::getline(ss, c, ',');) cols.push_back(std::strtod(c.c_str(), nullptr));
   return -cols.at(4);  // d_m
 }
 
@@ -87,7 +90,8 @@ TEST(Arbitration, TheStandbyTakesOverWhenThePrimaryDiesAndTheHopLands) {
   }
   test::Process sim({EVTOL_SIM_EXE, "--scenario", kSource + "/config/scenarios/paper_ground.yaml", "--mode", "lockstep",
                      "--domain", std::to_string(test::test_domain()), "--state-log", (dir / "state.csv").string(),
-                     "--frames", "3000"},
+                     "--frames", "4500"},  // 90 s: the hop lands by about 45 s, later when the takeover
+                                           // leaves it drifting (the landing waits for the drift)
                     (dir / "sim.log").string());
   const auto until = [&](auto pred, double s) { return status_until(status, pred, s); };
   // In the air (the hop climbs to 10 m and hovers): the primary owns the commands.

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,8 @@ struct Csv {
     ADD_FAILURE() << "no column " << name;
     return 0;
   }
-  double num(std::size_t row, int c) const { return std::stod(rows[row][static_cast<std::size_t>(c)]); }
+  // strtod, not stod: a state at rest decays to subnormal numbers, which stod refuses.
+  double num(std::size_t row, int c) const { return std::strtod(rows[row][static_cast<std::size_t>(c)].c_str(), nullptr); }
 };
 
 Csv read_csv(const std::string& path) {

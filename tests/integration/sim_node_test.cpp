@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -258,7 +259,7 @@ TEST_F(SimNodeTest, LockstepRunsAreBitIdentical) {
   const std::string last = logs[0].substr(logs[0].rfind('\n', logs[0].size() - 2) + 1);
   std::vector<double> cols;
   std::stringstream ss(last);
-  for (std::string c; std::getline(ss, c, ',');) cols.push_back(std::stod(c));
+  for (std::string c; std::getline(ss, c, ',');) cols.push_back(std::strtod(c.c_str(), nullptr));  // strtod: subnormals at rest
   EXPECT_LT(cols[4], -5.0) << "climbed above 5 m";  // d_m
   EXPECT_EQ(logs[0], logs[1]);
 }
