@@ -15,6 +15,8 @@ add_library(sim_core
   components/annular_inflow.cpp
   components/pitt_peters_inflow.cpp
   components/rotor.cpp
+  components/blade_row_avx2.cpp
+  aero/packed_section_tables.cpp
   components/ground_effect.cpp
   components/vortex_lattice.cpp
   components/tilt_joint.cpp

@@ -22,6 +22,7 @@ evtol_gtest(unit_tests
   unit/airfoil_table_test.cpp
   unit/pitt_peters_inflow_test.cpp
   unit/rotor_test.cpp
+  unit/blade_row_test.cpp
   unit/rotor_config_test.cpp
   unit/rotor_hinges_test.cpp
   unit/no_allocation_test.cpp

@@ -66,6 +66,13 @@ class AirfoilTable {
   const std::string& name() const { return name_; }
   const std::vector<double>& machs() const { return machs_; }
   const std::vector<double>& reynolds() const { return reynolds_; }
+  // The alpha grid: alpha_count() angles -pi + i kGridStep_rad, i = 0 .. alpha_count() - 1.
+  int alpha_count() const { return n_alpha_; }
+  // The coefficients at grid angle i (0 <= i < alpha_count()), interpolated and clamped in
+  // Mach and Reynolds as lookup() does (packed_section_tables.h resamples with it).
+  SectionCoefficients at_grid_angle(int i, double mach, double reynolds) const noexcept {
+    return at_grid(i, mach, reynolds);
+  }
 
  private:
   AirfoilTable() = default;

@@ -43,13 +43,18 @@ class PrandtlTipLoss {
   // The closed form, for the table and the tests.
   static double exact(double f) { return (2.0 / kPi) * std::acos(std::exp(-f)); }
 
- private:
   static constexpr double kInvStep = 128.0;  // s step 1/128
   // sqrt(12) * 128 = 443.4: 444 intervals reach past s = sqrt(12).
   static constexpr int kIntervals = 444;
+  // The nodes as consecutive pairs g(s_i), h g'(s_i), i = 0 .. kIntervals (the vectorised
+  // blade loop, blade_row_avx2.cpp, reads node i and i + 1 as four doubles).
+  static const double* node_data() noexcept { return &table()[0].g; }
+
+ private:
   struct Node {
     double g, slope;  // g(s_i) and h g'(s_i)
   };
+  static_assert(sizeof(Node) == 2 * sizeof(double));
   static const std::array<Node, kIntervals + 1>& table() noexcept {
     static const std::array<Node, kIntervals + 1> t = [] {
       std::array<Node, kIntervals + 1> n{};

@@ -128,6 +128,10 @@ class Aircraft {
   int rotor_count() const { return static_cast<int>(rotors_.size()); }
   int control_surface_count() const { return lattice_ ? lattice_->control_count() : 0; }
   const Rotor& rotor(int i) const { return rotors_[static_cast<std::size_t>(i)]; }
+  // Every rotor's blade loop (Rotor::use_blade_loop; the benchmarks compare the two).
+  void use_blade_loop(BladeLoop loop) {
+    for (Rotor& r : rotors_) r.use_blade_loop(loop);
+  }
   StateSlice body_slice() const { return body_slice_; }
   StateSlice rotor_slice(int i) const { return rotor_slices_[static_cast<std::size_t>(i)]; }
   StateSlice joint_slice(int i) const { return joint_slices_[static_cast<std::size_t>(i)]; }

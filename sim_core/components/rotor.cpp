@@ -1,5 +1,6 @@
 #include "sim_core/components/rotor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -61,6 +62,50 @@ Rotor::Rotor(RotorParams params) : params_(std::move(params)) {
   double area = 0.0;
   for (double a : annulus_area_) area += a;
   for (double a : annulus_area_) annulus_weight_.push_back(a / area);
+
+  // The vectorised row's element arrays and the sections on one grid (blade_row.h).
+  std::vector<const AirfoilTable*> distinct;
+  std::vector<int> table_of_element;
+  for (const auto& t : element_tables_) {
+    const auto it = std::find(distinct.begin(), distinct.end(), t.get());
+    table_of_element.push_back(static_cast<int>(it - distinct.begin()));
+    if (it == distinct.end()) distinct.push_back(t.get());
+  }
+  packed_tables_ = PackedSectionTables(distinct);
+  const int ne = element_count();
+  row_.count = ne;
+  row_.padded = (ne + kBladeRowLanes - 1) / kBladeRowLanes * kBladeRowLanes;
+  for (auto* a : {&row_.r_m, &row_.chord_m, &row_.dr_m, &row_.pitch_rad, &row_.tip_exponent, &row_.annulus_area,
+                  &row_.lane_real}) {
+    a->resize(row_.padded);
+  }
+  row_.table_node.resize(row_.padded);
+  for (int j = 0; j < ne; ++j) {
+    const BladeElement& el = params_.elements[static_cast<std::size_t>(j)];
+    row_.r_m[j] = el.r_m;
+    row_.chord_m[j] = el.chord_m;
+    row_.dr_m[j] = el.dr_m;
+    row_.pitch_rad[j] = el.pitch_rad;
+    row_.tip_exponent[j] = tip_exponent_[static_cast<std::size_t>(j)];
+    row_.annulus_area[j] = annulus_area_[static_cast<std::size_t>(j)];
+    row_.lane_real[j] = 1.0;
+    row_.table_node[j] = table_of_element[static_cast<std::size_t>(j)] * packed_tables_.table_stride();
+  }
+  blade_loop_ = blade_row_avx2_available() ? BladeLoop::kAvx2 : BladeLoop::kScalar;
+}
+
+bool Rotor::blade_row_avx2_available() const {
+  return blade_row_avx2_supported() && packed_tables_.machs().size() <= kBladeRowMaxLevels &&
+         packed_tables_.reynolds().size() <= kBladeRowMaxLevels;
+}
+
+void Rotor::use_blade_loop(BladeLoop loop) {
+  if (loop == BladeLoop::kAvx2 && !blade_row_avx2_available()) {
+    throw std::invalid_argument("rotor '" + params_.name +
+                                "': no vectorised blade loop: the CPU has no AVX2 and FMA, or the sections have more than " +
+                                std::to_string(kBladeRowMaxLevels) + " Mach or Reynolds levels");
+  }
+  blade_loop_ = loop;
 }
 
 void Rotor::write_uniform_inflow(const InflowState& s, double* x) const {
@@ -121,7 +166,40 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
     const double ut0 = -u0.dot(e_t), ut1 = -u1.dot(e_t);
     const double up0 = u0.z(), up1 = u1.z();
     double sum_ft = 0.0, sum_fn = 0.0, sum_rft = 0.0, sum_rfn = 0.0, sum_m = 0.0;
-    for (int j = 0; j < ne; ++j) {
+    if (blade_loop_ == BladeLoop::kAvx2) {
+      // The same row, four elements per instruction (blade_row.h).
+      alignas(32) double ext_t[kMaxElements], ext_z[kMaxElements];
+      BladeRowInput row{ut0, ut1, up0, up1};
+      if (annular) {
+        row.up_extra = ann.up_extra;
+        row.ut_extra = ann.ut_extra;
+      }
+      if (has_ext) {
+        for (int j = 0; j < row_.padded; ++j) {
+          const Vec3 e = j < ne ? in.vel_external_hub_mps[static_cast<std::size_t>(k * ne + j)] : Vec3::Zero();
+          ext_t[j] = e.x() * e_t.x() + e.y() * e_t.y();
+          ext_z[j] = e.z();
+        }
+        row.ext_t = ext_t;
+        row.ext_z = ext_z;
+      }
+      row.collective_rad = in.collective_rad;
+      row.inv_speed_of_sound = inv_a;
+      row.rho_over_mu = rho_over_mu;
+      row.half_rho = half_rho;
+      row.inv_blades = 1.0 / b;
+      row.prandtl = params_.tip_loss == TipLossModel::kPrandtl;
+      const AnnulusRow ann_row = annular ? AnnulusRow{ann.thrust, ann.torque, ann.tip} : AnnulusRow{};
+      BladeRowSums sums;
+      blade_row_avx2(row_, packed_tables_, row, ann_row, sums);
+      sum_ft = sums.ft;
+      sum_fn = sums.fn;
+      sum_rft = sums.rft;
+      sum_rfn = sums.rfn;
+      sum_m = sums.m;
+      area_fraction += sums.area;
+    }
+    for (int j = 0; j < ne && blade_loop_ == BladeLoop::kScalar; ++j) {
       const std::size_t ju = static_cast<std::size_t>(j);
       const BladeElement& el = params_.elements[ju];
       double ut = ut0 + el.r_m * ut1, up = up0 + el.r_m * up1;
@@ -231,13 +309,14 @@ void Rotor::evaluate(const RotorInput& in, const double* x, RotorOutput& out,
   const int n_ann = annulus_count();
   const double* lambda_ann = x + annulus_offset();
   const double* swirl_ann = x + swirl_offset();
-  double up_extra[kMaxElements], ut_extra[kMaxElements], ann_thrust[kMaxElements], ann_torque[kMaxElements],
-      ann_tip[kMaxElements];
+  alignas(32) double up_extra[kMaxElements], ut_extra[kMaxElements], ann_thrust[kMaxElements],
+      ann_torque[kMaxElements], ann_tip[kMaxElements];
   AnnulusSums ann;
   if (n_ann > 0) {
-    for (int j = 0; j < n_ann; ++j) {
-      up_extra[j] = (1.0 - in.ground_inflow_factor) * (lambda_ann[j] - st.inflow.l0) * tip_speed;
-      ut_extra[j] = swirl_ann[j] * tip_speed;
+    // Up to the vectorised row's padded length: its padding reads zeros and adds nothing.
+    for (int j = 0; j < row_.padded; ++j) {
+      up_extra[j] = j < n_ann ? (1.0 - in.ground_inflow_factor) * (lambda_ann[j] - st.inflow.l0) * tip_speed : 0.0;
+      ut_extra[j] = j < n_ann ? swirl_ann[j] * tip_speed : 0.0;
       ann_thrust[j] = 0.0;
       ann_torque[j] = 0.0;
       ann_tip[j] = 0.0;

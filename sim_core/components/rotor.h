@@ -82,6 +82,8 @@
 #include <vector>
 
 #include "sim_core/aero/airfoil_table.h"
+#include "sim_core/aero/packed_section_tables.h"
+#include "sim_core/components/blade_row.h"
 #include "sim_core/components/pitt_peters_inflow.h"
 #include "sim_core/math/frames.h"
 
@@ -90,6 +92,9 @@ namespace evtol {
 enum class RotationDirection { kCounterClockwise = 1, kClockwise = -1 };
 enum class TipLossModel { kNone, kPrandtl };
 enum class InflowModel { kAnnular, kPittPeters };
+// The rigid hub's blade loop: the scalar reference or the AVX2 row (blade_row.h), equal to
+// rounding. A rotor runs AVX2 where the CPU has it.
+enum class BladeLoop { kScalar, kAvx2 };
 
 inline constexpr double kSeaLevelViscosity_pas = 1.7894e-5;
 
@@ -216,6 +221,13 @@ class Rotor {
   // is not null. Const and allocation-free: RK4 calls it four times per step.
   void evaluate(const RotorInput& in, const double* x, RotorOutput& out, double* xdot) const;
 
+  BladeLoop blade_loop() const { return blade_loop_; }
+  // Throws std::invalid_argument for kAvx2 on a CPU without AVX2 and FMA (or sections with
+  // more than kBladeRowMaxLevels Mach or Reynolds levels). Hinged blades always run the
+  // scalar loop.
+  void use_blade_loop(BladeLoop loop);
+  bool blade_row_avx2_available() const;
+
   // Blade-element position in the hub frame (for the interference model).
   Vec3 element_position_hub(int blade, int element, double azimuth_rad) const;
 
@@ -257,6 +269,10 @@ class Rotor {
   std::vector<double> annulus_area_;    // a_j
   std::vector<double> annulus_x_;       // r_j / R
   double pitch_ref_rad_ = 0.0;                 // built-in pitch at 0.75 R
+  // The vectorised row's element arrays and the rotor's sections on one grid.
+  BladeRowElements row_;
+  PackedSectionTables packed_tables_;
+  BladeLoop blade_loop_ = BladeLoop::kScalar;
 };
 
 }  // namespace evtol

@@ -34,6 +34,7 @@ class Simulation {
 
   const Scenario& scenario() const { return scenario_; }
   const Aircraft& aircraft() const { return aircraft_; }
+  void use_blade_loop(BladeLoop loop) { aircraft_.use_blade_loop(loop); }
 
   // Back to the scenario's initial condition at frame 0 (sensor noise restarts from
   // its seed; every fault is cleared), or to steady level flight at a trim point

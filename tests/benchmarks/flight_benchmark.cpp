@@ -22,9 +22,10 @@
 // Instructions: tools/bench/flight_instructions.sh, which runs this under callgrind with
 // instrumentation only over the timed frames (the client requests below; no-ops outside
 // valgrind) and the controller's step left out.
-//   build/tests/flight_benchmark
+//   build/tests/flight_benchmark      (EVTOL_BLADE_LOOP=scalar: the rotors' scalar blade loop)
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -67,7 +68,14 @@ struct Flight {
   fcs::Mode mode = fcs::Mode::kOnGround;
   double mode_since_s = 0.0;
   bool flown = false;  // has been in a mode past the take-off
-  Flight() { write_state_log_header(log, sim.aircraft()); }
+  Flight() {
+    // EVTOL_BLADE_LOOP=scalar: the rotors' scalar blade loop (the AVX2 row otherwise, where
+    // the CPU has it), for the before/after of docs/performance.md.
+    if (const char* loop = std::getenv("EVTOL_BLADE_LOOP"); loop != nullptr && std::string(loop) == "scalar") {
+      sim.use_blade_loop(BladeLoop::kScalar);
+    }
+    write_state_log_header(log, sim.aircraft());
+  }
   ~Flight() { std::fclose(log); }
   double time_s() const { return static_cast<double>(sim.time_ns()) * 1e-9; }
 

@@ -3,7 +3,9 @@
 //   valgrind --tool=callgrind build/tests/rotor_benchmark --benchmark_filter=RotorEvaluate
 //       --benchmark_min_time=0.01   (instruction counts, repeatable on a noisy machine)
 
+#include <cstdlib>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -17,6 +19,14 @@
 
 namespace evtol {
 namespace {
+
+// The aircraft benchmarks' blade loop: EVTOL_BLADE_LOOP=scalar for the scalar loop, else the
+// rotor's own choice (AVX2 where the CPU has it).
+BladeLoop blade_loop_from_environment() {
+  const char* loop = std::getenv("EVTOL_BLADE_LOOP");
+  if (loop != nullptr && std::string(loop) == "scalar") return BladeLoop::kScalar;
+  return blade_row_avx2_supported() ? BladeLoop::kAvx2 : BladeLoop::kScalar;
+}
 
 const RotorParams& paper_rotor() {
   static const RotorParams p =
@@ -38,8 +48,14 @@ RotorInput transition_input() {
 // One evaluation of the paper's rotor: 5 blades x 18 elements, loads and the
 // inflow derivative (what RK4 calls four times per 5 ms step, six rotors).
 // Argument 1: with an external velocity per element (the interference hook in use).
+// Argument 2: the blade loop, 0 scalar, 1 AVX2 (blade_row.h; skipped where the CPU has none).
 void RotorEvaluate(benchmark::State& state) {
-  const Rotor rotor(paper_rotor());
+  Rotor rotor(paper_rotor());
+  if (state.range(1) == 1 && !blade_row_avx2_supported()) {
+    state.SkipWithError("no AVX2 and FMA on this CPU");
+    return;
+  }
+  rotor.use_blade_loop(state.range(1) == 1 ? BladeLoop::kAvx2 : BladeLoop::kScalar);
   RotorInput in = transition_input();
   std::vector<Vec3> ext(5 * 18, Vec3(0.0, 0.0, 3.0));
   if (state.range(0) == 1) in.vel_external_hub_mps = ext;
@@ -55,9 +71,9 @@ void RotorEvaluate(benchmark::State& state) {
   }
   state.counters["elements"] = 5 * 18;
 }
-BENCHMARK(RotorEvaluate)->Arg(0)->Arg(1);
+BENCHMARK(RotorEvaluate)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1});
 // Fixed count for callgrind: instructions per evaluation = Ir(evaluate) / 20000.
-BENCHMARK(RotorEvaluate)->Arg(0)->Iterations(20000);
+BENCHMARK(RotorEvaluate)->Args({0, 0})->Args({0, 1})->Iterations(20000);
 
 // Six rotors through one 20 ms frame: 4 RK4 steps of 5 ms = 16 evaluations each.
 void SixRotorsOneFrame(benchmark::State& state) {
@@ -153,7 +169,8 @@ void PaperAircraftFrame(benchmark::State& state) {
   p.interference.propeller_wing = (bits & 1) != 0;
   p.interference.propeller_tail = (bits & 2) != 0;
   p.interference.propeller_propeller = (bits & 4) != 0;
-  const Aircraft a(p);
+  Aircraft a(p);
+  a.use_blade_loop(blade_loop_from_environment());
   AircraftControls c = a.make_controls();
   StateVector x = StateVector::Zero(a.state_size());
   RigidBodyState s;
@@ -204,7 +221,8 @@ BENCHMARK(PaperAircraftFrame)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Arg(15)->
 // powertrain's dynamics with the throttle bus solve (powertrain.cpp); arg 0: the rotors held
 // at their speed (Workspace::ideal_governor), for the powertrain's share.
 void Px4QuadSample(benchmark::State& state) {
-  const Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/quad_tiltrotor_px4.yaml"));
+  Aircraft a(load_aircraft_file(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/quad_tiltrotor_px4.yaml"));
+  a.use_blade_loop(blade_loop_from_environment());
   AircraftControls c = a.make_controls();
   StateVector x = StateVector::Zero(a.state_size());
   RigidBodyState s;
