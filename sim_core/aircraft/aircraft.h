@@ -128,9 +128,12 @@ class Aircraft {
   int rotor_count() const { return static_cast<int>(rotors_.size()); }
   int control_surface_count() const { return lattice_ ? lattice_->control_count() : 0; }
   const Rotor& rotor(int i) const { return rotors_[static_cast<std::size_t>(i)]; }
-  // Every rotor's blade loop (Rotor::use_blade_loop; the benchmarks compare the two).
+  // The rotors' blade loop (Rotor::use_blade_loop; the benchmarks compare the two): kAvx2
+  // for each rotor that can run it.
   void use_blade_loop(BladeLoop loop) {
-    for (Rotor& r : rotors_) r.use_blade_loop(loop);
+    for (Rotor& r : rotors_) {
+      if (loop == BladeLoop::kScalar || r.blade_row_avx2_available()) r.use_blade_loop(loop);
+    }
   }
   StateSlice body_slice() const { return body_slice_; }
   StateSlice rotor_slice(int i) const { return rotor_slices_[static_cast<std::size_t>(i)]; }

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim_core/aero/packed_section_tables.h"
@@ -33,6 +34,15 @@ class AlignedBuffer {
  public:
   AlignedBuffer() = default;
   AlignedBuffer(const AlignedBuffer& o) { *this = o; }
+  // A moved vector keeps its heap block, so the aligned pointer stays valid.
+  AlignedBuffer(AlignedBuffer&& o) noexcept
+      : storage_(std::move(o.storage_)), data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
+  AlignedBuffer& operator=(AlignedBuffer&& o) noexcept {
+    storage_ = std::move(o.storage_);
+    data_ = std::exchange(o.data_, nullptr);
+    size_ = std::exchange(o.size_, 0);
+    return *this;
+  }
   AlignedBuffer& operator=(const AlignedBuffer& o) {
     if (this != &o) {
       resize(o.size_);

@@ -2,9 +2,11 @@
 // the target pragma are compiled for AVX2 and FMA, the rest of the build for the baseline
 // x86-64 (a file-wide -mavx2 would also compile the inline library functions it
 // instantiates for AVX2, and the linker may keep those copies for every caller). Rotor
-// calls it only where blade_row_avx2_supported() says the CPU has both.
+// calls it only where blade_row_avx2_supported() says the CPU has both (never off x86-64).
 
+#if defined(__x86_64__)
 #include <immintrin.h>
+#endif
 
 #include <cstdint>
 
@@ -14,6 +16,12 @@
 #include "sim_core/math/units.h"
 
 namespace evtol {
+
+#if !defined(__x86_64__)
+bool blade_row_avx2_supported() noexcept { return false; }
+void blade_row_avx2(const BladeRowElements&, const PackedSectionTables&, const BladeRowInput&, const AnnulusRow&,
+                    BladeRowSums&) noexcept {}
+#else
 
 bool blade_row_avx2_supported() noexcept {
   static const bool ok = [] {
@@ -88,7 +96,10 @@ struct Levels {
       scale = _mm256_blendv_pd(scale, inv[l], above);
     }
     const V w = _mm256_mul_pd(_mm256_sub_pd(x_v, base), scale);
-    return {index, _mm256_min_pd(_mm256_max_pd(w, _mm256_setzero_pd()), splat(1.0))};
+    // max/min return their second operand when one is NaN: this order keeps a NaN weight
+    // (a NaN speed of sound), so that the loads come out NaN as in the scalar loop; the
+    // index, from comparisons, stays a valid one.
+    return {index, _mm256_min_pd(splat(1.0), _mm256_max_pd(_mm256_setzero_pd(), w))};
   }
 };
 
@@ -175,6 +186,8 @@ void blade_row_avx2(const BladeRowElements& el, const PackedSectionTables& table
     // The section table: alpha wrapped to [-pi, pi) and its grid index (AirfoilTable::lookup).
     V alpha = _mm256_sub_pd(_mm256_add_pd(collective, _mm256_load_pd(pitch_rad + j)),
                             atan2_v(up, ut));
+    // (Exact for any angle a flight meets; beyond about 1e15 rad the product is inexact,
+    // where std::remainder is not: no physical state.)
     const V turns = _mm256_floor_pd(_mm256_mul_pd(_mm256_add_pd(alpha, splat(kPi)), splat(0.5 / kPi)));
     alpha = _mm256_fnmadd_pd(turns, splat(2.0 * kPi), alpha);
     V u = _mm256_mul_pd(_mm256_add_pd(alpha, splat(kPi)), splat(1.0 / AirfoilTable::kGridStep_rad));
@@ -264,5 +277,6 @@ void blade_row_avx2(const BladeRowElements& el, const PackedSectionTables& table
 }
 
 #pragma GCC pop_options
+#endif  // __x86_64__
 
 }  // namespace evtol

@@ -95,14 +95,16 @@ Rotor::Rotor(RotorParams params) : params_(std::move(params)) {
 }
 
 bool Rotor::blade_row_avx2_available() const {
-  return blade_row_avx2_supported() && packed_tables_.machs().size() <= kBladeRowMaxLevels &&
+  return blade_row_avx2_supported() && params_.hinges.states_per_blade() == 0 &&
+         packed_tables_.machs().size() <= kBladeRowMaxLevels &&
          packed_tables_.reynolds().size() <= kBladeRowMaxLevels;
 }
 
 void Rotor::use_blade_loop(BladeLoop loop) {
   if (loop == BladeLoop::kAvx2 && !blade_row_avx2_available()) {
     throw std::invalid_argument("rotor '" + params_.name +
-                                "': no vectorised blade loop: the CPU has no AVX2 and FMA, or the sections have more than " +
+                                "': no vectorised blade loop: the CPU has no AVX2 and FMA, the blades are hinged, or the "
+                                "sections have more than " +
                                 std::to_string(kBladeRowMaxLevels) + " Mach or Reynolds levels");
   }
   blade_loop_ = loop;

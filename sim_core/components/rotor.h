@@ -222,9 +222,9 @@ class Rotor {
   void evaluate(const RotorInput& in, const double* x, RotorOutput& out, double* xdot) const;
 
   BladeLoop blade_loop() const { return blade_loop_; }
-  // Throws std::invalid_argument for kAvx2 on a CPU without AVX2 and FMA (or sections with
-  // more than kBladeRowMaxLevels Mach or Reynolds levels). Hinged blades always run the
-  // scalar loop.
+  // Throws std::invalid_argument for kAvx2 on a CPU without AVX2 and FMA, for hinged blades
+  // (they run the scalar loop) or sections with more than kBladeRowMaxLevels Mach or
+  // Reynolds levels.
   void use_blade_loop(BladeLoop loop);
   bool blade_row_avx2_available() const;
 

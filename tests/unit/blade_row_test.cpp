@@ -3,12 +3,15 @@
 // windmilling, a stopped rotor, external velocities, ground effect, every shipped rotor's
 // sections (one and several Reynolds numbers, blended stations), both inflow models and tip
 // losses. The two differ by rounding only (fused multiply-adds, the order of the sums, the
-// packed tables' interpolation): the bound below is 1e-13 of the load's scale (seen: 9e-16
-// to 3e-15).
+// packed tables' interpolation): the bound below is 1e-12 of the load's scale (seen here:
+// 1e-16 to 8e-15; a review's 3000 random states per rotor reached 1.6e-13, in hub moments
+// much larger than force x R).
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -112,7 +115,7 @@ void expect_rows_agree(const Rotor& rotor, const std::string& name) {
     }
     const double err = std::max({df, dm, dt, da, dx / std::max(xs, 1.0)});
     worst = std::max(worst, err);
-    EXPECT_LT(err, 1e-13) << name << ", " << c.what << ": force " << df << ", moment " << dm << ", torque " << dt
+    EXPECT_LT(err, 1e-12) << name << ", " << c.what << ": force " << df << ", moment " << dm << ", torque " << dt
                           << ", area " << da << ", state rates " << dx;
     EXPECT_TRUE(std::isfinite(v.out.thrust_n)) << name << ", " << c.what;
   }
@@ -121,7 +124,8 @@ void expect_rows_agree(const Rotor& rotor, const std::string& name) {
 
 TEST(BladeRow, TheVectorisedRowIsTheScalarLoopToRounding) {
   if (!blade_row_avx2_supported()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
-  for (const char* file : {"paper_rotor", "atb_like", "gws_5x4.3", "apce_10x7", "knight_hefner", "prowim_propeller"}) {
+  for (const char* file : {"paper_rotor", "atb_like", "gws_5x4.3", "apce_10x7", "apcsf_10x4.7", "apcsf_10x7",
+                           "knight_hefner", "prowim_propeller"}) {
     const RotorParams p = load_rotor_file(test::source_path(std::string("config/rotors/") + file + ".yaml"));
     expect_rows_agree(Rotor(p), file);
     RotorParams pp = p;  // the 3-state inflow, where F also scales the lift
@@ -153,20 +157,58 @@ TEST(BladeRow, RunsAreBitForBitRepeatable) {
   }
 }
 
+// A NaN anywhere in what the row reads reaches the loads, as in the scalar loop: the
+// divergence guard (sim/divergence_guard.h) must see it.
 TEST(BladeRow, ANaNReachesTheLoadsAsInTheScalarLoop) {
   if (!blade_row_avx2_supported()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
   const Rotor rotor(load_rotor_file(test::source_path("config/rotors/paper_rotor.yaml")));
-  Case c = cases(rotor).front();
-  c.in.vel_hub_mps.x() = std::nan("");
-  EXPECT_TRUE(std::isnan(run(rotor, c, BladeLoop::kScalar).out.thrust_n));
-  EXPECT_TRUE(std::isnan(run(rotor, c, BladeLoop::kAvx2).out.thrust_n));
+  const std::vector<Case> all = cases(rotor);
+  const Case& ext = all[8];  // the one with external velocities
+  ASSERT_FALSE(ext.ext.empty());
+  std::vector<Case> bad(5, all.front());
+  bad[0].in.vel_hub_mps.x() = std::nan("");
+  bad[1].in.speed_of_sound_mps = std::nan("");
+  bad[2].in.collective_rad = std::nan("");
+  bad[3] = ext;
+  bad[3].ext[7].z() = std::nan("");  // one element of one blade
+  bad[4].x[static_cast<std::size_t>(rotor.annulus_offset() + 5)] = std::nan("");  // one annulus
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const bool scalar_nan = std::isnan(run(rotor, bad[i], BladeLoop::kScalar).out.thrust_n);
+    EXPECT_EQ(std::isnan(run(rotor, bad[i], BladeLoop::kAvx2).out.thrust_n), scalar_nan) << i;
+    // A NaN angle of attack is the one both loops take to the table's first angle
+    // (AirfoilTable::lookup clamps its index): a NaN collective is what the command
+    // check refuses (idl/contract/command_limits.cpp: not finite).
+    EXPECT_EQ(scalar_nan, i != 2) << i;
+  }
 }
 
-TEST(BladeRow, AHingedRotorKeepsTheScalarLoop) {
-  const Rotor rotor(load_rotor_file(test::source_path("config/rotors/hinged_example.yaml")));
-  Rotor r = rotor;
-  EXPECT_NO_THROW(r.use_blade_loop(BladeLoop::kScalar));
-  EXPECT_EQ(r.blade_loop(), BladeLoop::kScalar);
+TEST(BladeRow, AHingedRotorRunsTheScalarLoop) {
+  Rotor rotor(load_rotor_file(test::source_path("config/rotors/hinged_example.yaml")));
+  EXPECT_EQ(rotor.blade_loop(), BladeLoop::kScalar);
+  EXPECT_FALSE(rotor.blade_row_avx2_available());
+  EXPECT_THROW(rotor.use_blade_loop(BladeLoop::kAvx2), std::invalid_argument);
+}
+
+// More Mach levels than the row holds: the rotor keeps the scalar loop.
+TEST(BladeRow, SectionsWithMoreLevelsThanTheRowHoldsRunTheScalarLoop) {
+  PolarData base;
+  for (int i = -20; i <= 20; ++i) {
+    base.alpha_rad.push_back(deg_to_rad(i));
+    base.cl.push_back(0.1 * i);
+    base.cd.push_back(0.01);
+    base.cm.push_back(0.0);
+  }
+  std::vector<PolarData> polars;
+  for (int m = 0; m <= kBladeRowMaxLevels; ++m) {
+    PolarData p = base;
+    p.mach = 0.02 * m;
+    p.reynolds = 1e6;
+    polars.push_back(p);
+  }
+  auto table = std::make_shared<const AirfoilTable>("many Machs", polars, PostStallParams{6.0});
+  Rotor rotor(test::uniform_rotor(3, 1.0, 0.2, 0.1, 12, 0.0, table));
+  EXPECT_EQ(rotor.blade_loop(), BladeLoop::kScalar);
+  EXPECT_THROW(rotor.use_blade_loop(BladeLoop::kAvx2), std::invalid_argument);
 }
 
 }  // namespace
