@@ -12,6 +12,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Unity batches: each target's sources compile eight to a translation unit, so the heavy
+# headers (Eigen, Fast DDS, gtest, yaml-cpp) are parsed once per batch, not once per file;
+# a fresh build takes about half the time (docs/testing.md). Off: every file on its own, as
+# tools/build_types.sh also builds, so a file that leans on its batch's includes shows.
+option(EVTOL_UNITY_BUILD "Compile each target's sources in batches of eight" ON)
+set(CMAKE_UNITY_BUILD ${EVTOL_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 # Warnings are errors for developers and CI (the CI environment variable, set by .ci/run and
 # by most CI services, or -DEVTOL_WERROR=ON), never in a user's build: a new compiler's
 # false positive must not stop someone building a release.

@@ -14,8 +14,6 @@ double horizontal_heading(const Quat& q_ned_body, const Vec3& field_body) {
   return std::atan2(n.y(), n.x());
 }
 
-double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
-
 }  // namespace
 
 Estimator::Estimator(const EstimatorParams& p, double initial_height_m, std::optional<double> home_altitude_msl_m)

@@ -11,8 +11,6 @@
 namespace evtol::fcs {
 namespace {
 
-double wrap_pi(double a) { return std::remainder(a, 2.0 * kPi); }
-
 // How much the tail's damping is trusted at an airspeed: none below 20 m/s, all from 40.
 double fw_surface_weight(double airspeed_mps) { return std::clamp((airspeed_mps - 20.0) / 20.0, 0.0, 1.0); }
 

@@ -2,6 +2,8 @@
 # Before a release: builds every CMake build type with GCC and with Clang, warnings as
 # errors, each in a folder of its own (build-types/<compiler>-<type>/), and reports which
 # passed. Tests are not run (deploy/run_tests.sh tests the default configuration).
+# Debug builds compile every file on its own (-DEVTOL_UNITY_BUILD=OFF), so a file that
+# compiles only through an include of the file before it in its unity batch fails here.
 #   tools/build_types.sh [--types "Debug Release RelWithDebInfo MinSizeRel"] [--compilers "gcc clang"]
 #                        [--jobs N] [--keep]
 # --keep leaves the build folders (default: each is removed once it has built, to save disk).
@@ -36,7 +38,10 @@ for c in $compilers; do
     dir=build-types/$c-$t log=build-types/$c-$t.log
     start=$(date +%s)
     echo "== $c $t"
-    if CC=$cc CXX=$cxx cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE="$t" -DEVTOL_WERROR=ON > "$log" 2>&1 &&
+    unity=ON
+    [ "$t" = Debug ] && unity=OFF
+    if CC=$cc CXX=$cxx cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE="$t" -DEVTOL_WERROR=ON \
+         -DEVTOL_UNITY_BUILD="$unity" > "$log" 2>&1 &&
        cmake --build "$dir" -j"$jobs" >> "$log" 2>&1; then
       results+=("PASS $c $t ($(( $(date +%s) - start )) s)")
       [ "$keep" -eq 1 ] || rm -rf "$dir"

@@ -11,14 +11,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/errno_text.h"
 #include "io_adapters/link/byte_link.h"
 
 namespace evtol::can {
-namespace {
-
-std::string why() { return std::strerror(errno); }
-
-}  // namespace
 
 std::vector<std::uint8_t> to_socketcan(const CanFrame& f) {
   if (f.id > (f.extended ? CAN_EFF_MASK : CAN_SFF_MASK)) throw std::invalid_argument("CAN id out of range");
@@ -80,10 +76,10 @@ SocketCanPort::SocketCanPort(const std::string& interface) : interface_(interfac
                         " characters");
   }
   fd_ = ::socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
-  if (fd_ < 0) throw io::LinkError("SocketCAN " + interface + ": cannot open a CAN socket: " + why());
+  if (fd_ < 0) throw io::LinkError("SocketCAN " + interface + ": cannot open a CAN socket: " + errno_text());
   const unsigned index = ::if_nametoindex(interface.c_str());
   if (index == 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(fd_);
     throw io::LinkError("SocketCAN: no interface '" + interface + "': " + e);
   }
@@ -93,7 +89,7 @@ SocketCanPort::SocketCanPort(const std::string& interface) : interface_(interfac
   addr.can_family = AF_CAN;
   addr.can_ifindex = static_cast<int>(index);
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(fd_);
     throw io::LinkError("SocketCAN " + interface + ": bind: " + e);
   }
@@ -114,7 +110,7 @@ void SocketCanPort::send(const std::vector<CanFrame>& frames) {
         pollfd p{fd_, POLLOUT, 0};
         if (::poll(&p, 1, 100) > 0) continue;
       }
-      throw io::LinkError(describe() + ": write failed: " + why());
+      throw io::LinkError(describe() + ": write failed: " + errno_text());
     }
   }
 }
@@ -129,7 +125,7 @@ std::vector<CanFrame> SocketCanPort::receive(int timeout_ms) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
     if (n < 0) {
       if (errno == EINTR || errno == EAGAIN) break;
-      throw io::LinkError(describe() + ": read failed: " + why());
+      throw io::LinkError(describe() + ": read failed: " + errno_text());
     }
     CanFrame f;
     if (from_socketcan({buf, static_cast<std::size_t>(n)}, f)) {
@@ -140,7 +136,7 @@ std::vector<CanFrame> SocketCanPort::receive(int timeout_ms) {
     }
     r = ::poll(&p, 1, 0);
   }
-  if (r < 0 && errno != EINTR) throw io::LinkError(describe() + ": poll failed: " + why());
+  if (r < 0 && errno != EINTR) throw io::LinkError(describe() + ": poll failed: " + errno_text());
   return out;
 }
 

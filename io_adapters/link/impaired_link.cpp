@@ -3,20 +3,13 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/number_text.h"
+
 namespace evtol::io {
-namespace {
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-}  // namespace
 
 std::string LinkImpairment::describe() const {
-  return "latency " + number(latency_ms) + " +- " + number(jitter_ms) + " ms, drop " + number(drop) + " per write, corrupt " +
-         number(corrupt) + " per byte, seed " + std::to_string(seed);
+  return "latency " + number_text(latency_ms) + " +- " + number_text(jitter_ms) + " ms, drop " + number_text(drop) +
+         " per write, corrupt " + number_text(corrupt) + " per byte, seed " + std::to_string(seed);
 }
 
 std::string ImpairmentCounters::describe() const {
@@ -26,16 +19,16 @@ std::string ImpairmentCounters::describe() const {
 }
 
 void check_impairment(const LinkImpairment& p) {
-  if (!(p.drop >= 0.0 && p.drop <= 1.0)) throw std::invalid_argument("--impair-drop: expected 0..1, got " + number(p.drop));
+  if (!(p.drop >= 0.0 && p.drop <= 1.0)) throw std::invalid_argument("--impair-drop: expected 0..1, got " + number_text(p.drop));
   if (!(p.corrupt >= 0.0 && p.corrupt <= 1.0)) {
-    throw std::invalid_argument("--impair-corrupt: expected 0..1, got " + number(p.corrupt));
+    throw std::invalid_argument("--impair-corrupt: expected 0..1, got " + number_text(p.corrupt));
   }
   if (!(p.latency_ms >= 0.0 && p.latency_ms <= 60000.0)) {
-    throw std::invalid_argument("--impair-latency-ms: expected 0..60000, got " + number(p.latency_ms));
+    throw std::invalid_argument("--impair-latency-ms: expected 0..60000, got " + number_text(p.latency_ms));
   }
   if (!(p.jitter_ms >= 0.0 && p.jitter_ms <= p.latency_ms)) {
-    throw std::invalid_argument("--impair-jitter-ms: expected 0..the latency (" + number(p.latency_ms) + "), got " +
-                                number(p.jitter_ms));
+    throw std::invalid_argument("--impair-jitter-ms: expected 0..the latency (" + number_text(p.latency_ms) + "), got " +
+                                number_text(p.jitter_ms));
   }
 }
 

@@ -6,25 +6,21 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <thread>
 
+#include "common/errno_text.h"
+
 namespace evtol::io {
-namespace {
-
-std::string why() { return std::strerror(errno); }
-
-}  // namespace
 
 PtyLink::PtyLink(std::string link_path) : link_path_(std::move(link_path)) {
   master_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (master_ < 0) throw LinkError("pty " + link_path_ + ": posix_openpt: " + why());
+  if (master_ < 0) throw LinkError("pty " + link_path_ + ": posix_openpt: " + errno_text());
   char name[128];
   if (::grantpt(master_) != 0 || ::unlockpt(master_) != 0 || ::ptsname_r(master_, name, sizeof name) != 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(master_);
     throw LinkError("pty " + link_path_ + ": cannot set up the slave: " + e);
   }
@@ -37,7 +33,7 @@ PtyLink::PtyLink(std::string link_path) : link_path_(std::move(link_path)) {
   }
   ::unlink(link_path_.c_str());  // a stale link from an earlier run
   if (::symlink(slave_.c_str(), link_path_.c_str()) != 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(master_);
     throw LinkError("pty " + link_path_ + ": cannot create the link to " + slave_ + ": " + e);
   }
@@ -73,7 +69,7 @@ std::size_t PtyLink::read(std::span<std::uint8_t> out, int timeout_ms) {
   const int r = ::poll(&p, 1, timeout_ms);
   if (r < 0) {
     if (errno == EINTR) return 0;
-    throw LinkError(describe() + ": poll failed: " + why());
+    throw LinkError(describe() + ": poll failed: " + errno_text());
   }
   if (r == 0) return 0;
   const ssize_t n = ::read(master_, out.data(), out.size());

@@ -6,7 +6,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
+
+#include "common/errno_text.h"
 
 namespace evtol::io {
 namespace {
@@ -31,8 +32,6 @@ speed_t speed_for(int baud) {
   }
 }
 
-std::string why() { return std::strerror(errno); }
-
 }  // namespace
 
 bool SerialPort::supported_baud(int baud) { return speed_for(baud) != 0; }
@@ -44,10 +43,10 @@ SerialPort::SerialPort(const std::string& device, int baud) : device_(device), b
                       " (9600, 19200, 38400, 57600, 115200, 230400, 460800, 500000, 921600, 1e6-4e6)");
   }
   fd_ = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd_ < 0) throw SerialError(device + ": cannot open: " + why());
+  if (fd_ < 0) throw SerialError(device + ": cannot open: " + errno_text());
   termios t{};
   if (tcgetattr(fd_, &t) != 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(fd_);
     throw SerialError(device + ": not a serial port (tcgetattr: " + e + ")");
   }
@@ -58,7 +57,7 @@ SerialPort::SerialPort(const std::string& device, int baud) : device_(device), b
   t.c_cc[VMIN] = 0;
   t.c_cc[VTIME] = 0;
   if (cfsetispeed(&t, speed) != 0 || cfsetospeed(&t, speed) != 0 || tcsetattr(fd_, TCSANOW, &t) != 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(fd_);
     throw SerialError(device + ": cannot configure " + std::to_string(baud) + " 8N1 raw: " + e);
   }
@@ -83,7 +82,7 @@ void SerialPort::write(std::span<const std::uint8_t> bytes) {
       if (::poll(&p, 1, 1000) <= 0) throw SerialError(device_ + ": write timed out");
       continue;
     }
-    throw SerialError(device_ + ": write failed: " + why());
+    throw SerialError(device_ + ": write failed: " + errno_text());
   }
 }
 
@@ -92,14 +91,14 @@ std::size_t SerialPort::read(std::span<std::uint8_t> out, int timeout_ms) {
   const int r = ::poll(&p, 1, timeout_ms);
   if (r < 0) {
     if (errno == EINTR) return 0;
-    throw SerialError(device_ + ": poll failed: " + why());
+    throw SerialError(device_ + ": poll failed: " + errno_text());
   }
   if (r == 0) return 0;
   if ((p.revents & (POLLHUP | POLLERR)) && !(p.revents & POLLIN)) throw SerialError(device_ + ": hung up");
   const ssize_t n = ::read(fd_, out.data(), out.size());
   if (n < 0) {
     if (errno == EAGAIN || errno == EINTR) return 0;
-    throw SerialError(device_ + ": read failed: " + why());
+    throw SerialError(device_ + ": read failed: " + errno_text());
   }
   return static_cast<std::size_t>(n);
 }

@@ -9,15 +9,13 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <thread>
 
+#include "common/errno_text.h"
 #include "io_adapters/link/ipv4.h"
 
 namespace evtol::io {
 namespace {
-
-std::string why() { return std::strerror(errno); }
 
 void no_delay(int fd) {
   const int one = 1;
@@ -30,11 +28,11 @@ std::unique_ptr<TcpLink> TcpLink::listen(const std::string& host, int port, int 
   const std::string name = "tcp listen " + host + ":" + std::to_string(port);
   const sockaddr_in a = ipv4_address(host, port, name);
   const int s = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (s < 0) throw LinkError(name + ": socket: " + why());
+  if (s < 0) throw LinkError(name + ": socket: " + errno_text());
   const int one = 1;
   ::setsockopt(s, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   if (::bind(s, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0 || ::listen(s, 1) != 0) {
-    const std::string e = why();
+    const std::string e = errno_text();
     ::close(s);
     throw LinkError(name + ": " + e);
   }
@@ -45,7 +43,7 @@ std::unique_ptr<TcpLink> TcpLink::listen(const std::string& host, int port, int 
     throw LinkError(name + ": no autopilot connected within " + std::to_string(timeout_ms) + " ms");
   }
   const int fd = ::accept4(s, nullptr, nullptr, SOCK_CLOEXEC);
-  const std::string e = why();
+  const std::string e = errno_text();
   ::close(s);  // one autopilot per link
   if (fd < 0) throw LinkError(name + ": accept: " + e);
   no_delay(fd);
@@ -59,12 +57,12 @@ std::unique_ptr<TcpLink> TcpLink::connect(const std::string& host, int port, int
   std::string last = "timed out";
   do {
     const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    if (fd < 0) throw LinkError(name + ": socket: " + why());
+    if (fd < 0) throw LinkError(name + ": socket: " + errno_text());
     if (::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) {
       no_delay(fd);
       return std::unique_ptr<TcpLink>(new TcpLink(fd, name));
     }
-    last = why();
+    last = errno_text();
     ::close(fd);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the simulator side is not listening yet
   } while (std::chrono::steady_clock::now() < until);
@@ -84,7 +82,7 @@ void TcpLink::write(std::span<const std::uint8_t> bytes) {
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
-    throw LinkError(name_ + ": send failed: " + why());
+    throw LinkError(name_ + ": send failed: " + errno_text());
   }
 }
 
@@ -93,14 +91,14 @@ std::size_t TcpLink::read(std::span<std::uint8_t> out, int timeout_ms) {
   const int r = ::poll(&p, 1, timeout_ms);
   if (r < 0) {
     if (errno == EINTR) return 0;
-    throw LinkError(name_ + ": poll failed: " + why());
+    throw LinkError(name_ + ": poll failed: " + errno_text());
   }
   if (r == 0) return 0;
   const ssize_t n = ::recv(fd_, out.data(), out.size(), 0);
   if (n == 0) throw LinkError(name_ + ": the peer closed the connection");
   if (n < 0) {
     if (errno == EAGAIN || errno == EINTR) return 0;
-    throw LinkError(name_ + ": recv failed: " + why());
+    throw LinkError(name_ + ": recv failed: " + errno_text());
   }
   return static_cast<std::size_t>(n);
 }

@@ -6,11 +6,6 @@
 #include "sim_core/math/units.h"
 
 namespace evtol {
-namespace {
-
-constexpr double kCouple = 15.0 * kPi / 64.0;
-
-}  // namespace
 
 void AnnularInflow::derivative_tau(const InflowState& s, std::span<const double> lambda,
                                    std::span<const double> swirl, std::span<const double> weight,
@@ -24,7 +19,7 @@ void AnnularInflow::derivative_tau(const InflowState& s, std::span<const double>
   const double sw = s.lx * f.wind_x + s.ly * f.wind_y;
   const double sl = -s.lx * f.wind_y + s.ly * f.wind_x;
   const double X = k.x_skew;
-  const double coupling = -kCouple * X * cw / k.v;
+  const double coupling = -kPittPetersCouple * X * cw / k.v;
   const double mu2 = f.mu * f.mu;
   double d_mean = 0.0;
   for (std::size_t j = 0; j < lambda.size(); ++j) {
@@ -35,10 +30,10 @@ void AnnularInflow::derivative_tau(const InflowState& s, std::span<const double>
     dswirl[j] = (annuli[j].torque / x[j] - two_f_vt * swirl[j]) / PittPetersInflow::kM0;
     d_mean += weight[j] * dlambda[j];
   }
-  const double tw = kCouple * X * c.ct / k.vt + 2.0 * (1.0 - X * X) * cw / k.v;
+  const double tw = kPittPetersCouple * X * c.ct / k.vt + 2.0 * (1.0 - X * X) * cw / k.v;
   const double tl = 2.0 * (1.0 + X * X) * cl / k.v;
   // (L^-1)_ww of the (l0, lw) block with the mean's error zero: a / det, a = 1/(2 VT).
-  const double det = ((1.0 - X * X) + kCouple * kCouple * X * X) / (k.vt * k.v);
+  const double det = ((1.0 - X * X) + kPittPetersCouple * kPittPetersCouple * X * X) / (k.vt * k.v);
   const double rw = (tw - sw) / (2.0 * k.vt * det);
   const double rl = (tl - sl) * k.v / (2.0 * (1.0 + X * X));
   d_harmonic.l0 = d_mean;

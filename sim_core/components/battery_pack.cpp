@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "common/number_text.h"
 #include "sim_core/math/interpolation.h"
 
 namespace evtol {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 // A finite value strictly above zero (NaN fails).
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
@@ -28,7 +22,7 @@ BatteryPack::BatteryPack(BatteryPackParams p) : p_(std::move(p)) {
 
   if (p_.n_series <= 0) fail("n_series must be > 0, got " + std::to_string(p_.n_series));
   if (p_.n_parallel <= 0) fail("n_parallel must be > 0, got " + std::to_string(p_.n_parallel));
-  if (!positive(c.capacity_ah)) fail("cell capacity_ah must be > 0, got " + number(c.capacity_ah));
+  if (!positive(c.capacity_ah)) fail("cell capacity_ah must be > 0, got " + number_text(c.capacity_ah));
   if (c.soc.size() < 2 || c.soc.size() != c.ocv_v.size()) {
     fail("cell OCV table needs >= 2 points and one ocv_v per soc, got " + std::to_string(c.soc.size()) +
          " soc and " + std::to_string(c.ocv_v.size()) + " ocv_v");
@@ -36,48 +30,48 @@ BatteryPack::BatteryPack(BatteryPackParams p) : p_(std::move(p)) {
   for (std::size_t i = 0; i < c.soc.size(); ++i) {
     if (!std::isfinite(c.soc[i])) fail("cell soc[" + std::to_string(i) + "] must be finite");
     if (!positive(c.ocv_v[i]))
-      fail("cell ocv_v[" + std::to_string(i) + "] must be > 0, got " + number(c.ocv_v[i]));
+      fail("cell ocv_v[" + std::to_string(i) + "] must be > 0, got " + number_text(c.ocv_v[i]));
     if (i > 0 && !(c.soc[i] > c.soc[i - 1])) {
-      fail("cell soc must be strictly increasing, got " + number(c.soc[i - 1]) + " then " + number(c.soc[i]) +
+      fail("cell soc must be strictly increasing, got " + number_text(c.soc[i - 1]) + " then " + number_text(c.soc[i]) +
            " at index " + std::to_string(i));
     }
     if (i > 0 && c.ocv_v[i] < c.ocv_v[i - 1]) {
-      fail("cell ocv_v must be non-decreasing in soc, got " + number(c.ocv_v[i - 1]) + " then " +
-           number(c.ocv_v[i]) + " at index " + std::to_string(i));
+      fail("cell ocv_v must be non-decreasing in soc, got " + number_text(c.ocv_v[i - 1]) + " then " +
+           number_text(c.ocv_v[i]) + " at index " + std::to_string(i));
     }
   }
   if (c.soc.front() > 0.0 || c.soc.back() < 1.0) {
-    fail("cell soc table must cover 0..1, got " + number(c.soc.front()) + ".." + number(c.soc.back()));
+    fail("cell soc table must cover 0..1, got " + number_text(c.soc.front()) + ".." + number_text(c.soc.back()));
   }
-  if (!positive(c.r0_ohm)) fail("cell r0_ohm must be > 0, got " + number(c.r0_ohm));
+  if (!positive(c.r0_ohm)) fail("cell r0_ohm must be > 0, got " + number_text(c.r0_ohm));
   if (c.rc.empty()) fail("cell needs at least one RC pair");
   for (std::size_t k = 0; k < c.rc.size(); ++k) {
     if (!positive(c.rc[k].resistance_ohm)) {
       fail("cell rc[" + std::to_string(k) + "].resistance_ohm must be > 0, got " +
-           number(c.rc[k].resistance_ohm));
+           number_text(c.rc[k].resistance_ohm));
     }
     if (!positive(c.rc[k].capacitance_f)) {
       fail("cell rc[" + std::to_string(k) + "].capacitance_f must be > 0, got " +
-           number(c.rc[k].capacitance_f));
+           number_text(c.rc[k].capacitance_f));
     }
   }
-  if (!positive(c.min_voltage_v)) fail("cell min_voltage_v must be > 0, got " + number(c.min_voltage_v));
+  if (!positive(c.min_voltage_v)) fail("cell min_voltage_v must be > 0, got " + number_text(c.min_voltage_v));
   if (!(std::isfinite(c.max_voltage_v) && c.max_voltage_v > c.min_voltage_v)) {
-    fail("cell max_voltage_v must be > min_voltage_v (" + number(c.min_voltage_v) + "), got " +
-         number(c.max_voltage_v));
+    fail("cell max_voltage_v must be > min_voltage_v (" + number_text(c.min_voltage_v) + "), got " +
+         number_text(c.max_voltage_v));
   }
   if (!positive(c.max_discharge_current_a)) {
-    fail("cell max_discharge_current_a must be > 0, got " + number(c.max_discharge_current_a));
+    fail("cell max_discharge_current_a must be > 0, got " + number_text(c.max_discharge_current_a));
   }
   if (!(std::isfinite(c.resistance_activation_k) && c.resistance_activation_k >= 0.0)) {
-    fail("cell resistance_activation_k must be >= 0, got " + number(c.resistance_activation_k));
+    fail("cell resistance_activation_k must be >= 0, got " + number_text(c.resistance_activation_k));
   }
   if (!positive(c.reference_temperature_k)) {
-    fail("cell reference_temperature_k must be > 0, got " + number(c.reference_temperature_k));
+    fail("cell reference_temperature_k must be > 0, got " + number_text(c.reference_temperature_k));
   }
-  if (!positive(p_.temperature_k)) fail("temperature_k must be > 0, got " + number(p_.temperature_k));
+  if (!positive(p_.temperature_k)) fail("temperature_k must be > 0, got " + number_text(p_.temperature_k));
   if (!(p_.initial_soc >= 0.0 && p_.initial_soc <= 1.0)) {
-    fail("initial_soc must be in 0..1, got " + number(p_.initial_soc));
+    fail("initial_soc must be in 0..1, got " + number_text(p_.initial_soc));
   }
 
   // Arrhenius scaling of the resistances at the held temperature; the capacitances are

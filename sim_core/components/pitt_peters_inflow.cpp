@@ -8,8 +8,6 @@
 namespace evtol {
 namespace {
 
-constexpr double kCouple = 15.0 * kPi / 64.0;
-
 struct WindFrame {
   double wx, wy;
   // Hub (x, y) -> wind (w, l) with l = z_hub x w.
@@ -46,8 +44,8 @@ InflowState PittPetersInflow::steady(const InflowState& s, const InflowFlow& f,
   wf.to_wind(c.c1x, c.c1y, cw, cl);
   const double X = k.x_skew;
   InflowState out;
-  out.l0 = c.ct / (2.0 * k.vt) - kCouple * X * cw / k.v;
-  const double lw = kCouple * X * c.ct / k.vt + 2.0 * (1.0 - X * X) * cw / k.v;
+  out.l0 = c.ct / (2.0 * k.vt) - kPittPetersCouple * X * cw / k.v;
+  const double lw = kPittPetersCouple * X * c.ct / k.vt + 2.0 * (1.0 - X * X) * cw / k.v;
   const double ll = 2.0 * (1.0 + X * X) * cl / k.v;
   wf.to_hub(lw, ll, out.lx, out.ly);
   return out;
@@ -65,8 +63,8 @@ InflowState PittPetersInflow::derivative_tau(const InflowState& s, const InflowF
   wf.to_wind(target.lx, target.ly, tw, tl);
   const double X = k.x_skew;
   // L restricted to (l0, lw): [[a, b], [cc, d]]; its inverse applied to the error.
-  const double a = 1.0 / (2.0 * k.vt), b = -kCouple * X / k.v;
-  const double cc = kCouple * X / k.vt, d = 2.0 * (1.0 - X * X) / k.v;
+  const double a = 1.0 / (2.0 * k.vt), b = -kPittPetersCouple * X / k.v;
+  const double cc = kPittPetersCouple * X / k.vt, d = 2.0 * (1.0 - X * X) / k.v;
   const double det = a * d - b * cc;  // = (1 - X^2)/(VT V) + (15pi/64)^2 X^2/(VT V) > 0
   const double e0 = target.l0 - s.l0, ew = tw - sw, el = tl - sl;
   const double r0 = (d * e0 - b * ew) / det;

@@ -38,8 +38,13 @@
 #include <array>
 
 #include "sim_core/math/frames.h"
+#include "sim_core/math/units.h"
 
 namespace evtol {
+
+// The coupling of the mean and the fore-aft inflow in skewed flow, 15 pi / 64 (the matrix L
+// above, Peters & HaQuang 1988): the uniform and the annular model both use it.
+inline constexpr double kPittPetersCouple = 15.0 * kPi / 64.0;
 
 struct InflowLoads {
   double ct = 0.0;   // T / (rho A (Omega R)^2), T along -z_hub

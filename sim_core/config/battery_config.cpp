@@ -1,20 +1,10 @@
 #include "sim_core/config/battery_config.h"
 
-#include <sstream>
-
 #include "common/config_node.h"
+#include "common/number_text.h"
 #include "sim_core/math/interpolation.h"
 
 namespace evtol {
-namespace {
-
-std::string number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-}  // namespace
 
 CellParams load_cell_file(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
@@ -30,7 +20,7 @@ CellParams load_cell_file(const std::string& path) {
     soc_node.fail("must be strictly increasing with >= 2 entries");
   }
   if (c.soc.front() > 0.0 || c.soc.back() < 1.0) {
-    soc_node.fail("must cover 0 to 1, got " + number(c.soc.front()) + " to " + number(c.soc.back()));
+    soc_node.fail("must cover 0 to 1, got " + number_text(c.soc.front()) + " to " + number_text(c.soc.back()));
   }
   const ConfigNode ocv_node = m.required("ocv_v");
   c.ocv_v = ocv_node.as_doubles();
@@ -39,10 +29,10 @@ CellParams load_cell_file(const std::string& path) {
                   std::to_string(c.ocv_v.size()));
   }
   for (std::size_t i = 0; i < c.ocv_v.size(); ++i) {
-    if (!(c.ocv_v[i] > 0.0)) ocv_node.element(i).fail("must be > 0 V, got " + number(c.ocv_v[i]));
+    if (!(c.ocv_v[i] > 0.0)) ocv_node.element(i).fail("must be > 0 V, got " + number_text(c.ocv_v[i]));
     if (i > 0 && c.ocv_v[i] < c.ocv_v[i - 1]) {
-      ocv_node.element(i).fail("must be non-decreasing in soc, got " + number(c.ocv_v[i]) + " after " +
-                               number(c.ocv_v[i - 1]));
+      ocv_node.element(i).fail("must be non-decreasing in soc, got " + number_text(c.ocv_v[i]) + " after " +
+                               number_text(c.ocv_v[i - 1]));
     }
   }
 
@@ -63,7 +53,7 @@ CellParams load_cell_file(const std::string& path) {
   const ConfigNode vmax = m.required("max_voltage_v");
   c.max_voltage_v = vmax.as_double();
   if (!(c.max_voltage_v > c.min_voltage_v)) {
-    vmax.fail("must be > min_voltage_v (" + number(c.min_voltage_v) + "), got " + number(c.max_voltage_v));
+    vmax.fail("must be > min_voltage_v (" + number_text(c.min_voltage_v) + "), got " + number_text(c.max_voltage_v));
   }
   c.max_discharge_current_a = m.positive("max_discharge_current_a");
 
@@ -76,11 +66,11 @@ CellParams load_cell_file(const std::string& path) {
   if (activation) {
     c.resistance_activation_k = activation->as_double();
     if (!(c.resistance_activation_k >= 0.0)) {
-      activation->fail("must be >= 0 K, got " + number(c.resistance_activation_k));
+      activation->fail("must be >= 0 K, got " + number_text(c.resistance_activation_k));
     }
     c.reference_temperature_k = reference->as_double();
     if (!(c.reference_temperature_k > 0.0)) {
-      reference->fail("must be > 0 K, got " + number(c.reference_temperature_k));
+      reference->fail("must be > 0 K, got " + number_text(c.reference_temperature_k));
     }
   }
   m.finish();

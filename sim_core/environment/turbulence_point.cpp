@@ -2,19 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "sim_core/math/units.h"
 
 namespace evtol {
 namespace {
 
 using Channel = TurbulencePoint::Channel;
 using Dyn = Eigen::MatrixXd;
-
-constexpr double kPi = std::numbers::pi;
 
 // Controllable canonical form of N(s) / D(s), coefficients ascending in s, deg N < deg D.
 void set_shape(Channel& c, std::initializer_list<double> num, std::initializer_list<double> den) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/number_text.h"
 #include "sim_core/environment/air_data_relations.h"
 #include "sim_core/environment/atmosphere.h"
 #include "sim_core/environment/geodesy.h"
@@ -13,21 +14,15 @@ namespace {
 
 constexpr std::array<const char*, kSensorChannels> kChannelNames = {"accel",     "gyro",     "magnetometer",
                                                                      "barometer", "airspeed", "gnss"};
-constexpr std::array<const char*, kSensorFaultModes> kModeNames = {"freeze",      "bias",   "drift",
+constexpr std::array<const char*, kSensorFaultModes> kSensorFaultModeNames = {"freeze",      "bias",   "drift",
                                                                    "noise_scale", "spikes", "dropout"};
 constexpr std::array<std::uint32_t, kSensorChannels> kMaskBits = {kSensorImu,  kSensorImu,     kSensorMag,
                                                                   kSensorBaro, kSensorAirData, kSensorGnss};
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 }  // namespace
 
 const char* to_string(SensorChannel c) { return kChannelNames[static_cast<std::size_t>(c)]; }
-const char* to_string(SensorFaultMode m) { return kModeNames[static_cast<std::size_t>(m)]; }
+const char* to_string(SensorFaultMode m) { return kSensorFaultModeNames[static_cast<std::size_t>(m)]; }
 
 std::optional<SensorChannel> sensor_channel_named(std::string_view name) {
   for (int i = 0; i < kSensorChannels; ++i) {
@@ -38,7 +33,7 @@ std::optional<SensorChannel> sensor_channel_named(std::string_view name) {
 
 std::optional<SensorFaultMode> sensor_fault_mode_named(std::string_view name) {
   for (int i = 0; i < kSensorFaultModes; ++i) {
-    if (name == kModeNames[static_cast<std::size_t>(i)]) return static_cast<SensorFaultMode>(i);
+    if (name == kSensorFaultModeNames[static_cast<std::size_t>(i)]) return static_cast<SensorFaultMode>(i);
   }
   return std::nullopt;
 }
@@ -56,10 +51,10 @@ void SensorFaultStage::set(SensorChannel c, SensorFaultMode m, double value, dou
   const std::string what = std::string(to_string(c)) + " " + to_string(m);
   if (!std::isfinite(value) || !std::isfinite(probability)) throw std::invalid_argument(what + ": value is not finite");
   if (m == SensorFaultMode::kNoiseScale && !(value >= 1.0 && value <= 1000.0)) {
-    throw std::invalid_argument(what + ": the noise scale must be in 1..1000, got " + number(value));
+    throw std::invalid_argument(what + ": the noise scale must be in 1..1000, got " + number_text(value));
   }
   if (m == SensorFaultMode::kSpikes && !(probability > 0.0 && probability <= 1.0)) {
-    throw std::invalid_argument(what + ": the spike probability must be in (0, 1], got " + number(probability));
+    throw std::invalid_argument(what + ": the spike probability must be in (0, 1], got " + number_text(probability));
   }
   Setting& s = at(c, m);
   if (!s.active) ++active_count_;
@@ -86,10 +81,10 @@ std::vector<std::string> SensorFaultStage::active() const {
       if (!s.active) continue;
       // (append, not operator+: GCC 12's -Wrestrict misreads the inlined concatenation)
       std::string f(kChannelNames[static_cast<std::size_t>(c)]);
-      f.append(":").append(kModeNames[static_cast<std::size_t>(m)]);
+      f.append(":").append(kSensorFaultModeNames[static_cast<std::size_t>(m)]);
       const auto mode = static_cast<SensorFaultMode>(m);
-      if (mode != SensorFaultMode::kFreeze && mode != SensorFaultMode::kDropout) f.append(":").append(number(s.value));
-      if (mode == SensorFaultMode::kSpikes) f.append("@").append(number(s.probability));
+      if (mode != SensorFaultMode::kFreeze && mode != SensorFaultMode::kDropout) f.append(":").append(number_text(s.value));
+      if (mode == SensorFaultMode::kSpikes) f.append("@").append(number_text(s.probability));
       out.push_back(std::move(f));
     }
   }

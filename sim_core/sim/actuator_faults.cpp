@@ -7,17 +7,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/number_text.h"
+
 namespace evtol {
 namespace {
 
-constexpr std::array<const char*, 6> kModeNames = {"none", "stuck", "rate_limit", "effectiveness", "hard_over",
+constexpr std::array<const char*, 6> kActuatorFaultModeNames = {"none", "stuck", "rate_limit", "effectiveness", "hard_over",
                                                    "reversed"};
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // The channel's value in a set of controls (const or not); a rotor's drive command is its
 // throttle where the rotors take throttle.
@@ -34,11 +30,11 @@ auto& value_of(Controls& c, int channel, int n, bool throttle) {
 
 }  // namespace
 
-const char* to_string(ActuatorFaultMode m) { return kModeNames[static_cast<std::size_t>(m)]; }
+const char* to_string(ActuatorFaultMode m) { return kActuatorFaultModeNames[static_cast<std::size_t>(m)]; }
 
 std::optional<ActuatorFaultMode> actuator_fault_mode_named(std::string_view name) {
-  for (std::size_t i = 1; i < kModeNames.size(); ++i) {
-    if (name == kModeNames[i]) return static_cast<ActuatorFaultMode>(i);
+  for (std::size_t i = 1; i < kActuatorFaultModeNames.size(); ++i) {
+    if (name == kActuatorFaultModeNames[i]) return static_cast<ActuatorFaultMode>(i);
   }
   return std::nullopt;
 }
@@ -87,22 +83,22 @@ void ActuatorFaultStage::set(int channel, ActuatorFaultMode m, double value) {
   const int n = static_cast<int>(rotors_.size());
   const bool speed = channel < n;
   if (m == ActuatorFaultMode::kRateLimit && !(value > 0.0)) {
-    throw std::invalid_argument(what + ": the rate must be > 0 per second, got " + number(value));
+    throw std::invalid_argument(what + ": the rate must be > 0 per second, got " + number_text(value));
   }
   if (m == ActuatorFaultMode::kEffectiveness && !(value >= 0.0 && value <= 1.0)) {
-    throw std::invalid_argument(what + ": the effectiveness must be in 0..1, got " + number(value));
+    throw std::invalid_argument(what + ": the effectiveness must be in 0..1, got " + number_text(value));
   }
   if (m == ActuatorFaultMode::kHardOver && value != 1.0 && value != -1.0) {
     throw std::invalid_argument(what + ": the direction must be +1 (to the maximum) or -1 (the minimum), got " +
-                                number(value));
+                                number_text(value));
   }
   const char* drive = limits_.throttle_rotors ? "a rotor throttle" : "a rotor speed";
   if (m == ActuatorFaultMode::kReversed && speed) throw std::invalid_argument(what + ": " + drive + " cannot reverse");
   if (m == ActuatorFaultMode::kStuck && speed && value < 0.0) {
-    throw std::invalid_argument(what + ": " + drive + " is >= 0, got " + number(value));
+    throw std::invalid_argument(what + ": " + drive + " is >= 0, got " + number_text(value));
   }
   if (m == ActuatorFaultMode::kStuck && speed && limits_.throttle_rotors && value > 1.0) {
-    throw std::invalid_argument(what + ": a rotor throttle is <= 1, got " + number(value));
+    throw std::invalid_argument(what + ": a rotor throttle is <= 1, got " + number_text(value));
   }
   const auto c = static_cast<std::size_t>(channel);
   if (modes_[c] == ActuatorFaultMode::kNone) ++active_;
@@ -132,7 +128,7 @@ std::vector<std::string> ActuatorFaultStage::active() const {
     if (m == ActuatorFaultMode::kNone) continue;
     std::string f = channel_name(c);
     f.append(":").append(to_string(m));
-    if (m != ActuatorFaultMode::kReversed) f.append(":").append(number(values_[static_cast<std::size_t>(c)]));
+    if (m != ActuatorFaultMode::kReversed) f.append(":").append(number_text(values_[static_cast<std::size_t>(c)]));
     out.push_back(std::move(f));
   }
   return out;

@@ -5,10 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim_core/math/units.h"
+
 namespace evtol::vpm {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Fixed-point iterations between the bound circulation and the newest wake row
 // (its trailing vortices are the classic lifting-line downwash); relaxed.
 constexpr int kNearWakeIterations = 6;

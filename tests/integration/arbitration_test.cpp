@@ -25,6 +25,7 @@
 #include "idl/dds_context.h"
 #include "support/latest_sample.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/test_domain.h"
 
 namespace evtol {
@@ -33,9 +34,6 @@ namespace {
 using namespace eprosima::fastdds::dds;
 namespace msg = evtol_msgs::msg;
 namespace fs = std::filesystem;
-
-const std::string kSource = EVTOL_SOURCE_DIR;
-
 
 std::unique_ptr<test::Process> stub(const fs::path& dir, const std::string& name, int strength) {
   return std::make_unique<test::Process>(

@@ -33,6 +33,7 @@
 #include "evtol_msgs/sim_statusPubSubTypes.h"
 #include "idl/dds_context.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/state_log_csv.h"
 #include "support/test_domain.h"
 
@@ -43,7 +44,6 @@ using namespace eprosima::fastdds::dds;
 namespace msg = evtol_msgs::msg;
 namespace fs = std::filesystem;
 
-const std::string kSource = EVTOL_SOURCE_DIR;
 const std::string kAircraft = kSource + "/config/aircraft/paper_evtol.yaml";
 const std::string kCycloneController = EVTOL_CYCLONE_CONTROLLER_EXE;
 const std::string kCycloneListener = EVTOL_CYCLONE_LISTENER_EXE;

@@ -37,6 +37,7 @@
 #include "idl/dds_context.h"
 #include "support/latest_sample.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/state_log_csv.h"
 #include "support/test_domain.h"
 
@@ -48,8 +49,6 @@ using eprosima::fastrtps::rtps::InstanceHandle_t;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 namespace msg = evtol_msgs::msg;
 namespace fs = std::filesystem;
-
-const std::string kSource = EVTOL_SOURCE_DIR;
 
 // Bytes as the payload, under another type's name: what a peer with another idea of the type
 // puts on the wire. Keyed like the contract's types (vehicle_id 1: the key hash is the key's

@@ -27,6 +27,7 @@
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/state_log_csv.h"
 #include "support/test_domain.h"
 
@@ -38,12 +39,11 @@ namespace msg = evtol_msgs::msg;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-const std::string kSource = EVTOL_SOURCE_DIR;
 constexpr int kFrames = 100;  // 2 s of the paper aircraft on its gear, rotors at 100 rad/s
 
 // Every valid sample of one topic, and how many writers are matched.
 template <class T>
-class Collector : public DataReaderListener {
+class TopicCollector : public DataReaderListener {
  public:
   void on_data_available(DataReader* r) override {
     T s;
@@ -82,11 +82,11 @@ class Collector : public DataReaderListener {
 // The test's participant: reads the powertrain and the state topics, with a deeper history
 // than the profiles' keep-last 1 (as evtol_record's), so a listener that is late on a loaded
 // machine does not lose a sample the wire delivered.
-struct Probe {
-  Collector<msg::PowertrainState> powertrain;
-  Collector<msg::VehicleState> state;
+struct PowertrainProbe {
+  TopicCollector<msg::PowertrainState> powertrain;
+  TopicCollector<msg::VehicleState> state;
   dds::Participant p{dds::default_profiles_file(), test::test_domain(), "powertrain_probe"};
-  Probe() {
+  PowertrainProbe() {
     const auto deep = [](DataReaderQos& q) { q.history().depth = 256; };
     p.reader(p.topic<msg::PowertrainStatePubSubType>(dds::kPowertrainTopic), dds::kPowertrainReader, &powertrain,
              deep);
@@ -121,7 +121,7 @@ class PowertrainTelemetry : public ::testing::Test {
 };
 
 TEST_F(PowertrainTelemetry, EveryFrameArrivesWithTheStateLogsValuesToTheBit) {
-  Probe probe;
+  PowertrainProbe probe;
   auto sim = start_sim(kSource + "/config/scenarios/paper_ground.yaml", path("state.csv"));
   // The sim holds frame 0, published each frame period, until a controller answers. The echo
   // starts once frame 0 has reached this reader: then the sim's writer has matched it (a
@@ -211,7 +211,7 @@ TEST_F(PowertrainTelemetry, AnAircraftWithoutAPowertrainHasNoPowertrainWriter) {
   scenario.replace(scenario.find(sensors), sensors.size(), "sensors: " + kSource + "/config/sensors/hil_default.yaml");
   std::ofstream(path("quad_ground.yaml")) << scenario;
 
-  Probe probe;
+  PowertrainProbe probe;
   auto sim = start_sim(path("quad_ground.yaml"), path("state.csv"));
   ASSERT_TRUE(probe.state.wait_samples(1, 20.0)) << sim->log();
   auto echo = start_echo(kSource + "/config/aircraft/quad_tiltrotor.yaml");

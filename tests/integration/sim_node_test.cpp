@@ -28,6 +28,7 @@
 #include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/test_domain.h"
 
 namespace evtol {
@@ -38,7 +39,6 @@ namespace msg = evtol_msgs::msg;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-const std::string kSource = EVTOL_SOURCE_DIR;
 const std::string kAircraft = kSource + "/config/aircraft/paper_evtol.yaml";
 
 using test::test_domain;

@@ -27,6 +27,7 @@
 #include "idl/dds_context.h"
 #include "support/latest_sample.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/test_domain.h"
 
 namespace evtol {
@@ -35,8 +36,6 @@ namespace {
 namespace fs = std::filesystem;
 namespace msg = evtol_msgs::msg;
 using Clock = std::chrono::steady_clock;
-
-const std::string kSource = EVTOL_SOURCE_DIR;
 
 struct Usage {
   double t_s = 0.0;

@@ -27,6 +27,7 @@
 #include "idl/dds_context.h"
 #include "io_adapters/recording/mcap_reader.h"
 #include "support/process.h"
+#include "support/source_dir.h"
 #include "support/test_domain.h"
 
 namespace evtol {
@@ -36,7 +37,6 @@ using namespace eprosima::fastdds::dds;
 namespace msg = evtol_msgs::msg;
 namespace fs = std::filesystem;
 
-const std::string kSource = EVTOL_SOURCE_DIR;
 // The hop's frames up to its touchdown (docs/design.md, "Behaviour fingerprint"): what
 // follows depends on when the stub exits.
 constexpr int kHopFrames = 2115;

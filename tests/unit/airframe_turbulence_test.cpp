@@ -15,14 +15,13 @@
 #include "sim_core/aircraft/aircraft_config.h"
 #include "sim_core/analysis/trim.h"
 #include "sim_core/sim/scenario.h"
+#include "sim_core/math/units.h"
 #include "sim_core/sim/simulation.h"
 #include "support/config_error.h"
 #include "support/scenario_variant.h"
 
 namespace evtol {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 AirframeTurbulenceParams moderate(std::uint64_t seed) {
   AirframeTurbulenceParams p;

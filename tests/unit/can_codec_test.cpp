@@ -10,6 +10,7 @@
 #include "io_adapters/can/slcan.h"
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
+#include "support/paper_actuators.h"
 
 namespace evtol::can {
 namespace {
@@ -166,15 +167,9 @@ TEST(Dbc, ErrorsNameTheFileAndLine) {
             std::string::npos);
 }
 
-// The paper aircraft's actuators (what the wire codecs take; the physics is not built).
-const ActuatorLayout& paper() {
-  static const ActuatorLayout a = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
-  return a;
-}
-
 TEST(CanHil, ThePaperLayoutCarriesASampleAndACommandBothWays) {
   const CanHilLayout layout(load_dbc(std::string(EVTOL_SOURCE_DIR) + "/config/can/paper_evtol.dbc"), 6, 4);
-  CanSimSession sim(layout, paper());
+  CanSimSession sim(layout, test::paper_actuators());
   CanFcSession fc(layout);
   SensorFrame s;
   s.frame = 5;
@@ -211,7 +206,7 @@ TEST(CanHil, ThePaperLayoutCarriesASampleAndACommandBothWays) {
   EXPECT_EQ(sim.encode_sample([&] { SensorFrame t = s; t.time_ns += 20000000; return t; }()).size(), 6u)
       << "20 ms later: no GNSS frames";
   // The answer for the first sample.
-  AircraftControls u = paper().make_controls();
+  AircraftControls u = test::paper_actuators().make_controls();
   for (std::size_t i = 0; i < 6; ++i) {
     u.rotor_speed_radps[i] = 100.0;
     u.rotor_collective_rad[i] = deg_to_rad(30.0 + static_cast<double>(i));

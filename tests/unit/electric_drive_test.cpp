@@ -45,7 +45,7 @@ constexpr double kHoverRadps = 100.0, kHoverTorqueNm = 500.0;  // the paper's ro
 
 // A fixed-step RK4 over the drive's two states; the input may depend on time and speed.
 using InputAt = std::function<DriveInput(double t_s, double w_radps)>;
-struct Rk4 {
+struct DriveRk4 {
   const ElectricDrive& drive;
   InputAt input;
   std::array<double, 2> x{};
@@ -248,7 +248,7 @@ TEST(ElectricDrive, NoLoadSpeedAndPeakTorqueMatchTheDatasheet) {
 TEST(ElectricDrive, SpeedStepHasTheConfiguredBandwidthAndNoSteadyError) {
   const ElectricDrive d(emrax_drive(DriveCommandKind::kSpeed));
   const double wbw = d.params().speed_bandwidth_radps, step = 0.5;
-  Rk4 sim{d, [&](double, double) { return drive_input(kHoverRadps + step, kHoverTorqueNm); }};
+  DriveRk4 sim{d, [&](double, double) { return drive_input(kHoverRadps + step, kHoverTorqueNm); }};
   d.initial_state(kHoverRadps, sim.x);
   std::array<double, 2> xdot{};
   eval(d, drive_input(kHoverRadps + step, kHoverTorqueNm), kHoverRadps, 0.0, &xdot);
@@ -271,7 +271,7 @@ TEST(ElectricDrive, SpeedStepHasTheConfiguredBandwidthAndNoSteadyError) {
 
 TEST(ElectricDrive, SpeedLoopHoldsThroughALoadStep) {
   const ElectricDrive d(emrax_drive(DriveCommandKind::kSpeed));
-  Rk4 sim{d, [&](double t, double) { return drive_input(kHoverRadps, t < 0.5 ? kHoverTorqueNm : 750.0); }};
+  DriveRk4 sim{d, [&](double t, double) { return drive_input(kHoverRadps, t < 0.5 ? kHoverTorqueNm : 750.0); }};
   d.initial_state(kHoverRadps, sim.x);
   while (sim.t < 1.5 - 1e-9) {
     sim.step(kStepS);
@@ -292,7 +292,7 @@ TEST(ElectricDrive, CurrentSaturationBoundsTheAccelerationAndDoesNotWindUp) {
       in.max_current_scale = scale;
       return in;
     };
-    Rk4 sim{d, input};
+    DriveRk4 sim{d, input};
     d.initial_state(kHoverRadps, sim.x);
     const double i_lim = std::min(m.max_current_a, 400.0 * scale);
     double peak = 0.0;
@@ -326,7 +326,7 @@ TEST(ElectricDrive, VoltageLimitBoundsTheSpeed) {
     in.bus_voltage_v = bus;
     return in;
   };
-  Rk4 sim{d, input};
+  DriveRk4 sim{d, input};
   d.initial_state(kHoverRadps, sim.x);
   const double i0_per = m.no_load_current_a / m.no_load_speed_radps;
   // Where the voltage-limited current i = (v_max - k_t 3 w) / R holds the load.
@@ -366,7 +366,7 @@ TEST(ElectricDrive, ThrottleStepFromRestSettlesWithThePredictedTimeConstant) {
   const double w_star = (-kv + std::sqrt(kv * kv + 4 * c * t0)) / (2 * c);
   const double tau = j / (2 * c * w_star + kv);
   const auto input = [&](double, double w) { return drive_input(duty, c * w * w); };
-  Rk4 sim{d, input};
+  DriveRk4 sim{d, input};
   d.initial_state(0.0, sim.x);
   double t_1pct = -1.0, t_01pct = -1.0, dev_prev = 1.0;
   int limited = 0;

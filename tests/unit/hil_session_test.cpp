@@ -14,15 +14,10 @@
 #include "common/utc_time.h"
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
+#include "support/paper_actuators.h"
 
 namespace evtol::mavlink {
 namespace {
-
-// The paper aircraft's actuators (what the wire codecs take; the physics is not built).
-const ActuatorLayout& paper() {
-  static const ActuatorLayout a = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
-  return a;
-}
 
 ChannelMap map() { return load_channel_map(std::string(EVTOL_SOURCE_DIR) + "/config/mavlink/paper_evtol_channels.yaml"); }
 
@@ -45,14 +40,14 @@ std::vector<std::uint32_t> ids(std::span<const std::uint8_t> bytes) {
 }
 
 std::vector<std::uint8_t> answer(std::uint64_t time_usec, double collective0_deg = 20.0) {
-  AircraftControls u = paper().make_controls();
+  AircraftControls u = test::paper_actuators().make_controls();
   for (double& c : u.rotor_collective_rad) c = deg_to_rad(10.0);
   u.rotor_collective_rad[0] = deg_to_rad(collective0_deg);
   return encode_v2(encode_actuator_controls(map(), u, true, time_usec), 7, 1, 1);
 }
 
 TEST(HilSession, ASampleGoesOutGpsFirstThenSensorStateAndOncePerSecondTimeAndHeartbeat) {
-  HilSimSession session(map(), paper(), {2, 1.0, 1, 51});
+  HilSimSession session(map(), test::paper_actuators(), {2, 1.0, 1, 51});
   VehicleTruth truth;
   const std::uint32_t gps = hil_gps().id, sensor = hil_sensor().id, state = hil_state_quaternion().id,
                       time = system_time().id, beat = heartbeat().id;
@@ -67,7 +62,7 @@ TEST(HilSession, ASampleGoesOutGpsFirstThenSensorStateAndOncePerSecondTimeAndHea
 }
 
 TEST(HilSession, AnAnswerBelongsToTheLatestSampleNotAfterItsTime) {
-  HilSimSession session(map(), paper());
+  HilSimSession session(map(), test::paper_actuators());
   for (std::uint64_t k = 0; k < 100; ++k) session.encode_sample(sample(k, false), nullptr);
   auto frames = [&](std::uint64_t t_usec) {
     const std::vector<HilAnswer> a = session.receive(answer(t_usec));
@@ -86,7 +81,7 @@ TEST(HilSession, AnAnswerBelongsToTheLatestSampleNotAfterItsTime) {
 }
 
 TEST(HilSession, BadBytesAreCountedAndTheGoodFramesAroundThemStillArrive) {
-  HilSimSession session(map(), paper());
+  HilSimSession session(map(), test::paper_actuators());
   for (std::uint64_t k = 0; k < 10; ++k) session.encode_sample(sample(k, false), nullptr);
   std::vector<std::uint8_t> wire;
   auto add = [&](const std::vector<std::uint8_t>& b) { wire.insert(wire.end(), b.begin(), b.end()); };
@@ -125,7 +120,7 @@ TEST(HilSession, BadBytesAreCountedAndTheGoodFramesAroundThemStillArrive) {
 // HIL_ACTUATOR_CONTROLS checked with another message's CRC_EXTRA (a peer on another
 // dialect version): both counted, neither applied.
 TEST(HilSession, OversizeFramesAndAWrongCrcExtraAreCounted) {
-  HilSimSession session(map(), paper());
+  HilSimSession session(map(), test::paper_actuators());
   session.encode_sample(sample(1, false), nullptr);
   auto framed = [](std::uint32_t id, const std::vector<std::uint8_t>& payload, std::uint8_t crc_extra) {
     std::vector<std::uint8_t> f;
@@ -163,7 +158,7 @@ TEST(HilSession, OversizeFramesAndAWrongCrcExtraAreCounted) {
 TEST(HilSession, AMapForAnotherAircraftIsRefused) {
   ChannelMap m = map();
   m.surfaces = 2;
-  EXPECT_THROW(HilSimSession(m, paper()), std::invalid_argument);
+  EXPECT_THROW(HilSimSession(m, test::paper_actuators()), std::invalid_argument);
 }
 
 // PX4's conventions (hil_session.h, "px4"; docs/px4.md).
@@ -185,7 +180,7 @@ TEST(HilSession, Px4StampsAreNeverZeroItsTimesAreUtcAndAResendHasFreshSequenceNu
   c.profile = HilProfile::kPx4;
   const std::int64_t utc = parse_utc_usec("2026-06-21T10:00:00Z");  // the scenario's start_utc
   EXPECT_EQ(utc, 1782036000LL * 1000000);
-  HilSimSession session(map(), paper(), c);
+  HilSimSession session(map(), test::paper_actuators(), c);
   VehicleTruth truth;
   SensorFrame s0 = sample(0, true);
   s0.utc_start_usec = utc;
@@ -204,7 +199,7 @@ TEST(HilSession, Px4StampsAreNeverZeroItsTimesAreUtcAndAResendHasFreshSequenceNu
 TEST(HilSession, Px4LockstepAnswersMatchByStampABoardsClockByArrival) {
   HilSessionConfig c{1, 1.0, 1, 51};
   c.profile = HilProfile::kPx4;
-  HilSimSession sitl(map(), paper(), c), hitl(map(), paper(), c);
+  HilSimSession sitl(map(), test::paper_actuators(), c), hitl(map(), test::paper_actuators(), c);
   for (std::uint64_t k = 0; k < 5; ++k) {
     sitl.encode_sample(sample(k, false), nullptr);
     hitl.encode_sample(sample(k, false), nullptr);
@@ -242,7 +237,7 @@ TEST(HilSession, Px4LockstepAnswersMatchByStampABoardsClockByArrival) {
 TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4Heartbeat) {
   HilSessionConfig c{1, 1.0, 1, 51};
   c.profile = HilProfile::kAuto;
-  HilSimSession session(map(), paper(), c);
+  HilSimSession session(map(), test::paper_actuators(), c);
   EXPECT_EQ(session.profile(), HilProfile::kGeneric);
   VehicleTruth truth;
   session.encode_sample(sample(0, false), &truth);
@@ -264,7 +259,7 @@ TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4He
   EXPECT_TRUE(session.receive(in).empty());
   EXPECT_EQ(session.profile(), HilProfile::kPx4);
   EXPECT_EQ(session.state_every_frames(), 3);
-  HilSimSession later(map(), paper(), c);
+  HilSimSession later(map(), test::paper_actuators(), c);
   later.receive(encode_v2(hb, 0, 1, 1));
   later.peer_lost();  // the link went; the next peer is taken as it says it is
   EXPECT_EQ(later.profile(), HilProfile::kGeneric);
@@ -278,7 +273,7 @@ TEST(HilSession, SetMessageIntervalIsAcknowledgedAndHonouredAndAutoFollowsAPx4He
   EXPECT_TRUE(session.take_replies().empty());
   // The operator's --state-every 0 (a board's own estimator) is not the peer's to undo, and a
   // command for another system is not ours to answer.
-  HilSimSession off(map(), paper(), {0, 1.0, 1, 51});
+  HilSimSession off(map(), test::paper_actuators(), {0, 1.0, 1, 51});
   Message other_system(command_long());
   other_system.set("target_system", 9);
   other_system.set("command", 511);

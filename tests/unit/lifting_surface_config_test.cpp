@@ -15,7 +15,7 @@ namespace {
 
 const std::filesystem::path kWings = std::filesystem::path(EVTOL_SOURCE_DIR) / "config/wings";
 
-std::string variant(const std::string& from, const std::string& to) {
+std::string wing_variant(const std::string& from, const std::string& to) {
   std::ifstream in(kWings / "paper_wing_vtail.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto pos = text.find(from);
@@ -47,15 +47,16 @@ TEST(LiftingSurfaceConfig, PaperSurfacesMatchTables3And4) {
 }
 
 TEST(LiftingSurfaceConfig, ErrorsNameFileKeyAndExpectation) {
-  std::string path = variant("taper: 0.57", "taper: -0.57");
+  std::string path = wing_variant("taper: 0.57", "taper: -0.57");
   EXPECT_NE(test::config_error_of([&] { load_lifting_surfaces_file(path); }).find(path + ": surfaces[0].taper: must be > 0, got -0.57"),
             std::string::npos);
-  path = variant("span_fraction: [0.6, 0.9], chord_fraction: 0.3, side: left", "span_fraction: [0.9, 0.6], chord_fraction: 0.3, side: left");
+  path = wing_variant("span_fraction: [0.6, 0.9], chord_fraction: 0.3, side: left",
+                      "span_fraction: [0.9, 0.6], chord_fraction: 0.3, side: left");
   EXPECT_NE(test::config_error_of([&] { load_lifting_surfaces_file(path); }).find("surfaces[0].controls[1].span_fraction: expected [from, to]"),
             std::string::npos);
-  path = variant("chord_fraction: 0.3, side: left}", "chord_fraction: 0.25, side: left}");
+  path = wing_variant("chord_fraction: 0.3, side: left}", "chord_fraction: 0.25, side: left}");
   EXPECT_NE(test::config_error_of([&] { load_lifting_surfaces_file(path); }).find("share one chord fraction"), std::string::npos);
-  path = variant("dihedral_deg: 38.0", "dihedral_deg: 38.0\n    dihedral: 5");
+  path = wing_variant("dihedral_deg: 38.0", "dihedral_deg: 38.0\n    dihedral: 5");
   EXPECT_NE(test::config_error_of([&] { load_lifting_surfaces_file(path); }).find("surfaces[1].dihedral: unknown key"), std::string::npos);
 }
 

@@ -16,17 +16,12 @@
 #include "idl/contract/actuator_layout.h"
 #include "sim_core/math/units.h"
 #include "support/config_error.h"
+#include "support/paper_actuators.h"
 
 namespace evtol::mavlink {
 namespace {
 
 const std::string kMap = std::string(EVTOL_SOURCE_DIR) + "/config/mavlink/paper_evtol_channels.yaml";
-
-// The paper aircraft's actuators (what the wire codecs take; the physics is not built).
-const ActuatorLayout& paper() {
-  static const ActuatorLayout a = load_actuator_layout(std::string(EVTOL_SOURCE_DIR) + "/config/aircraft/paper_evtol.yaml");
-  return a;
-}
 
 TEST(MavlinkChannelMap, MapsEveryControlWithScaleOffsetAndLimits) {
   const ChannelMap map = load_channel_map(kMap);
@@ -38,7 +33,7 @@ TEST(MavlinkChannelMap, MapsEveryControlWithScaleOffsetAndLimits) {
   m.set("controls", -0.5, 14);  // ruddervator right -7.5 deg
   m.set("controls", 3.0, 15);   // beyond 1: clamped to 15 deg
   m.set("mode", 128 + 1);       // armed
-  const MappedCommand c = map_actuator_controls(map, m, paper());
+  const MappedCommand c = map_actuator_controls(map, m, test::paper_actuators());
   EXPECT_TRUE(c.armed);
   EXPECT_NEAR(c.controls.rotor_collective_rad[0], deg_to_rad(13.75), 1e-6);
   EXPECT_NEAR(c.controls.rotor_collective_rad[1], deg_to_rad(20.0), 1e-6);  // control 1 is 0
@@ -50,7 +45,7 @@ TEST(MavlinkChannelMap, MapsEveryControlWithScaleOffsetAndLimits) {
   EXPECT_NEAR(c.controls.deflection_rad[2], deg_to_rad(-7.5), 1e-6);
   EXPECT_NEAR(c.controls.deflection_rad[3], deg_to_rad(15.0), 1e-9);
   m.set("mode", 1);  // disarmed: the rotors stop
-  for (double w : map_actuator_controls(map, m, paper()).controls.rotor_speed_radps) EXPECT_EQ(w, 0.0);
+  for (double w : map_actuator_controls(map, m, test::paper_actuators()).controls.rotor_speed_radps) EXPECT_EQ(w, 0.0);
 }
 
 TEST(MavlinkChannelMap, BadMapsAreRefusedWithTheKeyNamed) {
@@ -74,14 +69,14 @@ TEST(MavlinkChannelMap, BadMapsAreRefusedWithTheKeyNamed) {
   // A map for another aircraft is refused when used.
   ChannelMap other = load_channel_map(kMap);
   other.rotors = 4;
-  EXPECT_THROW(map_actuator_controls(other, Message(hil_actuator_controls()), paper()), std::invalid_argument);
+  EXPECT_THROW(map_actuator_controls(other, Message(hil_actuator_controls()), test::paper_actuators()), std::invalid_argument);
 }
 
 // The controller side (the stub as a flight controller): what it encodes, the sim side
 // maps back to the same controls, within the float32 resolution of the wire.
 TEST(MavlinkChannelMap, EncodedControlsMapBackToTheSameActuators) {
   const ChannelMap map = load_channel_map(kMap);
-  AircraftControls u = paper().make_controls();
+  AircraftControls u = test::paper_actuators().make_controls();
   for (std::size_t i = 0; i < u.rotor_collective_rad.size(); ++i) {
     u.rotor_speed_radps[i] = 100.0;
     u.rotor_collective_rad[i] = deg_to_rad(30.0 + static_cast<double>(i));
@@ -92,7 +87,7 @@ TEST(MavlinkChannelMap, EncodedControlsMapBackToTheSameActuators) {
   EXPECT_EQ(m.get_u64("time_usec"), 1234567u);
   EXPECT_EQ(m.get("mode"), 129.0);
   EXPECT_EQ(m.get_u64("flags"), 1u);
-  const MappedCommand back = map_actuator_controls(map, m, paper());
+  const MappedCommand back = map_actuator_controls(map, m, test::paper_actuators());
   EXPECT_TRUE(back.armed);
   for (std::size_t i = 0; i < u.rotor_collective_rad.size(); ++i) {
     EXPECT_NEAR(back.controls.rotor_collective_rad[i], u.rotor_collective_rad[i], 1e-7);
@@ -102,7 +97,8 @@ TEST(MavlinkChannelMap, EncodedControlsMapBackToTheSameActuators) {
   for (std::size_t k = 0; k < u.deflection_rad.size(); ++k) EXPECT_NEAR(back.controls.deflection_rad[k], u.deflection_rad[k], 1e-7);
   // Beyond a channel's range: the wire carries the limit.
   u.rotor_collective_rad[0] = deg_to_rad(60.0);
-  EXPECT_NEAR(map_actuator_controls(map, encode_actuator_controls(map, u, true, 0), paper()).controls.rotor_collective_rad[0],
+  const ActuatorLayout& layout = test::paper_actuators();
+  EXPECT_NEAR(map_actuator_controls(map, encode_actuator_controls(map, u, true, 0), layout).controls.rotor_collective_rad[0],
               deg_to_rad(45.0), 1e-7);
   EXPECT_EQ(encode_actuator_controls(map, u, false, 0).get("mode"), 1.0);
 }
@@ -154,7 +150,7 @@ TEST(MavlinkChannelMap, Px4OutputsDriveThrottlesAndTiltsAndDisarmedZerosAreSafe)
   EXPECT_THROW(check_channel_map(speeds, quad), std::invalid_argument);
   ChannelMap six = load_channel_map(kMap);
   six.channels[0].drives = Actuator::kThrottle;
-  EXPECT_THROW(check_channel_map(six, paper()), std::invalid_argument);
+  EXPECT_THROW(check_channel_map(six, test::paper_actuators()), std::invalid_argument);
 }
 
 TEST(MavlinkChannelMap, ADisarmedValueOutsideTheChannelsRangeOrOnARotorIsRefused) {

@@ -388,7 +388,7 @@ std::string shipped_text() {
 
 // The shipped file with one piece of text replaced, written to a file of its own
 // (ctest runs tests as parallel processes).
-std::string variant(const std::string& from, const std::string& to) {
+std::string sensor_variant(const std::string& from, const std::string& to) {
   std::string text = shipped_text();
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
@@ -421,13 +421,13 @@ TEST(SensorConfig, ShippedHilDefaultLoads) {
 }
 
 TEST(SensorConfig, MissingKeyNamesTheKeyPath) {
-  const std::string path = variant("    latency_s: 0.1\n", "");
+  const std::string path = sensor_variant("    latency_s: 0.1\n", "");
   const std::string msg = test::config_error_of([&] { load_sensor_file(path); });
   EXPECT_NE(msg.find(path + ": sensors.gnss: missing required key 'latency_s'"), std::string::npos) << msg;
 }
 
 TEST(SensorConfig, UnknownKeyNamesTheKeyPath) {
-  const std::string path = variant("    gyro_noise_radps: 0.0007\n",
+  const std::string path = sensor_variant("    gyro_noise_radps: 0.0007\n",
                                    "    gyro_noise_radps: 0.0007\n    gyro_noise_rad: 0.0007\n");
   const std::string msg = test::config_error_of([&] { load_sensor_file(path); });
   EXPECT_NE(msg.find(path + ": sensors.imu.gyro_noise_rad: unknown key 'gyro_noise_rad'"), std::string::npos)

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 const std::string kScenarios = std::string(EVTOL_SOURCE_DIR) + "/config/scenarios/";
 
 // The shipped ground scenario with one line replaced (`from` -> `to`).
-std::string variant(const std::string& from, const std::string& to) {
+std::string ground_variant(const std::string& from, const std::string& to) {
   return test::scenario_variant("paper_ground.yaml", from, to);
 }
 
@@ -41,25 +41,25 @@ TEST(Scenario, ShippedScenariosLoad) {
 }
 
 TEST(Scenario, ErrorsNameTheFileAndTheKey) {
-  std::string f = variant("timeout_policy: hold_last", "timeout_policy: hold_first");
+  std::string f = ground_variant("timeout_policy: hold_last", "timeout_policy: hold_first");
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find(
                 ".yaml: scenario.lockstep.timeout_policy: must be one of {hold_last, hold_trim, stop}, got 'hold_first'"),
             std::string::npos)
       << test::config_error_of([&] { load_scenario_file(f); });
-  f = variant("  seed: 42\n", "  seed: 42\n  speed: 3\n");
+  f = ground_variant("  seed: 42\n", "  seed: 42\n  speed: 3\n");
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("scenario.speed: unknown key 'speed' (line 9)"), std::string::npos)
       << test::config_error_of([&] { load_scenario_file(f); });
-  f = variant("steps_per_frame: 4", "steps_per_frame: 3");  // 20 ms / 3 is not whole ns
+  f = ground_variant("steps_per_frame: 4", "steps_per_frame: 3");  // 20 ms / 3 is not whole ns
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("whole number of ns"), std::string::npos);
-  f = variant("frame_s: 0.02", "frame_s: 0.03");  // 50 Hz sensors do not divide 33.3 Hz frames
+  f = ground_variant("frame_s: 0.02", "frame_s: 0.03");  // 50 Hz sensors do not divide 33.3 Hz frames
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("must divide the frame rate"),
             std::string::npos)
       << test::config_error_of([&] { load_scenario_file(f); });
-  f = variant("  seed: 42\n", "  seed: 42\n  start_utc: 2026-02-30T00:00:00Z\n");
+  f = ground_variant("  seed: 42\n", "  seed: 42\n  start_utc: 2026-02-30T00:00:00Z\n");
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(f); }).find("scenario.start_utc: no such time"),
             std::string::npos)
       << test::config_error_of([&] { load_scenario_file(f); });
-  f = variant("  seed: 42\n", "  seed: 42\n  start_utc: 2026-06-21T10:00:00Z\n");
+  f = ground_variant("  seed: 42\n", "  seed: 42\n  start_utc: 2026-06-21T10:00:00Z\n");
   EXPECT_EQ(load_scenario_file(f).start_utc_usec, 1782036000LL * 1000000);
   EXPECT_EQ(Simulation(load_scenario_file(f)).sensors().utc_start_usec, 1782036000LL * 1000000) << "every sample has it";
   fs::remove(f);
@@ -347,7 +347,7 @@ TEST(ActuatorFaults, EachModeDoesWhatItSays) {
 // Faults scripted in the scenario act at their frame's start (a sensor fault on that frame's
 // sample, not before), clear at `until`, and two runs are bit-identical.
 TEST(FaultScript, ScriptedFaultsActAtTheirFrameAndRunsAreBitIdentical) {
-  const std::string file = variant("  status_period_frames: 10\n",
+  const std::string file = ground_variant("  status_period_frames: 10\n",
                                    "  status_period_frames: 10\n"
                                    "  faults:\n"
                                    "    - {at_s: 0.2, sensor: gyro, mode: bias, value: 0.05, until_frame: 20}\n"
@@ -387,7 +387,7 @@ TEST(FaultScript, ScriptedFaultsActAtTheirFrameAndRunsAreBitIdentical) {
 }
 
 TEST(FaultScript, AScriptTheAircraftCannotHaveIsRefusedNamingFileAndKey) {
-  const std::string file = variant("  status_period_frames: 10\n",
+  const std::string file = ground_variant("  status_period_frames: 10\n",
                                    "  status_period_frames: 10\n"
                                    "  faults:\n"
                                    "    - {at_s: 1, actuator: \"surface:flap\", mode: stuck, value: 0.1}\n");
@@ -401,7 +401,7 @@ TEST(FaultScript, AScriptTheAircraftCannotHaveIsRefusedNamingFileAndKey) {
   EXPECT_NE(e.find("no actuator 'surface:flap' on aircraft 'paper_evtol' (its actuators: speed:outer_front_right"),
             std::string::npos)
       << e;
-  const std::string bad_mode = variant("  status_period_frames: 10\n",
+  const std::string bad_mode = ground_variant("  status_period_frames: 10\n",
                                        "  status_period_frames: 10\n  faults:\n    - {at_s: 1, sensor: gyro, mode: wobble, value: 1}\n");
   EXPECT_NE(test::config_error_of([&] { load_scenario_file(bad_mode); }).find("unknown sensor fault mode 'wobble'"),
             std::string::npos);

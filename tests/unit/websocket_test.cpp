@@ -30,13 +30,13 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<FoxgloveChannel> kChannels = {{1, "/a", "json", "A", "{}", "jsonschema"},
+const std::vector<FoxgloveChannel> kServedChannels = {{1, "/a", "json", "A", "{}", "jsonschema"},
                                                 {2, "/b", "json", "B", "{}", "jsonschema"}};
 const std::string kPage = "<!doctype html><title>monitor</title>";
 
 // A server on 127.0.0.1, any free port, run() on a thread of its own.
 struct Running {
-  FoxgloveServer server{"127.0.0.1", 0, "test_server", kChannels, kPage};
+  FoxgloveServer server{"127.0.0.1", 0, "test_server", kServedChannels, kPage};
   std::atomic<bool> stop{false};
   std::thread thread{[this] { server.run(stop); }};
   ~Running() {

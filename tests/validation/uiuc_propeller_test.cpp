@@ -27,7 +27,7 @@ namespace {
 
 constexpr double kDiameter_m = 0.254;
 
-struct Point {
+struct UiucPoint {
   double j, ct, cp;
 };
 
@@ -37,7 +37,7 @@ struct Curve {
   std::vector<std::pair<std::string, double>> files;  // name, rpm
 };
 
-Point model_at(const Rotor& rotor, double rpm, double J) {
+UiucPoint uiuc_model_at(const Rotor& rotor, double rpm, double J) {
   const AtmosphereSample a = isa(0.0);
   const double n = rpm / 60.0;
   SteadyCondition c{rpm_to_radps(rpm), 0.0, Vec3(0.0, 0.0, -J * n * kDiameter_m), a.density_kgpm3,
@@ -49,14 +49,14 @@ Point model_at(const Rotor& rotor, double rpm, double J) {
 }
 
 // CT at J by linear interpolation of points sorted by J (NaN outside).
-double ct_at(const std::vector<Point>& p, double J) {
+double ct_at(const std::vector<UiucPoint>& p, double J) {
   for (std::size_t i = 1; i < p.size(); ++i) {
     if (p[i - 1].j <= J && J <= p[i].j) return p[i - 1].ct + (p[i].ct - p[i - 1].ct) * (J - p[i - 1].j) / (p[i].j - p[i - 1].j);
   }
   return NAN;
 }
 
-double zero_thrust_j(const std::vector<Point>& p) {
+double zero_thrust_j(const std::vector<UiucPoint>& p) {
   for (std::size_t i = 1; i < p.size(); ++i) {
     if (p[i - 1].ct > 0.0 && p[i].ct <= 0.0) return p[i - 1].j + p[i - 1].ct / (p[i - 1].ct - p[i].ct) * (p[i].j - p[i - 1].j);
   }
@@ -69,19 +69,19 @@ struct CurveResult {
 };
 
 CurveResult compare(const std::string& prop, const Rotor& rotor, const Curve& curve, double j_mid) {
-  std::vector<Point> data, model;
+  std::vector<UiucPoint> data, model;
   for (const auto& [file, rpm] : curve.files) {
     const auto rows = test::read_table(test::source_path("tests/validation/data/uiuc/" + prop + "/" + file));
     for (const auto& r : rows) {
       data.push_back({r[0], r[1], r[2]});
-      model.push_back(model_at(rotor, rpm, r[0]));
+      model.push_back(uiuc_model_at(rotor, rpm, r[0]));
     }
   }
   // Sort both by J (the two files of one speed overlap).
   std::vector<std::size_t> idx(data.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return data[a].j < data[b].j; });
-  std::vector<Point> d, m;
+  std::vector<UiucPoint> d, m;
   for (auto i : idx) {
     d.push_back(data[i]);
     m.push_back(model[i]);

@@ -25,12 +25,11 @@
 
 #include <gtest/gtest.h>
 
+#include "sim_core/math/units.h"
 #include "sim_core/vpm/particle_field.h"
 
 namespace evtol::vpm {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 ParticleField ring(double radius, double gamma, double sigma, int n) {
   ParticleField f;
