@@ -18,7 +18,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # tools/build_types.sh also builds, so a file that leans on its batch's includes shows.
 option(EVTOL_UNITY_BUILD "Compile each target's sources in batches of eight" ON)
 set(CMAKE_UNITY_BUILD ${EVTOL_UNITY_BUILD})
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+# -DCMAKE_UNITY_BUILD_BATCH_SIZE=0 puts each target's files in one unit: a name two files of
+# a target define alike then fails at once, wherever the batches' boundaries fall.
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8 CACHE STRING "Sources per unity translation unit (0: a target's all)")
 
 # Warnings are errors for developers and CI (the CI environment variable, set by .ci/run and
 # by most CI services, or -DEVTOL_WERROR=ON), never in a user's build: a new compiler's

@@ -11,7 +11,7 @@ namespace evtol {
 namespace {
 
 // Index i with grid[i] <= x <= grid[i+1] and the fraction t, clamped to the grid.
-void bracket(const std::vector<double>& g, double x, std::size_t& i, double& t) {
+void table_bracket(const std::vector<double>& g, double x, std::size_t& i, double& t) {
   x = std::clamp(x, g.front(), g.back());
   const auto it = std::upper_bound(g.begin(), g.end(), x);
   i = std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - g.begin() - 1, 0)), g.size() - 2);
@@ -42,8 +42,8 @@ void Fuselage::evaluate(const Vec3& vel_air_body_mps, double density, FuselageOu
   out.beta_rad = std::asin(std::clamp(v.y() / speed, -1.0, 1.0));
   std::size_t ia, ib;
   double ta, tb;
-  bracket(params_.alpha_rad, out.alpha_rad, ia, ta);
-  bracket(params_.beta_rad, out.beta_rad, ib, tb);
+  table_bracket(params_.alpha_rad, out.alpha_rad, ia, ta);
+  table_bracket(params_.beta_rad, out.beta_rad, ib, tb);
   const std::size_t na = params_.alpha_rad.size();
   double c[6];
   for (int k = 0; k < 6; ++k) {

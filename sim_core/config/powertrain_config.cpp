@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string existing_file(MapReader& m, const std::string& key, const std::string& base) {
+std::string normalised_existing_file(MapReader& m, const std::string& key, const std::string& base) {
   const ConfigNode n = m.required(key);
   const std::string file = (fs::path(base) / n.as_string()).lexically_normal().string();
   if (!fs::exists(file)) n.fail("no such file: " + file);
@@ -37,7 +37,7 @@ PowertrainParams read_powertrain(const ConfigNode& node, const std::string& base
   p.command = m.choice("command", {"speed", "throttle"}) == "speed" ? DriveCommandKind::kSpeed : DriveCommandKind::kThrottle;
   {
     MapReader b(m.required("battery"));
-    p.battery.cell = load_cell_file(existing_file(b, "cell", base));
+    p.battery.cell = load_cell_file(normalised_existing_file(b, "cell", base));
     p.battery.name = p.battery.cell.name;
     p.battery.n_series = b.positive_int("series");
     p.battery.n_parallel = b.positive_int("parallel");
@@ -66,7 +66,7 @@ PowertrainParams read_powertrain(const ConfigNode& node, const std::string& base
         idx.push_back(static_cast<std::size_t>(it - rotor_names.begin()));
       }
     }
-    e.motor = load_motor_file(existing_file(r, "motor", base));
+    e.motor = load_motor_file(normalised_existing_file(r, "motor", base));
     e.gear_ratio = r.positive("gear_ratio");
     e.gear_efficiency = fraction(r, "gear_efficiency", false);
     e.drive_efficiency = fraction(r, "drive_efficiency", false);

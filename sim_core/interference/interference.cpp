@@ -12,7 +12,7 @@ namespace evtol {
 namespace {
 
 // Index and weight of v in a strictly increasing grid, held at the ends.
-void bracket(const std::vector<double>& g, double v, std::size_t& i, double& w) {
+void grid_bracket(const std::vector<double>& g, double v, std::size_t& i, double& w) {
   if (g.size() == 1 || v <= g.front()) {
     i = 0;
     w = 0.0;
@@ -32,9 +32,9 @@ void bracket(const std::vector<double>& g, double v, std::size_t& i, double& w) 
 void SlipstreamCorrection::lookup(double t, double m, double a, double& ka, double& kt) const {
   std::size_t it, im, ia;
   double wt, wm, wa;
-  bracket(tilt_rad, t, it, wt);
-  bracket(mu, m, im, wm);
-  bracket(alpha_s_rad, a, ia, wa);
+  grid_bracket(tilt_rad, t, it, wt);
+  grid_bracket(mu, m, im, wm);
+  grid_bracket(alpha_s_rad, a, ia, wa);
   const std::size_t nm = mu.size(), na = alpha_s_rad.size();
   auto at = [&](const std::vector<double>& v, std::size_t i, std::size_t j, std::size_t k) {
     i = std::min(i, tilt_rad.size() - 1);

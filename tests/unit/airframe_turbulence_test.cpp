@@ -130,7 +130,7 @@ TEST(AirframeTurbulence, AWindGradientLoadsTheAircraftAsTheEquivalentRate) {
   }
 }
 
-const std::string kBlock =
+const std::string kTurbulenceBlock =
     "turbulence: {model: dryden, level: moderate, seed: 11}\n"
     "  temperature_offset_k";
 
@@ -139,7 +139,7 @@ const std::string kBlock =
 // turbulence (in the first frame, before the aircraft responds, the angle of attack moves
 // by atan(w / V) of the turbulence's wind w along body z).
 TEST(AirframeTurbulence, TheScenariosTurbulenceIsSeededAndRepeatsBitForBit) {
-  const std::string file = test::scenario_variant("paper_cruise.yaml", "temperature_offset_k", kBlock);
+  const std::string file = test::scenario_variant("paper_cruise.yaml", "temperature_offset_k", kTurbulenceBlock);
   const Scenario sc = load_scenario_file(file);
   ASSERT_TRUE(sc.turbulence.has_value());
   EXPECT_EQ(sc.turbulence->seed, 11u);

@@ -27,7 +27,7 @@
 namespace evtol {
 namespace {
 
-struct Case {
+struct RowCase {
   std::string what;
   RotorInput in;
   std::vector<double> x;
@@ -39,7 +39,7 @@ struct Result {
   std::vector<double> xdot;
 };
 
-Result run(const Rotor& rotor, Case& c, BladeLoop loop) {
+Result run(const Rotor& rotor, RowCase& c, BladeLoop loop) {
   Rotor r = rotor;
   r.use_blade_loop(loop);
   Result res;
@@ -49,15 +49,15 @@ Result run(const Rotor& rotor, Case& c, BladeLoop loop) {
   return res;
 }
 
-std::vector<Case> cases(const Rotor& rotor) {
+std::vector<RowCase> cases(const Rotor& rotor) {
   const double R = rotor.params().radius_m;
   // A tip speed of about 150 m/s whatever the rotor's size.
   const double omega = 150.0 / R;
-  std::vector<Case> list;
+  std::vector<RowCase> list;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto make = [&](std::string what, Vec3 v_hub, double collective_deg, double l0, double omega_scale) {
-    Case c;
+    RowCase c;
     c.what = std::move(what);
     c.in.omega_radps = omega * omega_scale;
     c.in.collective_rad = deg_to_rad(collective_deg);
@@ -83,12 +83,12 @@ std::vector<Case> cases(const Rotor& rotor) {
   list.push_back(make("high alpha, slow", Vec3(5.0, 0.0, 60.0), 40.0, 0.02, 0.2));
   list.push_back(make("stopped", Vec3(20.0, 1.0, 2.0), 5.0, 0.0, 0.0));
   list.push_back(make("still air, stopped", Vec3::Zero(), 5.0, 0.0, 0.0));
-  Case ext = make("external velocities", Vec3(30.0, 0.0, -5.0), 7.0, 0.04, 1.0);
+  RowCase ext = make("external velocities", Vec3(30.0, 0.0, -5.0), 7.0, 0.04, 1.0);
   for (int i = 0; i < rotor.params().blades * rotor.element_count(); ++i) {
     ext.ext.emplace_back(3.0 * u(rng), 3.0 * u(rng), 8.0 * u(rng));
   }
   list.push_back(ext);
-  Case ground = make("ground effect", Vec3(0.0, 0.0, 0.5), 8.0, 0.05, 1.0);
+  RowCase ground = make("ground effect", Vec3(0.0, 0.0, 0.5), 8.0, 0.05, 1.0);
   ground.in.ground_inflow_factor = 0.3;
   list.push_back(ground);
   return list;
@@ -100,7 +100,7 @@ double scale_of(const RotorOutput& o) {
 
 void expect_rows_agree(const Rotor& rotor, const std::string& name) {
   double worst = 0.0;
-  for (Case& c : cases(rotor)) {
+  for (RowCase& c : cases(rotor)) {
     const Result s = run(rotor, c, BladeLoop::kScalar);
     const Result v = run(rotor, c, BladeLoop::kAvx2);
     const double scale = scale_of(s.out), mscale = scale * rotor.params().radius_m;
@@ -148,7 +148,7 @@ TEST(BladeRow, ElementCountsThatAreNoMultipleOfFourArePadded) {
 
 TEST(BladeRow, RunsAreBitForBitRepeatable) {
   const Rotor rotor(load_rotor_file(test::source_path("config/rotors/paper_rotor.yaml")));
-  for (Case& c : cases(rotor)) {
+  for (RowCase& c : cases(rotor)) {
     const Result a = run(rotor, c, rotor.blade_loop());
     const Result b = run(rotor, c, rotor.blade_loop());
     EXPECT_EQ(a.out.force_hub_n, b.out.force_hub_n) << c.what;
@@ -162,10 +162,10 @@ TEST(BladeRow, RunsAreBitForBitRepeatable) {
 TEST(BladeRow, ANaNReachesTheLoadsAsInTheScalarLoop) {
   if (!blade_row_avx2_supported()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
   const Rotor rotor(load_rotor_file(test::source_path("config/rotors/paper_rotor.yaml")));
-  const std::vector<Case> all = cases(rotor);
-  const Case& ext = all[8];  // the one with external velocities
+  const std::vector<RowCase> all = cases(rotor);
+  const RowCase& ext = all[8];  // the one with external velocities
   ASSERT_FALSE(ext.ext.empty());
-  std::vector<Case> bad(5, all.front());
+  std::vector<RowCase> bad(5, all.front());
   bad[0].in.vel_hub_mps.x() = std::nan("");
   bad[1].in.speed_of_sound_mps = std::nan("");
   bad[2].in.collective_rad = std::nan("");

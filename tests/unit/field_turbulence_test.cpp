@@ -210,7 +210,7 @@ TEST(FieldTurbulence, TheLatticesFieldHeldOverAStepIsTheStagesOwnToAFewPercent) 
   EXPECT_LT(dq, 0.05 * q_field);
 }
 
-const std::string kBlock =
+const std::string kFieldBlock =
     "turbulence:\n"
     "    model: von_karman\n"
     "    level: moderate\n"
@@ -221,7 +221,7 @@ const std::string kBlock =
 // The hover in a frozen field: the same seed flies the same air bit for bit, a reset flies
 // it again, and the air is not still.
 TEST(FieldTurbulence, TheScenariosFieldIsSeededAndRepeatsBitForBit) {
-  const std::string file = test::scenario_variant("paper_hover.yaml", "temperature_offset_k", kBlock);
+  const std::string file = test::scenario_variant("paper_hover.yaml", "temperature_offset_k", kFieldBlock);
   const Scenario sc = load_scenario_file(file);
   ASSERT_TRUE(sc.turbulence && sc.turbulence->field);
   EXPECT_EQ(sc.turbulence->field->cells[1], 16);

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kRho = 1.225;
 
-SlipstreamInput hover_input(double R = 1.5, double thrust = 3269.0) {
+SlipstreamInput slipstream_hover_input(double R = 1.5, double thrust = 3269.0) {
   SlipstreamInput in;
   in.radius_m = R;
   in.density_kgpm3 = kRho;
@@ -31,7 +31,7 @@ TEST(Slipstream, HoverContractionTendsToMomentumTheory) {
   SlipstreamParams p;
   p.contraction_length_over_r = 40.0;
   const SlipstreamModel m(p);
-  const SlipstreamInput in = hover_input();
+  const SlipstreamInput in = slipstream_hover_input();
   const Slipstream s(m, in);
   const double R = in.radius_m;
   double u, w;
@@ -57,7 +57,7 @@ TEST(Slipstream, SpreadRateFollowsTheVelocityRatioInAMovingStream) {
     SlipstreamParams p;
     p.coflow_spread = mode;
     const SlipstreamModel m(p);
-    SlipstreamInput in = hover_input();
+    SlipstreamInput in = slipstream_hover_input();
     EXPECT_DOUBLE_EQ(Slipstream(m, in).spread_rate(), 0.2241);
     in.vel_air_hub_body_mps = Vec3(0.0, 0.0, 30.0);
     in.induced_mps = 3.0;
@@ -97,7 +97,7 @@ TEST_P(Conservation, AxialAndAngularMomentumFluxesAreKeptDownstream) {
   // F1 = 1/2), so the numerical fluxes must agree at every station.
   const double u_inf = GetParam();
   const SlipstreamModel m{SlipstreamParams{}};
-  SlipstreamInput in = hover_input();
+  SlipstreamInput in = slipstream_hover_input();
   in.vel_air_hub_body_mps = Vec3(0.0, 0.0, u_inf);  // axial flight: air comes through the disc
   if (u_inf > 0.0) in.induced_mps = 3.0;
   const Slipstream s(m, in);
@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(Slipstream, Conservation, ::testing::Values(0.0, 30.0, 
 TEST(Slipstream, TwoAxialPeaksMergeAtTheEndOfTheZfe) {
   // Paper 4.1, assumption 1: bimodal in the ZFE, single-peaked from x_d on.
   const SlipstreamModel m{SlipstreamParams{}};
-  const Slipstream s(m, hover_input());
+  const Slipstream s(m, slipstream_hover_input());
   auto u_at = [&](double x, double r) {
     double u, w;
     s.profile(x, r, u, w);
@@ -151,7 +151,7 @@ TEST(Slipstream, TwoAxialPeaksMergeAtTheEndOfTheZfe) {
 
 TEST(Slipstream, GeometryUpstreamOutsideAndSwirlSense) {
   const SlipstreamModel m{SlipstreamParams{}};
-  SlipstreamInput in = hover_input();
+  SlipstreamInput in = slipstream_hover_input();
   in.hub_body_m = Vec3(1.0, 2.0, -1.0);
   const Slipstream s(m, in);
   EXPECT_EQ(s.velocity_body(in.hub_body_m + Vec3(0.0, 0.0, -0.5)), Vec3::Zero()) << "upstream of the disc";
@@ -170,7 +170,7 @@ TEST(Slipstream, ObliqueFlowSkewsTheWakeAxis) {
   // Edgewise flow: the wake leaves along the free stream plus the induced velocity
   // (Glauert's skew, tan chi = mu / lambda); the axial increment stays along the normal.
   const SlipstreamModel m{SlipstreamParams{}};
-  SlipstreamInput in = hover_input();
+  SlipstreamInput in = slipstream_hover_input();
   in.induced_mps = 4.0;
   in.vel_air_hub_body_mps = Vec3(-20.0, 0.0, 2.0);  // air from +x, slightly through the disc
   const Slipstream s(m, in);
@@ -184,7 +184,7 @@ TEST(Slipstream, ObliqueFlowSkewsTheWakeAxis) {
 
 TEST(Slipstream, NoInducedVelocityNoWake) {
   const SlipstreamModel m{SlipstreamParams{}};
-  SlipstreamInput in = hover_input();
+  SlipstreamInput in = slipstream_hover_input();
   in.induced_mps = 0.0;
   EXPECT_FALSE(Slipstream(m, in).active());
   in.induced_mps = 5.0;

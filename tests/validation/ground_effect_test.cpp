@@ -78,7 +78,7 @@ HoverRatio hover_ratio(const Rotor& rotor, double omega, double collective_rad, 
   return out;
 }
 
-struct Case {
+struct RotorCase {
   const char* name;
   const char* file;
   int blades;
@@ -86,10 +86,10 @@ struct Case {
 };
 
 TEST(GroundEffect, HoverThrustRatioAtConstantPowerAgainstHaydenAndCheesemanBennett) {
-  const Case cases[] = {{"knight_hefner b=4", "config/rotors/knight_hefner.yaml", 4, 960.0, 8.0},
+  const RotorCase cases[] = {{"knight_hefner b=4", "config/rotors/knight_hefner.yaml", 4, 960.0, 8.0},
                         {"paper_rotor", "config/rotors/paper_rotor.yaml", 0, 0.0, 0.0}};
   const double heights[] = {0.5, 0.75, 1.0, 1.5, 2.0, 3.0};
-  for (const Case& cs : cases) {
+  for (const RotorCase& cs : cases) {
     RotorParams p = load_rotor_file(test::source_path(cs.file));
     if (cs.blades > 0) p.blades = cs.blades;
     const Rotor rotor(p);

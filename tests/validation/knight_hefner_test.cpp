@@ -34,14 +34,14 @@
 namespace evtol {
 namespace {
 
-struct Row {
+struct HefnerRow {
   int blades;
   double theta_deg, ct, cq;  // modern convention
 };
 
-std::vector<Row> measured() {
+std::vector<HefnerRow> measured() {
   std::ifstream in(test::source_path("tests/validation/data/knight_hefner_1937/kh_tn626_rotor_CT_CQ.csv"));
-  std::vector<Row> rows;
+  std::vector<HefnerRow> rows;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#' || line[0] == 'b') continue;
     for (char& ch : line) ch = ch == ',' ? ' ' : ch;
@@ -53,7 +53,7 @@ std::vector<Row> measured() {
 }
 
 TEST(KnightHefner, HoverPowerAndFigureOfMeritAtTheMeasuredThrust) {
-  const std::vector<Row> data = measured();
+  const std::vector<HefnerRow> data = measured();
   ASSERT_EQ(data.size(), 35u);
   const AtmosphereSample a = isa(0.0);
   const double omega = rpm_to_radps(960.0);
@@ -65,7 +65,7 @@ TEST(KnightHefner, HoverPowerAndFigureOfMeritAtTheMeasuredThrust) {
     const Rotor rotor(p);
     const double A = p.disc_area_m2(), vt = omega * p.radius_m;
     const double scale = a.density_kgpm3 * A * vt * vt;
-    for (const Row& r : data) {
+    for (const HefnerRow& r : data) {
       if (r.blades != b || r.theta_deg < 4.0) continue;  // below 4 deg CT is too small to compare
       SteadyCondition c{omega, deg_to_rad(r.theta_deg), Vec3::Zero(), a.density_kgpm3, a.speed_of_sound_mps,
                         a.dynamic_viscosity_pas};

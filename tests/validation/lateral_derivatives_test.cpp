@@ -151,13 +151,13 @@ Body robin_like_body() {
   return b;
 }
 
-struct Case {
+struct DerivativeCase {
   const char* name;
   double model, estimate, tolerance;  // tolerance on |model / estimate - 1|
 };
 
-void check(const std::vector<Case>& cases, double v) {
-  for (const Case& c : cases) {
+void check(const std::vector<DerivativeCase>& cases, double v) {
+  for (const DerivativeCase& c : cases) {
     const double err = c.model / c.estimate - 1.0;
     std::printf("  %2.0f m/s %-34s model %10.1f  estimate %10.1f  error %+6.1f %%\n", v, c.name, c.model, c.estimate,
                 100.0 * err);
