@@ -16,6 +16,7 @@ add_library(sim_core
   components/pitt_peters_inflow.cpp
   components/rotor.cpp
   components/blade_row_avx2.cpp
+  components/lattice_columns_avx2.cpp
   aero/packed_section_tables.cpp
   components/ground_effect.cpp
   components/vortex_lattice.cpp
@@ -59,9 +60,10 @@ add_library(sim_core
   config/motor_config.cpp
   config/powertrain_config.cpp
 )
-# The AVX2 row's file sets `#pragma GCC target("avx2,fma")`, which would reach every file
-# after it in a unity batch: it compiles on its own.
-set_source_files_properties(components/blade_row_avx2.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The AVX2 kernels' files set `#pragma GCC target("avx2,fma")`, which would reach every file
+# after them in a unity batch: they compile on their own.
+set_source_files_properties(components/blade_row_avx2.cpp components/lattice_columns_avx2.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(sim_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(sim_core
   PUBLIC evtol_contract evtol_environment evtol_config Eigen3::Eigen yaml-cpp spdlog::spdlog

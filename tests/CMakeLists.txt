@@ -30,6 +30,7 @@ evtol_gtest(unit_tests
   unit/fast_atan2_test.cpp
   unit/prandtl_tip_loss_test.cpp
   unit/vortex_lattice_test.cpp
+  unit/lattice_columns_test.cpp
   unit/lifting_surface_config_test.cpp
   unit/tilt_joint_test.cpp
   unit/landing_gear_test.cpp

@@ -48,6 +48,7 @@
 #include "sim_core/components/powertrain.h"
 #include "sim_core/dynamics/rigid_body.h"
 #include "sim_core/dynamics/state_layout.h"
+#include "sim_core/math/cpu_features.h"
 #include "sim_core/environment/turbulence_field.h"
 #include "sim_core/interference/interference.h"
 
@@ -128,12 +129,15 @@ class Aircraft {
   int rotor_count() const { return static_cast<int>(rotors_.size()); }
   int control_surface_count() const { return lattice_ ? lattice_->control_count() : 0; }
   const Rotor& rotor(int i) const { return rotors_[static_cast<std::size_t>(i)]; }
-  // The rotors' blade loop (Rotor::use_blade_loop; the benchmarks compare the two): kAvx2
-  // for each rotor that can run it.
+  // The vectorised kernels or the scalar reference (the benchmarks compare the two): the
+  // rotors' blade loop (Rotor::use_blade_loop; kAvx2 for each rotor that can run it) and the
+  // lattice's stalled-strip products (VortexLattice::use_avx2_columns), where the CPU has
+  // AVX2 and FMA.
   void use_blade_loop(BladeLoop loop) {
     for (Rotor& r : rotors_) {
       if (loop == BladeLoop::kScalar || r.blade_row_avx2_available()) r.use_blade_loop(loop);
     }
+    if (lattice_) lattice_->use_avx2_columns(loop == BladeLoop::kAvx2 && cpu_has_avx2_fma());
   }
   StateSlice body_slice() const { return body_slice_; }
   StateSlice rotor_slice(int i) const { return rotor_slices_[static_cast<std::size_t>(i)]; }

@@ -13,6 +13,7 @@
 #include "sim_core/aero/airfoil_table.h"
 #include "sim_core/aero/prandtl_tip_loss.h"
 #include "sim_core/components/blade_row.h"
+#include "sim_core/math/cpu_features.h"
 #include "sim_core/math/units.h"
 
 namespace evtol {
@@ -23,13 +24,7 @@ void blade_row_avx2(const BladeRowElements&, const PackedSectionTables&, const B
                     BladeRowSums&) noexcept {}
 #else
 
-bool blade_row_avx2_supported() noexcept {
-  static const bool ok = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  }();
-  return ok;
-}
+bool blade_row_avx2_supported() noexcept { return cpu_has_avx2_fma(); }
 
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim_core/components/lattice_columns.h"
+#include "sim_core/math/cpu_features.h"
 #include "sim_core/math/units.h"
 
 namespace evtol {
@@ -82,7 +84,7 @@ SectionStall stall_at(const std::vector<SectionStall>& s, const std::vector<doub
 
 }  // namespace
 
-VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) {
+VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) : avx2_columns_(cpu_has_avx2_fma()) {
   int strip = 0;
   for (std::size_t si = 0; si < surfaces.size(); ++si) {
     const LiftingSurfaceParams& s = surfaces[si];
@@ -342,6 +344,13 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   return w;
 }
 
+void VortexLattice::use_avx2_columns(bool on) {
+  if (on && !cpu_has_avx2_fma()) {
+    throw std::invalid_argument("vortex lattice: no AVX2 products: the CPU has no AVX2 and FMA");
+  }
+  avx2_columns_ = on;
+}
+
 VortexLattice::StripFlow VortexLattice::strip_flow(const VortexStrip& st, const Vec3& u_full,
                                                    double speed_of_sound_mps) const {
   constexpr double kBlend_rad = 10.0 * kPi / 180.0;
@@ -549,8 +558,11 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   // hover and on the ground most of the wing is in plain strip theory). Each row's sum is
   // the same as in the whole product (Eigen's column-major kernel sums a row over the
   // same blocks of columns whatever rows it is given), so this is exact to the bit.
+  // With AVX2 (lattice_columns.h) the scaled columns only, sixteen rows at a time, fused:
+  // the same sums rounded differently.
   if (scaled > 0 && active > 0) {
     const bool many = 8 * scaled > n;
+    const std::span<const int> columns(ws.scaled_panels.data(), static_cast<std::size_t>(scaled));
     for (std::size_t si = 0; si < strips_.size();) {
       if (ws.strip_flow[si].weight >= 1.0) {
         ++si;
@@ -562,7 +574,10 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
         r1 += strips_[si].panel_count;
       }
       const int rows = r1 - r0;
-      if (many) {
+      if (avx2_columns_) {
+        add_lattice_columns_avx2(w_n_.data() + r0, w_m_.data() + r0, w_n_.outerStride(), rows, columns,
+                                 ws.dgamma.data(), ws.v_n.data() + r0, ws.v_m.data() + r0);
+      } else if (many) {
         ws.v_n.segment(r0, rows).noalias() += w_n_.middleRows(r0, rows) * ws.dgamma;
         ws.v_m.segment(r0, rows).noalias() += w_m_.middleRows(r0, rows) * ws.dgamma;
       } else {

@@ -1,0 +1,21 @@
+#pragma once
+// The stalled-strip correction's products in AVX2 (VortexLattice::evaluate, vortex_lattice.h):
+// what the circulations the section correction scaled change in the two induced-velocity
+// components at a run of panels,
+//   v_n[i] += sum_j W_n(r0 + i, j) dgamma_j,   v_m[i] += sum_j W_m(r0 + i, j) dgamma_j,
+// over the scaled panels j only (dgamma is zero elsewhere), sixteen rows per pass with fused
+// multiply-adds. The Eigen products (the scalar path, the fallback where the CPU has no AVX2
+// and FMA) sum the same terms in another order and with separate roundings, so the two differ
+// by rounding (tests/unit/lattice_columns_test.cpp states the bound); each is bit for bit the
+// same from run to run.
+
+#include <span>
+
+namespace evtol {
+
+// w_n, w_m: column-major with leading dimension ld, already offset to the run's first row.
+// Only called where cpu_has_avx2_fma() (never off x86-64).
+void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int rows, std::span<const int> columns,
+                              const double* dgamma, double* v_n, double* v_m) noexcept;
+
+}  // namespace evtol

@@ -1,0 +1,161 @@
+// The stalled-strip correction's products in AVX2 (sim_core/components/lattice_columns.h)
+// against Eigen's (the scalar path): the kernel alone against a long-double sum, and the
+// paper's wing and V-tail in states with scaled strips, loads within 1e-12 of their scale,
+// and bit for bit the same from run to run.
+
+#include "sim_core/components/lattice_columns.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim_core/components/vortex_lattice.h"
+#include "sim_core/config/lifting_surface_config.h"
+#include "sim_core/math/cpu_features.h"
+#include "sim_core/math/units.h"
+
+namespace evtol {
+namespace {
+
+TEST(LatticeColumns, EachRowIsTheSumOverTheScaledColumnsWithinItsRounding) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const long ld = 41;
+  std::vector<double> w_n(static_cast<std::size_t>(ld * ld)), w_m(w_n.size()), dgamma(static_cast<std::size_t>(ld));
+  for (double& x : w_n) x = u(rng);
+  for (double& x : w_m) x = u(rng);
+  for (double& x : dgamma) x = u(rng);
+  // Every row count through the 16-, 4- and 1-row passes, from a row offset, over an
+  // unordered subset of the columns and over none.
+  std::vector<int> all(static_cast<std::size_t>(ld));
+  for (int j = 0; j < ld; ++j) all[static_cast<std::size_t>(j)] = j;
+  const std::vector<int> subset = {3, 0, 17, 40, 8, 9, 25};
+  for (const std::vector<int>* cols : {&subset, static_cast<const std::vector<int>*>(&all)}) {
+    for (int rows = 0; rows <= 37; ++rows) {
+      const int r0 = 2;
+      std::vector<double> v_n(static_cast<std::size_t>(rows), 0.5), v_m(static_cast<std::size_t>(rows), -0.25);
+      add_lattice_columns_avx2(w_n.data() + r0, w_m.data() + r0, ld, rows, *cols, dgamma.data(), v_n.data(),
+                               v_m.data());
+      for (int i = 0; i < rows; ++i) {
+        long double ref_n = 0.5L, ref_m = -0.25L, abs_sum = 0.75L;
+        for (const int j : *cols) {
+          const std::size_t at = static_cast<std::size_t>(j * ld + r0 + i);
+          ref_n += static_cast<long double>(w_n[at]) * dgamma[static_cast<std::size_t>(j)];
+          ref_m += static_cast<long double>(w_m[at]) * dgamma[static_cast<std::size_t>(j)];
+          abs_sum += std::abs(static_cast<long double>(w_n[at]) * dgamma[static_cast<std::size_t>(j)]);
+        }
+        // Fused multiply-adds: one rounding per column.
+        const double bound = static_cast<double>(abs_sum) * 1e-16 * static_cast<double>(cols->size() + 1);
+        EXPECT_NEAR(v_n[static_cast<std::size_t>(i)], static_cast<double>(ref_n), bound) << rows << " " << i;
+        EXPECT_NEAR(v_m[static_cast<std::size_t>(i)], static_cast<double>(ref_m), 2.0 * bound) << rows << " " << i;
+      }
+    }
+  }
+  std::vector<double> v_n(4, 1.0), v_m(4, 2.0);
+  add_lattice_columns_avx2(w_n.data(), w_m.data(), ld, 4, {}, dgamma.data(), v_n.data(), v_m.data());
+  EXPECT_EQ(v_n, std::vector<double>(4, 1.0));
+  EXPECT_EQ(v_m, std::vector<double>(4, 2.0));
+}
+
+struct WingState {
+  const char* name;
+  Vec3 air_mps, omega_radps;
+  double deflection_rad[4];
+  bool external;
+};
+
+// States with strips past the section's stall (scaled) and still under weight 1 (their
+// lattice force formed): a slow wing at high angles, a rolling and yawing one, deflected
+// controls, a slipstream-like external field over part of the span.
+const WingState kStates[] = {
+    {"alpha 10 deg, 30 m/s", -30.0 * Vec3(std::cos(0.175), 0.0, std::sin(0.175)), Vec3::Zero(), {0, 0, 0, 0}, false},
+    {"alpha 12 deg, controls", -25.0 * Vec3(std::cos(0.21), 0.0, std::sin(0.21)), Vec3::Zero(), {0.2, -0.2, 0.1, 0.1},
+     false},
+    {"alpha 9 deg, rolling, sideslip", Vec3(-35.0, -3.0, -5.5), Vec3(0.4, 0.1, -0.2), {0.1, 0.0, -0.15, 0.05}, false},
+    {"alpha 11 deg, external field", -28.0 * Vec3(std::cos(0.19), 0.0, std::sin(0.19)), Vec3(0.0, 0.05, 0.0),
+     {0.05, 0.05, 0.0, 0.0}, true},
+};
+
+TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  VortexLattice avx2(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
+  VortexLattice eigen = avx2;
+  avx2.use_avx2_columns(true);
+  eigen.use_avx2_columns(false);
+  ASSERT_EQ(avx2.control_count(), 4);
+  const int n = avx2.panel_count();
+  std::vector<Vec3> external(static_cast<std::size_t>(n), Vec3::Zero());
+  for (int i = 0; i < n; ++i) {
+    const Vec3& p = avx2.panels()[static_cast<std::size_t>(i)].control_point;
+    if (std::abs(p.y()) > 1.0 && std::abs(p.y()) < 3.0) external[static_cast<std::size_t>(i)] = Vec3(-8.0, 0.0, 1.5);
+  }
+  int stalled_states = 0;
+  for (const WingState& s : kStates) {
+    VortexLatticeInput in;
+    in.vel_air_body_mps = s.air_mps;
+    in.omega_body_radps = s.omega_radps;
+    in.density_kgpm3 = 1.225;
+    in.deflection_rad = s.deflection_rad;
+    if (s.external) in.vel_external_body_mps = external;
+    auto ws_a = avx2.make_workspace(), ws_e = eigen.make_workspace();
+    auto out_a = avx2.make_output(), out_e = eigen.make_output();
+    avx2.evaluate(in, ws_a, out_a);
+    eigen.evaluate(in, ws_e, out_e);
+    // The products change only the induced velocities at the bound vortices: the
+    // circulations are the same to the bit.
+    EXPECT_EQ(out_a.gamma, out_e.gamma) << s.name;
+    int scaled = 0, lattice_strips = 0;
+    for (std::size_t si = 0; si < avx2.strips().size(); ++si) {
+      const VortexStrip& st = avx2.strips()[si];
+      double sum = 0.0;
+      for (int q = 0; q < st.panel_count; ++q) sum += out_a.gamma[st.first_panel + q];
+      if (ws_a.strip_flow[si].weight < 1.0) ++lattice_strips;
+      const double speed = ws_a.strip_flow[si].u_full.norm();
+      const double cl_pot = 2.0 * sum / (speed * st.chord_m);
+      if (std::abs(cl_pot - 2.0 * kPi * out_a.strip_alpha_e_rad[si]) > 1e-9 * std::abs(cl_pot)) ++scaled;
+    }
+    const double q_s = 0.5 * 1.225 * s.air_mps.squaredNorm() * 12.0;  // dynamic pressure x (wing + tail) area
+    const double scale = std::max(q_s, out_e.force_body_n.norm());
+    EXPECT_NEAR((out_a.force_body_n - out_e.force_body_n).norm(), 0.0, 1e-12 * scale) << s.name;
+    EXPECT_NEAR((out_a.moment_body_nm - out_e.moment_body_nm).norm(), 0.0, 1e-12 * scale * 10.0) << s.name;
+    double panel_diff = 0.0;
+    for (int i = 0; i < n; ++i) {
+      panel_diff = std::max(panel_diff, (out_a.panel_force_body_n[static_cast<std::size_t>(i)] -
+                                         out_e.panel_force_body_n[static_cast<std::size_t>(i)]).norm());
+    }
+    EXPECT_LT(panel_diff, 1e-12 * scale) << s.name;
+    std::printf("%s: %d strips scaled, %d in the lattice; force %.1f N, |AVX2 - Eigen| %.2e N\n", s.name, scaled,
+                lattice_strips, out_e.force_body_n.norm(), (out_a.force_body_n - out_e.force_body_n).norm());
+    if (scaled > 0 && lattice_strips > 0) ++stalled_states;
+
+    // The same evaluation again: the same bits.
+    auto ws_b = avx2.make_workspace();
+    auto out_b = avx2.make_output();
+    avx2.evaluate(in, ws_b, out_b);
+    EXPECT_EQ(out_b.force_body_n, out_a.force_body_n) << s.name;
+    EXPECT_EQ(out_b.moment_body_nm, out_a.moment_body_nm) << s.name;
+  }
+  // The states do exercise the products.
+  EXPECT_EQ(stalled_states, 4);
+}
+
+TEST(LatticeColumns, AskingForAvx2WithoutItIsRefused) {
+  VortexLattice vl(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
+  EXPECT_EQ(vl.avx2_columns(), cpu_has_avx2_fma());
+  vl.use_avx2_columns(false);
+  EXPECT_FALSE(vl.avx2_columns());
+  if (cpu_has_avx2_fma()) {
+    vl.use_avx2_columns(true);
+    EXPECT_TRUE(vl.avx2_columns());
+  } else {
+    EXPECT_THROW(vl.use_avx2_columns(true), std::invalid_argument);
+  }
+}
+
+}  // namespace
+}  // namespace evtol
