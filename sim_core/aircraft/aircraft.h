@@ -131,13 +131,13 @@ class Aircraft {
   const Rotor& rotor(int i) const { return rotors_[static_cast<std::size_t>(i)]; }
   // The vectorised kernels or the scalar reference (the benchmarks compare the two): the
   // rotors' blade loop (Rotor::use_blade_loop; kAvx2 for each rotor that can run it) and the
-  // lattice's stalled-strip products (VortexLattice::use_avx2_columns), where the CPU has
+  // lattice's dense products (VortexLattice::use_avx2_products), where the CPU has
   // AVX2 and FMA.
   void use_blade_loop(BladeLoop loop) {
     for (Rotor& r : rotors_) {
       if (loop == BladeLoop::kScalar || r.blade_row_avx2_available()) r.use_blade_loop(loop);
     }
-    if (lattice_) lattice_->use_avx2_columns(loop == BladeLoop::kAvx2 && cpu_has_avx2_fma());
+    if (lattice_) lattice_->use_avx2_products(loop == BladeLoop::kAvx2 && cpu_has_avx2_fma());
   }
   StateSlice body_slice() const { return body_slice_; }
   StateSlice rotor_slice(int i) const { return rotor_slices_[static_cast<std::size_t>(i)]; }

@@ -1,7 +1,8 @@
 #pragma once
-// The stalled-strip correction's products in AVX2 (VortexLattice::evaluate, vortex_lattice.h):
-// what the circulations the section correction scaled change in the two induced-velocity
-// components at a run of panels,
+// The lattice's dense products in AVX2 (VortexLattice::evaluate, vortex_lattice.h).
+//
+// The stalled-strip correction: what the circulations the section correction scaled change in
+// the two induced-velocity components at a run of panels,
 //   v_n[i] += sum_j W_n(r0 + i, j) dgamma_j,   v_m[i] += sum_j W_m(r0 + i, j) dgamma_j,
 // over the scaled panels j only (dgamma is zero elsewhere), sixteen rows per pass with fused
 // multiply-adds. The Eigen products (the scalar path, the fallback where the CPU has no AVX2
@@ -17,5 +18,12 @@ namespace evtol {
 // Only called where cpu_has_avx2_fma() (never off x86-64).
 void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int rows, std::span<const int> columns,
                               const double* dgamma, double* v_n, double* v_m) noexcept;
+
+// The deflection update (once per change of the controls): out -= a z for a (rows x k) and z
+// (k x 6), out (rows x 6), all column-major with leading dimensions lda, ldz, ldo; eight rows
+// by six columns in registers over the k terms, fused multiply-adds. Eigen's product (the
+// scalar path) sums in blocks, so the two differ by rounding.
+void subtract_product_6_avx2(const double* a, long lda, int rows, int k, const double* z, long ldz, double* out,
+                             long ldo) noexcept;
 
 }  // namespace evtol

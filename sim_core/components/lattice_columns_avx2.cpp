@@ -13,6 +13,7 @@ namespace evtol {
 #if !defined(__x86_64__)
 void add_lattice_columns_avx2(const double*, const double*, long, int, std::span<const int>, const double*, double*,
                               double*) noexcept {}
+void subtract_product_6_avx2(const double*, long, int, int, const double*, long, double*, long) noexcept {}
 #else
 
 #pragma GCC push_options
@@ -67,6 +68,38 @@ void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int
     }
     v_n[i] = n;
     v_m[i] = m;
+  }
+}
+
+void subtract_product_6_avx2(const double* a, long lda, int rows, int k, const double* z, long ldz, double* out,
+                             long ldo) noexcept {
+  int i = 0;
+  for (; i + 8 <= rows; i += 8) {
+    __m256d acc[6][2];
+    for (int c = 0; c < 6; ++c) {
+      acc[c][0] = _mm256_loadu_pd(out + c * ldo + i);
+      acc[c][1] = _mm256_loadu_pd(out + c * ldo + i + 4);
+    }
+    for (int j = 0; j < k; ++j) {
+      const double* col = a + static_cast<long>(j) * lda + i;
+      const __m256d a0 = _mm256_loadu_pd(col), a1 = _mm256_loadu_pd(col + 4);
+      for (int c = 0; c < 6; ++c) {
+        const __m256d zc = _mm256_broadcast_sd(z + c * ldz + j);
+        acc[c][0] = _mm256_fnmadd_pd(a0, zc, acc[c][0]);
+        acc[c][1] = _mm256_fnmadd_pd(a1, zc, acc[c][1]);
+      }
+    }
+    for (int c = 0; c < 6; ++c) {
+      _mm256_storeu_pd(out + c * ldo + i, acc[c][0]);
+      _mm256_storeu_pd(out + c * ldo + i + 4, acc[c][1]);
+    }
+  }
+  for (; i < rows; ++i) {
+    for (int c = 0; c < 6; ++c) {
+      double s = out[c * ldo + i];
+      for (int j = 0; j < k; ++j) s = __builtin_fma(-a[static_cast<long>(j) * lda + i], z[c * ldz + j], s);
+      out[c * ldo + i] = s;
+    }
   }
 }
 

@@ -84,7 +84,7 @@ SectionStall stall_at(const std::vector<SectionStall>& s, const std::vector<doub
 
 }  // namespace
 
-VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) : avx2_columns_(cpu_has_avx2_fma()) {
+VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) : avx2_products_(cpu_has_avx2_fma()) {
   int strip = 0;
   for (std::size_t si = 0; si < surfaces.size(); ++si) {
     const LiftingSurfaceParams& s = surfaces[si];
@@ -344,11 +344,11 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   return w;
 }
 
-void VortexLattice::use_avx2_columns(bool on) {
+void VortexLattice::use_avx2_products(bool on) {
   if (on && !cpu_has_avx2_fma()) {
     throw std::invalid_argument("vortex lattice: no AVX2 products: the CPU has no AVX2 and FMA");
   }
-  avx2_columns_ = on;
+  avx2_products_ = on;
 }
 
 VortexLattice::StripFlow VortexLattice::strip_flow(const VortexStrip& st, const Vec3& u_full,
@@ -465,11 +465,20 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
       ws.s_d6.noalias() = ws.sin_d.asDiagonal() * d6_;
       ws.z6 = ws.lu.solve(ws.s_d6);
       ws.y6 = p6_;
-      ws.y6.noalias() -= h_ * ws.z6;
       ws.v_n6 = w_n_p6_;
-      ws.v_n6.noalias() -= w_n_h_ * ws.z6;
       ws.v_m6 = w_m_p6_;
-      ws.v_m6.noalias() -= w_m_h_ * ws.z6;
+      if (avx2_products_) {
+        subtract_product_6_avx2(h_.data(), h_.outerStride(), n, k, ws.z6.data(), ws.z6.outerStride(), ws.y6.data(),
+                                ws.y6.outerStride());
+        subtract_product_6_avx2(w_n_h_.data(), w_n_h_.outerStride(), n, k, ws.z6.data(), ws.z6.outerStride(),
+                                ws.v_n6.data(), ws.v_n6.outerStride());
+        subtract_product_6_avx2(w_m_h_.data(), w_m_h_.outerStride(), n, k, ws.z6.data(), ws.z6.outerStride(),
+                                ws.v_m6.data(), ws.v_m6.outerStride());
+      } else {
+        ws.y6.noalias() -= h_ * ws.z6;
+        ws.v_n6.noalias() -= w_n_h_ * ws.z6;
+        ws.v_m6.noalias() -= w_m_h_ * ws.z6;
+      }
       ws.valid_capacitance = true;
     }
     if (!same_deflections || !ws.ext_d_valid || graded || ws.ext_d_graded) {
@@ -574,7 +583,7 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
         r1 += strips_[si].panel_count;
       }
       const int rows = r1 - r0;
-      if (avx2_columns_) {
+      if (avx2_products_) {
         add_lattice_columns_avx2(w_n_.data() + r0, w_m_.data() + r0, w_n_.outerStride(), rows, columns,
                                  ws.dgamma.data(), ws.v_n.data() + r0, ws.v_m.data() + r0);
       } else if (many) {

@@ -206,11 +206,12 @@ class VortexLattice {
   // allocation (checked in tests/unit/no_allocation_test.cpp).
   void evaluate(const VortexLatticeInput& in, Workspace& ws, VortexLatticeOutput& out) const;
 
-  // The stalled-strip correction's products: AVX2 (lattice_columns.h; the default where the
-  // CPU has AVX2 and FMA) or Eigen's (the reference; the benchmarks and tests compare them).
+  // The stalled-strip correction's products and the deflection update's: AVX2
+  // (lattice_columns.h; the default where the CPU has AVX2 and FMA) or Eigen's (the
+  // reference; the benchmarks and tests compare them).
   // Asking for AVX2 where the CPU lacks it throws std::invalid_argument.
-  void use_avx2_columns(bool on);
-  bool avx2_columns() const { return avx2_columns_; }
+  void use_avx2_products(bool on);
+  bool avx2_products() const { return avx2_products_; }
 
   // Unit-circulation horseshoe velocity of panel j at point p (Biot-Savart).
   Vec3 horseshoe_velocity(int j, const Vec3& p) const;
@@ -253,7 +254,7 @@ class VortexLattice {
   std::vector<std::string> control_names_;
   std::vector<double> areas_;
   std::vector<int> control_rows_;  // S: panel indices of control panels
-  bool avx2_columns_ = false;
+  bool avx2_products_ = false;
   Eigen::MatrixXd a0_inv_;         // n x n
   Eigen::Matrix<double, Eigen::Dynamic, 6> p6_;  // A0^-1 N6
   Eigen::MatrixXd b_s_;            // k x n

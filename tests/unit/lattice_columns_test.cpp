@@ -1,7 +1,8 @@
-// The stalled-strip correction's products in AVX2 (sim_core/components/lattice_columns.h)
-// against Eigen's (the scalar path): the kernel alone against a long-double sum, and the
-// paper's wing and V-tail in states with scaled strips, loads within 1e-12 of their scale,
-// and bit for bit the same from run to run.
+// The lattice's products in AVX2 (sim_core/components/lattice_columns.h: the stalled-strip
+// correction's and the deflection update's) against Eigen's (the scalar path): each kernel
+// alone against a long-double sum, and the paper's wing and V-tail in stalled states with
+// controls deflected, loads within 1e-12 of their scale, and bit for bit the same from run to
+// run.
 
 #include "sim_core/components/lattice_columns.h"
 
@@ -62,6 +63,42 @@ TEST(LatticeColumns, EachRowIsTheSumOverTheScaledColumnsWithinItsRounding) {
   EXPECT_EQ(v_m, std::vector<double>(4, 2.0));
 }
 
+TEST(LatticeColumns, TheDeflectionUpdatesProductIsTheSumWithinItsRounding) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const int k : {0, 1, 5, 13}) {
+    for (int rows = 0; rows <= 21; ++rows) {
+      const long lda = rows + 3, ldz = k + 2, ldo = rows + 1;
+      std::vector<double> a(static_cast<std::size_t>(lda * std::max(k, 1))), z(static_cast<std::size_t>(ldz * 6)),
+          out(static_cast<std::size_t>(ldo * 6));
+      for (double& x : a) x = u(rng);
+      for (double& x : z) x = u(rng);
+      for (double& x : out) x = u(rng);
+      const std::vector<double> before = out;
+      subtract_product_6_avx2(a.data(), lda, rows, k, z.data(), ldz, out.data(), ldo);
+      for (int c = 0; c < 6; ++c) {
+        for (int i = 0; i < rows; ++i) {
+          long double ref = before[static_cast<std::size_t>(c * ldo + i)], abs_sum = std::abs(ref);
+          for (int j = 0; j < k; ++j) {
+            const long double t = static_cast<long double>(a[static_cast<std::size_t>(j * lda + i)]) *
+                                  z[static_cast<std::size_t>(c * ldz + j)];
+            ref -= t;
+            abs_sum += std::abs(t);
+          }
+          EXPECT_NEAR(out[static_cast<std::size_t>(c * ldo + i)], static_cast<double>(ref),
+                      static_cast<double>(abs_sum) * 1e-16 * (k + 1))
+              << "k " << k << " rows " << rows << " (" << i << ", " << c << ")";
+        }
+        // Rows past `rows` are not touched.
+        for (long i = rows; i < ldo; ++i) {
+          EXPECT_EQ(out[static_cast<std::size_t>(c * ldo + i)], before[static_cast<std::size_t>(c * ldo + i)]);
+        }
+      }
+    }
+  }
+}
+
 struct WingState {
   const char* name;
   Vec3 air_mps, omega_radps;
@@ -85,8 +122,8 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
   if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
   VortexLattice avx2(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
   VortexLattice eigen = avx2;
-  avx2.use_avx2_columns(true);
-  eigen.use_avx2_columns(false);
+  avx2.use_avx2_products(true);
+  eigen.use_avx2_products(false);
   ASSERT_EQ(avx2.control_count(), 4);
   const int n = avx2.panel_count();
   std::vector<Vec3> external(static_cast<std::size_t>(n), Vec3::Zero());
@@ -106,9 +143,8 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
     auto out_a = avx2.make_output(), out_e = eigen.make_output();
     avx2.evaluate(in, ws_a, out_a);
     eigen.evaluate(in, ws_e, out_e);
-    // The products change only the induced velocities at the bound vortices: the
-    // circulations are the same to the bit.
-    EXPECT_EQ(out_a.gamma, out_e.gamma) << s.name;
+    // The deflection update's products reach the circulations, by rounding.
+    EXPECT_LE((out_a.gamma - out_e.gamma).cwiseAbs().maxCoeff(), 1e-13 * out_e.gamma.cwiseAbs().maxCoeff()) << s.name;
     int scaled = 0, lattice_strips = 0;
     for (std::size_t si = 0; si < avx2.strips().size(); ++si) {
       const VortexStrip& st = avx2.strips()[si];
@@ -146,14 +182,14 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
 
 TEST(LatticeColumns, AskingForAvx2WithoutItIsRefused) {
   VortexLattice vl(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
-  EXPECT_EQ(vl.avx2_columns(), cpu_has_avx2_fma());
-  vl.use_avx2_columns(false);
-  EXPECT_FALSE(vl.avx2_columns());
+  EXPECT_EQ(vl.avx2_products(), cpu_has_avx2_fma());
+  vl.use_avx2_products(false);
+  EXPECT_FALSE(vl.avx2_products());
   if (cpu_has_avx2_fma()) {
-    vl.use_avx2_columns(true);
-    EXPECT_TRUE(vl.avx2_columns());
+    vl.use_avx2_products(true);
+    EXPECT_TRUE(vl.avx2_products());
   } else {
-    EXPECT_THROW(vl.use_avx2_columns(true), std::invalid_argument);
+    EXPECT_THROW(vl.use_avx2_products(true), std::invalid_argument);
   }
 }
 
