@@ -1,6 +1,6 @@
-// The stalled-strip correction's products in AVX2 (lattice_columns.h). The function below the
-// target pragma is compiled for AVX2 and FMA, the rest of the build for the baseline x86-64
-// (as blade_row_avx2.cpp, and for the same reason).
+// The lattice's dense products in AVX2 (lattice_columns.h). The functions below the target
+// pragma are compiled for AVX2 and FMA, the rest of the build for the baseline x86-64 (as
+// blade_row_avx2.cpp, and for the same reason).
 
 #if defined(__x86_64__)
 #include <immintrin.h>

@@ -43,17 +43,22 @@ TEST(LatticeColumns, EachRowIsTheSumOverTheScaledColumnsWithinItsRounding) {
       add_lattice_columns_avx2(w_n.data() + r0, w_m.data() + r0, ld, rows, *cols, dgamma.data(), v_n.data(),
                                v_m.data());
       for (int i = 0; i < rows; ++i) {
-        long double ref_n = 0.5L, ref_m = -0.25L, abs_sum = 0.75L;
+        long double ref_n = 0.5L, ref_m = -0.25L, abs_n = 0.5L, abs_m = 0.25L;
         for (const int j : *cols) {
           const std::size_t at = static_cast<std::size_t>(j * ld + r0 + i);
-          ref_n += static_cast<long double>(w_n[at]) * dgamma[static_cast<std::size_t>(j)];
-          ref_m += static_cast<long double>(w_m[at]) * dgamma[static_cast<std::size_t>(j)];
-          abs_sum += std::abs(static_cast<long double>(w_n[at]) * dgamma[static_cast<std::size_t>(j)]);
+          const long double t_n = static_cast<long double>(w_n[at]) * dgamma[static_cast<std::size_t>(j)];
+          const long double t_m = static_cast<long double>(w_m[at]) * dgamma[static_cast<std::size_t>(j)];
+          ref_n += t_n;
+          ref_m += t_m;
+          abs_n += std::abs(t_n);
+          abs_m += std::abs(t_m);
         }
-        // Fused multiply-adds: one rounding per column.
-        const double bound = static_cast<double>(abs_sum) * 1e-16 * static_cast<double>(cols->size() + 1);
-        EXPECT_NEAR(v_n[static_cast<std::size_t>(i)], static_cast<double>(ref_n), bound) << rows << " " << i;
-        EXPECT_NEAR(v_m[static_cast<std::size_t>(i)], static_cast<double>(ref_m), 2.0 * bound) << rows << " " << i;
+        // Fused multiply-adds: one rounding (half an ulp, 1.1e-16 relative) per column.
+        const double per_term = 1.2e-16 * static_cast<double>(cols->size() + 1);
+        EXPECT_NEAR(v_n[static_cast<std::size_t>(i)], static_cast<double>(ref_n), static_cast<double>(abs_n) * per_term)
+            << rows << " " << i;
+        EXPECT_NEAR(v_m[static_cast<std::size_t>(i)], static_cast<double>(ref_m), static_cast<double>(abs_m) * per_term)
+            << rows << " " << i;
       }
     }
   }
@@ -87,7 +92,7 @@ TEST(LatticeColumns, TheDeflectionUpdatesProductIsTheSumWithinItsRounding) {
             abs_sum += std::abs(t);
           }
           EXPECT_NEAR(out[static_cast<std::size_t>(c * ldo + i)], static_cast<double>(ref),
-                      static_cast<double>(abs_sum) * 1e-16 * (k + 1))
+                      static_cast<double>(abs_sum) * 1.2e-16 * (k + 1))
               << "k " << k << " rows " << rows << " (" << i << ", " << c << ")";
         }
         // Rows past `rows` are not touched.
