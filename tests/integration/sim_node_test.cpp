@@ -309,7 +309,7 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyStopEndsTheRun) {
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus&) { return true; }, 15.0)) << sim->log();
   auto echo = start_echo("silent", {"--silent-after", "50"});
   EXPECT_EQ(sim->wait(30.0), 3) << sim->log();
-  // 50 answers; one or two may have gone to frame 0 while the sim was holding it.
+  // 50 frames answered (frame 0's republished copies count once).
   // The first silent frame waits one liveliness lease more for DDS's verdict (the echo stays
   // alive), and says what it received meanwhile.
   EXPECT_NE(sim->log().find("no command for frame"), std::string::npos) << sim->log();
@@ -333,9 +333,8 @@ TEST_F(SimNodeTest, LockstepTimeoutPolicyHoldLastKeepsGoing) {
   ASSERT_TRUE(probe.wait_status([](const msg::SimStatus& s) { return s.run_state() == msg::RUN_STATE_STOPPED; }, 20.0));
   const auto s = probe.status.last();
   EXPECT_EQ(s->frame(), 40u);
-  // Every frame after the last answered one timed out once (20 answers, of which one or
-  // two may have gone to frame 0 while the sim held it before the echo was seen).
-  EXPECT_NEAR(static_cast<double>(s->timeouts()), 20.0, 2.0);
+  // Every frame after the last answered one (20 frames answered) timed out once.
+  EXPECT_NEAR(static_cast<double>(s->timeouts()), 20.0, 1.0);
   EXPECT_EQ(s->missed_commands(), s->timeouts());
   EXPECT_TRUE(s->on_fallback());
   EXPECT_NE(sim->log().find("holding the last command"), std::string::npos);

@@ -5,7 +5,7 @@
 //   collective = base + kp (target - h) - kd * climb_rate,
 // with h the pressure altitude above the first sample's and the climb rate from
 // GNSS; without --climb-to, collective = base. Test hooks: --exit-after N answers
-// and crash (_exit, no clean-up), --silent-after N answers and stay connected.
+// and crash (_exit, no clean-up), --silent-after N frames answered and stay connected.
 //
 //   evtol_echo_controller --aircraft FILE [--domain N] [--name NAME] [--rotor-speed RADPS]
 //       [--collective-deg DEG] [--climb-to M] [--exit-after N] [--silent-after N] [--wall-s S]
@@ -61,7 +61,9 @@ class Echo : public DataReaderListener {
     while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.vehicle_id() != o_.vehicle) continue;
       std::lock_guard<std::mutex> lock(mutex_);
-      if (o_.silent_after >= 0 && answers_ >= o_.silent_after) continue;
+      // Counts frames, not samples: a frame the sim republishes while it holds (until it has
+      // matched our writer; 17 copies seen on a loaded machine) is answered again but counts once.
+      if (o_.silent_after >= 0 && frames_answered_ >= o_.silent_after) continue;
       if (!have_ref_ && (s.new_mask() & msg::SENSOR_BARO)) {
         h_ref_ = s.pressure_altitude_m();
         have_ref_ = true;
@@ -77,6 +79,8 @@ class Echo : public DataReaderListener {
       msg::ActuatorCommand c = evtol::to_msg(controls_, o_.vehicle, s.frame(), s.sim_time_ns(), true, o_.name);
       w_->write(&c);
       ++answers_;
+      if (answers_ == 1 || s.frame() != last_frame_) ++frames_answered_;
+      last_frame_ = s.frame();
       if (o_.exit_after >= 0 && answers_ >= o_.exit_after) {
         std::cerr << o_.name << ": crashing on purpose after " << answers_ << " answers\n";
         _exit(9);
@@ -90,6 +94,8 @@ class Echo : public DataReaderListener {
   DataWriter* w_;
   std::mutex mutex_;
   long answers_ = 0;
+  long frames_answered_ = 0;
+  std::uint64_t last_frame_ = 0;
   bool have_ref_ = false;
   double h_ref_ = 0.0;
 };
@@ -125,7 +131,7 @@ int main(int argc, char** argv) {
   app.add_option("--exit-after", o.exit_after, "test hook: crash (_exit 9, no clean-up) after N answers")
       ->transform(cli::integer<long>(0))
       ->type_name("N");
-  app.add_option("--silent-after", o.silent_after, "test hook: stop answering after N answers, staying connected")
+  app.add_option("--silent-after", o.silent_after, "test hook: stop answering after N distinct frames answered (a republished frame counts once), staying connected")
       ->transform(cli::integer<long>(0))
       ->type_name("N");
   app.add_option("--wall-s", o.wall_s, "stop after S seconds of wall time (default 0: at SIGINT/SIGTERM)")
