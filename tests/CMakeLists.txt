@@ -55,6 +55,7 @@ evtol_gtest(unit_tests
   unit/electric_drive_test.cpp
   unit/powertrain_test.cpp
   unit/powertrain_faults_test.cpp
+  unit/csv_row_test.cpp
 )
 
 evtol_gtest(validation_tests

@@ -2,6 +2,8 @@
 
 #include <span>
 
+#include "sim_core/sim/csv_row.h"
+
 namespace evtol {
 
 void write_state_log_header(std::FILE* f, const Aircraft& a) {
@@ -26,30 +28,38 @@ void write_state_log_header(std::FILE* f, const Aircraft& a) {
 void write_state_log_row(std::FILE* f, Simulation& sim, const AircraftControls& applied) {
   const StateVector& x = sim.state();
   const Aircraft& a = sim.aircraft();
-  std::fprintf(f, "%llu,%.9f", static_cast<unsigned long long>(sim.frame()), static_cast<double>(sim.time_ns()) * 1e-9);
-  for (int i = 0; i < 13; ++i) std::fprintf(f, ",%.17g", x[a.body_slice().offset + i]);
+  CsvRow row(f);
+  row.first(static_cast<unsigned long long>(sim.frame()));
+  row.add_fixed9(static_cast<double>(sim.time_ns()) * 1e-9);
+  for (int i = 0; i < 13; ++i) row.add(x[a.body_slice().offset + i]);
   const int nr = a.rotor_count();
-  for (int i = 0; i < nr; ++i) std::fprintf(f, ",%.17g", x[a.joint_slice(i).offset]);
+  for (int i = 0; i < nr; ++i) row.add(x[a.joint_slice(i).offset]);
   const std::vector<double>& drive =
       a.params().command_limits.throttle_rotors ? applied.rotor_throttle : applied.rotor_speed_radps;
   for (std::size_t i = 0; i < static_cast<std::size_t>(nr); ++i) {
     // A controller's own controls may leave the command out (command_limits.h: empty = zero).
-    const double d = i < drive.size() ? drive[i] : 0.0;
-    std::fprintf(f, ",%.17g,%.17g,%.17g", d, applied.rotor_collective_rad[i],
-                 applied.tilt_cmd_rad[i]);
+    row.add(i < drive.size() ? drive[i] : 0.0);
+    row.add(applied.rotor_collective_rad[i]);
+    row.add(applied.tilt_cmd_rad[i]);
   }
-  for (double d : applied.deflection_rad) std::fprintf(f, ",%.17g", d);
-  std::fprintf(f, ",%d", sim.truth().loads.weight_on_wheels ? 1 : 0);
+  for (double d : applied.deflection_rad) row.add(d);
+  row.add(sim.truth().loads.weight_on_wheels ? 1 : 0);
   if (const Powertrain* pt = a.powertrain()) {
     const PowertrainOutput& p = *sim.powertrain();
     const std::span<const double> xp(a.powertrain_slice().data(x), static_cast<std::size_t>(a.powertrain_slice().size));
     for (const DriveOutput& d : p.drives) {
-      std::fprintf(f, ",%.17g,%.17g,%.17g,%.17g", d.rotor_speed_radps, d.current_a, d.rotor_torque_nm, d.bus_power_w);
+      row.add(d.rotor_speed_radps);
+      row.add(d.current_a);
+      row.add(d.rotor_torque_nm);
+      row.add(d.bus_power_w);
     }
-    std::fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g", p.bus_voltage_v, p.battery.current_a, p.battery.power_w,
-                 pt->state_of_charge(xp), pt->energy_delivered_j(xp));
+    row.add(p.bus_voltage_v);
+    row.add(p.battery.current_a);
+    row.add(p.battery.power_w);
+    row.add(pt->state_of_charge(xp));
+    row.add(pt->energy_delivered_j(xp));
   }
-  std::fprintf(f, "\n");
+  row.end_line();
 }
 
 }  // namespace evtol
