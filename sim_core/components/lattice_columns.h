@@ -26,4 +26,21 @@ void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int
 void subtract_product_6_avx2(const double* a, long lda, int rows, int k, const double* z, long ldz, double* out,
                              long ldo) noexcept;
 
+// The deflection update's capacitance matrix, C = diag(cos d) + diag(sin d) G (k x k, k the
+// control panels; vortex_lattice.h): LU with partial pivoting, P C = L U, right-looking
+// (column by column: the pivot of largest magnitude, the first of equals as in Eigen's
+// PartialPivLU, its row swapped whole, the column below it divided by it, the trailing
+// columns updated with fused multiply-adds four rows at a time). In place in the
+// column-major c (leading dimension ldc): L below the diagonal (unit diagonal not stored),
+// U on and above; pivots[j] is the row swapped with row j at step j. Returns false where a
+// pivot is zero (C singular): the factorisation goes on past it, as LAPACK's getrf does, and a
+// solve gives non-finite values, as Eigen's does. Eigen's blocked LU forms the same
+// factors with other roundings (tests/unit/lattice_columns_test.cpp states the bound).
+bool lu_factor_avx2(double* c, long ldc, int k, int* pivots) noexcept;
+
+// Solves C x = b in place for the m columns of b (column-major, leading dimension ldb) with
+// lu_factor_avx2's factors: the row swaps, then L y = P b forward and U x = y backward, each
+// column by column with fused multiply-adds.
+void lu_solve_avx2(const double* lu, long ldlu, int k, const int* pivots, double* b, long ldb, int m) noexcept;
+
 }  // namespace evtol

@@ -8,12 +8,17 @@
 
 #include "sim_core/components/lattice_columns.h"
 
+#include <cmath>
+#include <utility>
+
 namespace evtol {
 
 #if !defined(__x86_64__)
 void add_lattice_columns_avx2(const double*, const double*, long, int, std::span<const int>, const double*, double*,
                               double*) noexcept {}
 void subtract_product_6_avx2(const double*, long, int, int, const double*, long, double*, long) noexcept {}
+bool lu_factor_avx2(double*, long, int, int*) noexcept { return false; }
+void lu_solve_avx2(const double*, long, int, const int*, double*, long, int) noexcept {}
 #else
 
 #pragma GCC push_options
@@ -99,6 +104,70 @@ void subtract_product_6_avx2(const double* a, long lda, int rows, int k, const d
       double s = out[c * ldo + i];
       for (int j = 0; j < k; ++j) s = __builtin_fma(-a[static_cast<long>(j) * lda + i], z[c * ldz + j], s);
       out[c * ldo + i] = s;
+    }
+  }
+}
+
+namespace {
+
+// y[0..n) -= x[0..n) f, four at a time, the tail by scalar fused multiply-adds.
+inline void axpy_minus(double* y, const double* x, double f, int n) {
+  const __m256d vf = _mm256_set1_pd(f);
+  int i = 0;
+  for (; i + 4 <= n; i += 4) _mm256_storeu_pd(y + i, _mm256_fnmadd_pd(_mm256_loadu_pd(x + i), vf, _mm256_loadu_pd(y + i)));
+  for (; i < n; ++i) y[i] = __builtin_fma(-x[i], f, y[i]);
+}
+
+}  // namespace
+
+bool lu_factor_avx2(double* c, long ldc, int k, int* pivots) noexcept {
+  bool regular = true;
+  for (int j = 0; j < k; ++j) {
+    double* col = c + static_cast<long>(j) * ldc;
+    int p = j;
+    double biggest = std::abs(col[j]);
+    for (int i = j + 1; i < k; ++i) {
+      if (std::abs(col[i]) > biggest) {
+        biggest = std::abs(col[i]);
+        p = i;
+      }
+    }
+    pivots[j] = p;
+    if (biggest == 0.0) {  // as LAPACK's getrf: go on, U(j, j) = 0 (a solve then divides by it)
+      regular = false;
+      continue;
+    }
+    if (p != j) {
+      for (int q = 0; q < k; ++q) std::swap(c[static_cast<long>(q) * ldc + j], c[static_cast<long>(q) * ldc + p]);
+    }
+    // The multipliers: the column below the pivot divided by it.
+    const int below = k - j - 1;
+    const __m256d pivot = _mm256_set1_pd(col[j]);
+    int i = 0;
+    for (; i + 4 <= below; i += 4) {
+      _mm256_storeu_pd(col + j + 1 + i, _mm256_div_pd(_mm256_loadu_pd(col + j + 1 + i), pivot));
+    }
+    for (; i < below; ++i) col[j + 1 + i] /= col[j];
+    // The trailing columns: a(i, q) -= l(i, j) u(j, q).
+    for (int q = j + 1; q < k; ++q) {
+      double* cq = c + static_cast<long>(q) * ldc;
+      axpy_minus(cq + j + 1, col + j + 1, cq[j], below);
+    }
+  }
+  return regular;
+}
+
+void lu_solve_avx2(const double* lu, long ldlu, int k, const int* pivots, double* b, long ldb, int m) noexcept {
+  for (int r = 0; r < m; ++r) {
+    double* x = b + static_cast<long>(r) * ldb;
+    for (int j = 0; j < k; ++j) {
+      if (pivots[j] != j) std::swap(x[j], x[pivots[j]]);
+    }
+    for (int j = 0; j < k; ++j) axpy_minus(x + j + 1, lu + static_cast<long>(j) * ldlu + j + 1, x[j], k - j - 1);
+    for (int j = k - 1; j >= 0; --j) {
+      const double* uj = lu + static_cast<long>(j) * ldlu;
+      x[j] /= uj[j];
+      axpy_minus(x, uj, x[j], j);
     }
   }
 }

@@ -342,6 +342,7 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   w.deflections = Eigen::VectorXd::Zero(control_count());
   w.capacitance = Eigen::MatrixXd::Identity(k, k);
   w.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
+  w.lu_pivots.assign(static_cast<std::size_t>(k), 0);
   return w;
 }
 
@@ -451,7 +452,7 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     // f = B_S y_ext + u_ext . m. So z = C^-1 s (D6 q + f) = Z6 q + z_f, and gamma and
     // the induced velocities are again n x 6 matrices times q plus the external part,
     // kept while the deflections (and the external field) stay.
-    bool same_deflections = ws.valid_capacitance;
+    bool same_deflections = ws.valid_capacitance && ws.capacitance_avx2 == avx2_products_;
     for (int c = 0; c < control_count(); ++c) {
       if (!(ws.deflections[c] == in.deflection_rad[static_cast<std::size_t>(c)])) same_deflections = false;
       ws.deflections[c] = in.deflection_rad[static_cast<std::size_t>(c)];
@@ -464,13 +465,17 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
         ws.sin_d[r] = s;
         for (int q = 0; q < k; ++q) ws.capacitance(r, q) = s * g_(r, q) + (r == q ? c : 0.0);
       }
-      ws.lu.compute(ws.capacitance);
       ws.s_d6.noalias() = ws.sin_d.asDiagonal() * d6_;
-      ws.z6 = ws.lu.solve(ws.s_d6);
       ws.y6 = p6_;
       ws.v_n6 = w_n_p6_;
       ws.v_m6 = w_m_p6_;
       if (avx2_products_) {
+        // A singular capacitance (never seen) gives non-finite circulations on either path,
+        // which the simulation's divergence guard stops.
+        lu_factor_avx2(ws.capacitance.data(), ws.capacitance.outerStride(), k, ws.lu_pivots.data());
+        ws.z6 = ws.s_d6;
+        lu_solve_avx2(ws.capacitance.data(), ws.capacitance.outerStride(), k, ws.lu_pivots.data(), ws.z6.data(),
+                      ws.z6.outerStride(), 6);
         subtract_product_6_avx2(h_.data(), h_.outerStride(), n, k, ws.z6.data(), ws.z6.outerStride(), ws.y6.data(),
                                 ws.y6.outerStride());
         subtract_product_6_avx2(w_n_h_.data(), w_n_h_.outerStride(), n, k, ws.z6.data(), ws.z6.outerStride(),
@@ -478,11 +483,14 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
         subtract_product_6_avx2(w_m_h_.data(), w_m_h_.outerStride(), n, k, ws.z6.data(), ws.z6.outerStride(),
                                 ws.v_m6.data(), ws.v_m6.outerStride());
       } else {
+        ws.lu.compute(ws.capacitance);
+        ws.z6 = ws.lu.solve(ws.s_d6);
         ws.y6.noalias() -= h_ * ws.z6;
         ws.v_n6.noalias() -= w_n_h_ * ws.z6;
         ws.v_m6.noalias() -= w_m_h_ * ws.z6;
       }
       ws.valid_capacitance = true;
+      ws.capacitance_avx2 = avx2_products_;
     }
     if (!same_deflections || !ws.ext_d_valid || graded || ws.ext_d_graded) {
       for (int r = 0; r < k; ++r) {
@@ -492,7 +500,13 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
         if (graded) u_m += (G * p.control_point).dot(p.normal_rate);
         ws.vy[r] = ws.sin_d[r] * ((*bs_ext)[r] + u_m);
       }
-      ws.z = ws.lu.solve(ws.vy);
+      if (avx2_products_) {
+        ws.z = ws.vy;
+        lu_solve_avx2(ws.capacitance.data(), ws.capacitance.outerStride(), k, ws.lu_pivots.data(), ws.z.data(),
+                      ws.z.size(), 1);
+      } else {
+        ws.z = ws.lu.solve(ws.vy);
+      }
       ws.y_ext_d = *y_ext;
       ws.y_ext_d.noalias() -= h_ * ws.z;
       ws.v_n_ext_d = *v_n_ext;

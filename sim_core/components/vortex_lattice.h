@@ -189,7 +189,7 @@ class VortexLattice {
     Eigen::VectorXd r_ext, y_ext, v_n_ext, v_m_ext, bs_ext;
     bool valid_capacitance = false;
     Eigen::VectorXd deflections, sin_d;
-    Eigen::MatrixXd capacitance;
+    Eigen::MatrixXd capacitance;  // C (header); on the AVX2 path its LU factors in place
     Eigen::Matrix<double, Eigen::Dynamic, 6> s_d6, z6, y6, v_n6, v_m6;  // with the deflections
     Eigen::VectorXd y_ext_d, v_n_ext_d, v_m_ext_d;                 // and the external field
     Eigen::VectorXd y_ext_g, v_n_ext_g, v_m_ext_g, bs_ext_g;       // the external part with the gradient's
@@ -198,7 +198,9 @@ class VortexLattice {
     std::vector<StripFlow> strip_flow;
     Eigen::VectorXi scaled_panels;  // panels whose strip the section correction scaled
     Eigen::VectorXd dgamma;         // their circulation change (zero elsewhere)
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // the capacitance's factors on Eigen's path
+    std::vector<int> lu_pivots;               // on the AVX2 path (factored in `capacitance`)
+    bool capacitance_avx2 = false;            // which path factored it
   };
   Workspace make_workspace() const;
 
@@ -206,7 +208,8 @@ class VortexLattice {
   // allocation (checked in tests/unit/no_allocation_test.cpp).
   void evaluate(const VortexLatticeInput& in, Workspace& ws, VortexLatticeOutput& out) const;
 
-  // The stalled-strip correction's products and the deflection update's: AVX2
+  // The stalled-strip correction's products and the deflection update's (its products and
+  // the capacitance's LU and solves): AVX2
   // (lattice_columns.h; the default where the CPU has AVX2 and FMA) or Eigen's (the
   // reference; the benchmarks and tests compare them).
   // Asking for AVX2 where the CPU lacks it throws std::invalid_argument.

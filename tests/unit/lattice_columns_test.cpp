@@ -1,6 +1,6 @@
 // The lattice's products in AVX2 (sim_core/components/lattice_columns.h: the stalled-strip
-// correction's and the deflection update's) against Eigen's (the scalar path): each kernel
-// alone against a long-double sum, and the paper's wing and V-tail in stalled states with
+// correction's and the deflection update's, and the capacitance's LU) against Eigen's (the
+// scalar path): each product alone against a long-double sum, the LU against Eigen's, and the paper's wing and V-tail in stalled states with
 // controls deflected, loads within 1e-12 of their scale, and bit for bit the same from run to
 // run.
 
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "sim_core/components/vortex_lattice.h"
@@ -104,6 +105,66 @@ TEST(LatticeColumns, TheDeflectionUpdatesProductIsTheSumWithinItsRounding) {
   }
 }
 
+TEST(LatticeColumns, TheCapacitancesLuSolvesAsEigensWithinItsRounding) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // Matrices as the capacitance is, diag(cos d) + diag(sin d) G, and ones that need row swaps
+  // at every step (a small diagonal under large off-diagonal terms); every size through the
+  // four-row passes and their tails, k 0..41, seven right-hand sides as the update has.
+  for (const bool swaps : {false, true}) {
+    for (int k = 0; k <= 41; ++k) {
+      const long ld = k + 3;  // a leading dimension larger than k
+      Eigen::MatrixXd c(k, k);
+      for (int r = 0; r < k; ++r) {
+        const double d = 0.4 * u(rng), g_scale = swaps ? 5.0 : 0.8;
+        for (int q = 0; q < k; ++q) c(r, q) = std::sin(d) * g_scale * u(rng) + (r == q ? (swaps ? 1e-3 : std::cos(d)) : 0.0);
+      }
+      const int m = 7;
+      Eigen::MatrixXd b = Eigen::MatrixXd::NullaryExpr(k, m, [&] { return u(rng); });
+      std::vector<double> lu(static_cast<std::size_t>(ld * std::max(k, 1)), 0.0), x(static_cast<std::size_t>(ld * m), 0.0);
+      for (int q = 0; q < k; ++q) {
+        for (int r = 0; r < k; ++r) lu[static_cast<std::size_t>(q * ld + r)] = c(r, q);
+      }
+      for (int q = 0; q < m; ++q) {
+        for (int r = 0; r < k; ++r) x[static_cast<std::size_t>(q * ld + r)] = b(r, q);
+      }
+      std::vector<int> pivots(static_cast<std::size_t>(k), -1);
+      ASSERT_TRUE(lu_factor_avx2(lu.data(), ld, k, pivots.data())) << k;
+      lu_solve_avx2(lu.data(), ld, k, pivots.data(), x.data(), ld, m);
+      if (k == 0) continue;
+      const Eigen::PartialPivLU<Eigen::MatrixXd> eigen(c);
+      const Eigen::MatrixXd x_e = eigen.solve(b);
+      // The same pivots as Eigen's: (P C)'s row r is C's row of_row[r].
+      std::vector<int> of_row(static_cast<std::size_t>(k));
+      for (int r = 0; r < k; ++r) of_row[static_cast<std::size_t>(r)] = r;
+      for (int j = 0; j < k; ++j) std::swap(of_row[static_cast<std::size_t>(j)], of_row[static_cast<std::size_t>(pivots[static_cast<std::size_t>(j)])]);
+      Eigen::MatrixXd p = Eigen::MatrixXd::Zero(k, k);
+      for (int r = 0; r < k; ++r) p(r, of_row[static_cast<std::size_t>(r)]) = 1.0;
+      EXPECT_EQ(p, eigen.permutationP().toDenseMatrix().cast<double>()) << k << (swaps ? " swaps" : "");
+      // Backward stable as partial pivoting is: the residual within k ulps of |C| |x|, and the
+      // solution within the condition number's reach of Eigen's.
+      const double cond = c.norm() * c.inverse().norm();
+      for (int q = 0; q < m; ++q) {
+        Eigen::VectorXd xq(k);
+        for (int r = 0; r < k; ++r) xq[r] = x[static_cast<std::size_t>(q * ld + r)];
+        const double scale = (c.cwiseAbs() * xq.cwiseAbs()).maxCoeff() + b.col(q).cwiseAbs().maxCoeff();
+        EXPECT_LE((c * xq - b.col(q)).cwiseAbs().maxCoeff(), 4.0 * k * 1.1e-16 * scale) << k << " " << q;
+        EXPECT_LE((xq - x_e.col(q)).cwiseAbs().maxCoeff(), 8.0 * k * 1.1e-16 * cond * x_e.col(q).cwiseAbs().maxCoeff())
+            << k << " " << q;
+      }
+      // The padding below each column is untouched.
+      for (int q = 0; q < m; ++q) {
+        for (long r = k; r < ld; ++r) EXPECT_EQ(x[static_cast<std::size_t>(q * ld + r)], 0.0);
+      }
+    }
+  }
+  // A singular matrix is reported, and the factorisation goes on past it.
+  std::vector<double> singular = {1.0, 2.0, 2.0, 4.0};
+  std::vector<int> pivots(2);
+  EXPECT_FALSE(lu_factor_avx2(singular.data(), 2, 2, pivots.data()));
+}
+
 struct WingState {
   const char* name;
   Vec3 air_mps, omega_radps;
@@ -173,6 +234,19 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
     std::printf("%s: %d strips scaled, %d in the lattice; force %.1f N, |AVX2 - Eigen| %.2e N\n", s.name, scaled,
                 lattice_strips, out_e.force_body_n.norm(), (out_a.force_body_n - out_e.force_body_n).norm());
     if (scaled > 0 && lattice_strips > 0) ++stalled_states;
+
+    // One lattice switched between the paths, one workspace: each evaluation is its path's
+    // (the kept factors are the path's own).
+    VortexLattice both = avx2;
+    auto ws_s = both.make_workspace();
+    auto out_s = both.make_output();
+    both.evaluate(in, ws_s, out_s);
+    both.use_avx2_products(false);
+    both.evaluate(in, ws_s, out_s);
+    EXPECT_EQ(out_s.force_body_n, out_e.force_body_n) << s.name;
+    both.use_avx2_products(true);
+    both.evaluate(in, ws_s, out_s);
+    EXPECT_EQ(out_s.force_body_n, out_a.force_body_n) << s.name;
 
     // The same evaluation again: the same bits.
     auto ws_b = avx2.make_workspace();
