@@ -19,6 +19,13 @@ namespace evtol {
 void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int rows, std::span<const int> columns,
                               const double* dgamma, double* v_n, double* v_m) noexcept;
 
+// The same over one matrix: y[i] += sum_j a(i, j) x_j for the listed columns j, sixteen rows
+// per pass. The lattice's other column products use it where AVX2 is on: the external field's
+// part (A0^-1 r_ext over the panels the field reaches, B_S y_ext) and, at every evaluation,
+// the q-parts (P6 q and its deflected form, n x 6; W_n and W_m's through the two-matrix form).
+void add_columns_avx2(const double* a, long ld, int rows, std::span<const int> columns, const double* x,
+                      double* y) noexcept;
+
 // The deflection update (once per change of the controls): out -= a z for a (rows x k) and z
 // (k x 6), out (rows x 6), all column-major with leading dimensions lda, ldz, ldo; eight rows
 // by six columns in registers over the k terms, fused multiply-adds. Eigen's product (the

@@ -17,6 +17,7 @@ namespace evtol {
 void add_lattice_columns_avx2(const double*, const double*, long, int, std::span<const int>, const double*, double*,
                               double*) noexcept {}
 void subtract_product_6_avx2(const double*, long, int, int, const double*, long, double*, long) noexcept {}
+void add_columns_avx2(const double*, long, int, std::span<const int>, const double*, double*) noexcept {}
 bool lu_factor_avx2(double*, long, int, int*) noexcept { return false; }
 void lu_solve_avx2(const double*, long, int, const int*, double*, long, int) noexcept {}
 #else
@@ -73,6 +74,39 @@ void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int
     }
     v_n[i] = n;
     v_m[i] = m;
+  }
+}
+
+void add_columns_avx2(const double* a, long ld, int rows, std::span<const int> columns, const double* x,
+                      double* y) noexcept {
+  int i = 0;
+  for (; i + 16 <= rows; i += 16) {
+    __m256d y0 = _mm256_loadu_pd(y + i), y1 = _mm256_loadu_pd(y + i + 4);
+    __m256d y2 = _mm256_loadu_pd(y + i + 8), y3 = _mm256_loadu_pd(y + i + 12);
+    for (const int j : columns) {
+      const __m256d d = _mm256_broadcast_sd(x + j);
+      const double* c = a + static_cast<long>(j) * ld + i;
+      y0 = _mm256_fmadd_pd(_mm256_loadu_pd(c), d, y0);
+      y1 = _mm256_fmadd_pd(_mm256_loadu_pd(c + 4), d, y1);
+      y2 = _mm256_fmadd_pd(_mm256_loadu_pd(c + 8), d, y2);
+      y3 = _mm256_fmadd_pd(_mm256_loadu_pd(c + 12), d, y3);
+    }
+    _mm256_storeu_pd(y + i, y0);
+    _mm256_storeu_pd(y + i + 4, y1);
+    _mm256_storeu_pd(y + i + 8, y2);
+    _mm256_storeu_pd(y + i + 12, y3);
+  }
+  for (; i + 4 <= rows; i += 4) {
+    __m256d v = _mm256_loadu_pd(y + i);
+    for (const int j : columns) {
+      v = _mm256_fmadd_pd(_mm256_loadu_pd(a + static_cast<long>(j) * ld + i), _mm256_broadcast_sd(x + j), v);
+    }
+    _mm256_storeu_pd(y + i, v);
+  }
+  for (; i < rows; ++i) {
+    double v = y[i];
+    for (const int j : columns) v = __builtin_fma(a[static_cast<long>(j) * ld + i], x[j], v);
+    y[i] = v;
   }
 }
 

@@ -240,6 +240,8 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   for (int i = 0; i < n; ++i) {
     if (panels_[static_cast<std::size_t>(i)].control >= 0) control_rows_.push_back(i);
   }
+  column_index_.resize(static_cast<std::size_t>(std::max(n, 6)));
+  for (std::size_t j = 0; j < column_index_.size(); ++j) column_index_[j] = static_cast<int>(j);
   const int k = static_cast<int>(control_rows_.size());
   b_s_.resize(k, n);
   h_.resize(n, k);
@@ -343,6 +345,7 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   w.capacitance = Eigen::MatrixXd::Identity(k, k);
   w.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
   w.lu_pivots.assign(static_cast<std::size_t>(k), 0);
+  w.external_columns = Eigen::VectorXi::Zero(n);
   return w;
 }
 
@@ -378,6 +381,28 @@ VortexLattice::StripFlow VortexLattice::strip_flow(const VortexStrip& st, const 
   return sf;
 }
 
+// gamma = Y6 q + y_ext and the two induced components likewise (header: the q-parts).
+void VortexLattice::q_parts(const Matrix6& y6, const Matrix6& v_n6, const Matrix6& v_m6, const Eigen::VectorXd& y_ext,
+                            const Eigen::VectorXd& v_n_ext, const Eigen::VectorXd& v_m_ext, Workspace& ws) const {
+  if (avx2_products_) {
+    const int n = panel_count();
+    const std::span<const int> six(column_index_.data(), 6);
+    ws.y = y_ext;
+    add_columns_avx2(y6.data(), y6.outerStride(), n, six, ws.q.data(), ws.y.data());
+    ws.v_n = v_n_ext;
+    ws.v_m = v_m_ext;
+    add_lattice_columns_avx2(v_n6.data(), v_m6.data(), v_n6.outerStride(), n, six, ws.q.data(), ws.v_n.data(),
+                             ws.v_m.data());
+  } else {
+    ws.y.noalias() = y6 * ws.q;
+    ws.y += y_ext;
+    ws.v_n.noalias() = v_n6 * ws.q;
+    ws.v_n += v_n_ext;
+    ws.v_m.noalias() = v_m6 * ws.q;
+    ws.v_m += v_m_ext;
+  }
+}
+
 void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
                              VortexLatticeOutput& out) const {
   const int n = panel_count(), k = static_cast<int>(control_rows_.size());
@@ -409,12 +434,29 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   }
   if (!same_external) {
     ws.y_ext.setZero();
-    for (int j = 0; j < n; ++j) {
-      if (ws.r_ext[j] != 0.0) ws.y_ext += a0_inv_.col(j) * ws.r_ext[j];
+    if (avx2_products_) {
+      int reached = 0;
+      for (int j = 0; j < n; ++j) {
+        if (ws.r_ext[j] != 0.0) ws.external_columns[reached++] = j;
+      }
+      const std::span<const int> all(column_index_.data(), static_cast<std::size_t>(n));
+      add_columns_avx2(a0_inv_.data(), a0_inv_.outerStride(), n,
+                       std::span<const int>(ws.external_columns.data(), static_cast<std::size_t>(reached)),
+                       ws.r_ext.data(), ws.y_ext.data());
+      ws.v_n_ext.setZero();
+      ws.v_m_ext.setZero();
+      add_lattice_columns_avx2(w_n_.data(), w_m_.data(), w_n_.outerStride(), n, all, ws.y_ext.data(),
+                               ws.v_n_ext.data(), ws.v_m_ext.data());
+      ws.bs_ext.setZero();
+      add_columns_avx2(b_s_.data(), b_s_.outerStride(), k, all, ws.y_ext.data(), ws.bs_ext.data());
+    } else {
+      for (int j = 0; j < n; ++j) {
+        if (ws.r_ext[j] != 0.0) ws.y_ext += a0_inv_.col(j) * ws.r_ext[j];
+      }
+      ws.v_n_ext.noalias() = w_n_ * ws.y_ext;
+      ws.v_m_ext.noalias() = w_m_ * ws.y_ext;
+      ws.bs_ext.noalias() = b_s_ * ws.y_ext;
     }
-    ws.v_n_ext.noalias() = w_n_ * ws.y_ext;
-    ws.v_m_ext.noalias() = w_m_ * ws.y_ext;
-    ws.bs_ext.noalias() = b_s_ * ws.y_ext;
     ws.valid_external = true;
     ws.ext_d_valid = false;  // the deflected rows' part was for another external field
   }
@@ -516,19 +558,9 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
       ws.ext_d_valid = true;
       ws.ext_d_graded = graded;  // a gradient's part holds for this call only
     }
-    ws.y.noalias() = ws.y6 * ws.q;
-    ws.y += ws.y_ext_d;
-    ws.v_n.noalias() = ws.v_n6 * ws.q;
-    ws.v_n += ws.v_n_ext_d;
-    ws.v_m.noalias() = ws.v_m6 * ws.q;
-    ws.v_m += ws.v_m_ext_d;
+    q_parts(ws.y6, ws.v_n6, ws.v_m6, ws.y_ext_d, ws.v_n_ext_d, ws.v_m_ext_d, ws);
   } else {
-    ws.y.noalias() = p6_ * ws.q;
-    ws.y += *y_ext;
-    ws.v_n.noalias() = w_n_p6_ * ws.q;
-    ws.v_n += *v_n_ext;
-    ws.v_m.noalias() = w_m_p6_ * ws.q;
-    ws.v_m += *v_m_ext;
+    q_parts(p6_, w_n_p6_, w_m_p6_, *y_ext, *v_n_ext, *v_m_ext, ws);
   }
   out.gamma = ws.y;
 

@@ -197,6 +197,7 @@ class VortexLattice {
     bool ext_d_graded = false;  // and hold a gradient's part
     std::vector<StripFlow> strip_flow;
     Eigen::VectorXi scaled_panels;  // panels whose strip the section correction scaled
+    Eigen::VectorXi external_columns;  // panels the external field reaches (r_ext != 0)
     Eigen::VectorXd dgamma;         // their circulation change (zero elsewhere)
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // the capacitance's factors on Eigen's path
     std::vector<int> lu_pivots;               // on the AVX2 path (factored in `capacitance`)
@@ -239,7 +240,10 @@ class VortexLattice {
                                double weight, std::span<Vec3> out) const;
 
  private:
+  using Matrix6 = Eigen::Matrix<double, Eigen::Dynamic, 6>;
   StripFlow strip_flow(const VortexStrip& st, const Vec3& u_full, double speed_of_sound_mps) const;
+  void q_parts(const Matrix6& y6, const Matrix6& v_n6, const Matrix6& v_m6, const Eigen::VectorXd& y_ext,
+               const Eigen::VectorXd& v_n_ext, const Eigen::VectorXd& v_m_ext, Workspace& ws) const;
 
   std::vector<VortexPanel> panels_;
   std::vector<VortexStrip> strips_;
@@ -257,6 +261,7 @@ class VortexLattice {
   std::vector<std::string> control_names_;
   std::vector<double> areas_;
   std::vector<int> control_rows_;  // S: panel indices of control panels
+  std::vector<int> column_index_;  // 0, 1, ..., max(n, 6) - 1: "all columns" for the AVX2 kernels
   bool avx2_products_ = false;
   Eigen::MatrixXd a0_inv_;         // n x n
   Eigen::Matrix<double, Eigen::Dynamic, 6> p6_;  // A0^-1 N6

@@ -43,6 +43,10 @@ TEST(LatticeColumns, EachRowIsTheSumOverTheScaledColumnsWithinItsRounding) {
       std::vector<double> v_n(static_cast<std::size_t>(rows), 0.5), v_m(static_cast<std::size_t>(rows), -0.25);
       add_lattice_columns_avx2(w_n.data() + r0, w_m.data() + r0, ld, rows, *cols, dgamma.data(), v_n.data(),
                                v_m.data());
+      // The one-matrix form sums each row in the same order: the same bits.
+      std::vector<double> y(static_cast<std::size_t>(rows), 0.5);
+      add_columns_avx2(w_n.data() + r0, ld, rows, *cols, dgamma.data(), y.data());
+      EXPECT_EQ(y, v_n) << rows;
       for (int i = 0; i < rows; ++i) {
         long double ref_n = 0.5L, ref_m = -0.25L, abs_n = 0.5L, abs_m = 0.25L;
         for (const int j : *cols) {
