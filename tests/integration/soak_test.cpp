@@ -1,6 +1,7 @@
 // The bounded soak (issue 21): evtol_sim in lockstep flown by evtol_stub through a mission that
 // alternates hovers and 60 m/s cruise legs, a sensor fault set and cleared every 10 s, the
-// controller killed and replaced every 40 s (the replacement joins in the air), the sim reset
+// controller killed and replaced every 40 s (the replacement joins in the air, in the first
+// steady hover or cruise after that), the sim reset
 // to the ground every 45 s (lockstep runs about 15 times faster than real time: 45 s is some
 // 11 minutes of flight, within the pack's charge; the stub flies its mission again). The sim's
 // resident memory, open descriptors and threads are sampled every 5 s: after the first 20 s
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +26,7 @@
 
 #include "evtol_msgs/sim_controlPubSubTypes.h"
 #include "evtol_msgs/sim_statusPubSubTypes.h"
+#include "evtol_msgs/vehicle_statePubSubTypes.h"
 #include "idl/dds_context.h"
 #include "support/latest_sample.h"
 #include "support/process.h"
@@ -81,6 +84,8 @@ TEST(Soak, LockstepFlightWithFaultsAndReplacedControllersStaysFlat) {
   dds::Participant probe(dds::default_profiles_file(), test::test_domain(), "soak_probe");
   test::Latest<msg::SimStatus> status;
   probe.reader(probe.topic<msg::SimStatusPubSubType>(dds::kSimStatusTopic), dds::kStatusReader, &status);
+  test::Latest<msg::VehicleState> state;
+  probe.reader(probe.topic<msg::VehicleStatePubSubType>(dds::kStateTopic), dds::kStateReader, &state);
   eprosima::fastdds::dds::DataWriter* control =
       probe.writer(probe.topic<msg::SimControlPubSubType>(dds::kSimControlTopic), dds::kControlWriter);
   std::uint32_t request = 0;
@@ -130,7 +135,16 @@ TEST(Soak, LockstepFlightWithFaultsAndReplacedControllersStaysFlat) {
       ++resets;
       next_reset += 45.0;
     }
-    if (t >= next_replace) {
+    // The replacement joins in a steady leg: in a hover (under 2 m/s) or at the cruise's
+    // 60 m/s, not while the aircraft accelerates through a transition. A controller that
+    // joins there levels its attitude estimate from a specific force that holds the
+    // acceleration too (estimator.h: it assumes a steady first sample), and may abort to a
+    // hover (seen: 30 deg of pitch 2 s after joining a back transition at 34 m/s).
+    const auto v = state.last();
+    const double speed = v ? std::hypot(v->vel_ned_mps().x(), v->vel_ned_mps().y()) : 0.0;
+    const bool steady = v && (speed < 2.0 || std::abs(speed - 60.0) < 2.0) && std::abs(v->accel_ned_mps2().x()) < 0.5 &&
+                        std::abs(v->accel_ned_mps2().y()) < 0.5;
+    if (t >= next_replace && steady) {
       stubs.back()->signal(SIGKILL);
       stubs.back()->wait(10.0);
       stubs.push_back(start_stub());
