@@ -128,8 +128,17 @@ inline SectionCoefficients AirfoilTable::lookup(double alpha_rad, double mach, d
   // Wrap to [-pi, pi): the table is periodic. Nearly every call is already inside.
   double a = alpha_rad;
   if (a < -kPi || a >= kPi) {
-    a = std::remainder(alpha_rad, 2.0 * kPi);
-    if (a >= kPi) a -= 2.0 * kPi;
+    // Within one turn of the range (reversed flow: alpha0 added to an angle near +-pi) one
+    // subtraction gives std::remainder's result exactly (Sterbenz's lemma: |a| is within
+    // [pi, 4 pi], so a -+ 2 pi is exact), for a few instructions instead of the library call.
+    if (a >= kPi && a < 3.0 * kPi) {
+      a -= 2.0 * kPi;
+    } else if (a < -kPi && a > -3.0 * kPi) {
+      a += 2.0 * kPi;
+    } else {
+      a = std::remainder(alpha_rad, 2.0 * kPi);
+      if (a >= kPi) a -= 2.0 * kPi;
+    }
   }
   // One alpha index for all Mach tables (they share the grid). Clamp before the
   // cast: a NaN or huge value must not reach static_cast<int>.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +69,28 @@ TEST(AirfoilTable, FullCircleIsContinuousPeriodicAndFinite) {
   EXPECT_DOUBLE_EQ(a.cl, b.cl);
   // Reversed flow at 180 deg: no lift.
   EXPECT_NEAR(t.lookup(kPi, 0.0).cl, 0.0, 1e-9);
+}
+
+TEST(AirfoilTable, AnglesOutsideTheCircleWrapAsStdRemainderDoes) {
+  // The lookup's one-turn shortcut against the library's remainder, bit for bit: angles
+  // through +-5 turns, the boundaries +-pi and +-3 pi and their neighbours.
+  const AirfoilTable t("thin", {thin_polar(0.0, 6.0)}, {10.0});
+  std::vector<double> angles;
+  for (int i = -20000; i <= 20000; ++i) angles.push_back(i * (5.0 * kPi / 20000.0) + 1e-7 * i);
+  for (double edge : {kPi, -kPi, 3.0 * kPi, -3.0 * kPi}) {
+    angles.push_back(edge);
+    angles.push_back(std::nextafter(edge, 0.0));
+    angles.push_back(std::nextafter(edge, 10.0 * edge));
+  }
+  for (double a : angles) {
+    double wrapped = std::remainder(a, 2.0 * kPi);
+    if (wrapped >= kPi) wrapped -= 2.0 * kPi;
+    ASSERT_TRUE(wrapped >= -kPi && wrapped < kPi) << a;
+    const SectionCoefficients got = t.lookup(a, 0.0), want = t.lookup(wrapped, 0.0);
+    ASSERT_EQ(got.cl, want.cl) << a;
+    ASSERT_EQ(got.cd, want.cd) << a;
+    ASSERT_EQ(got.cm, want.cm) << a;
+  }
 }
 
 TEST(AirfoilTable, NonFiniteAlphaGivesAFiniteAnswer) {
