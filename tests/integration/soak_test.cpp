@@ -1,10 +1,9 @@
 // The bounded soak (issue 21): evtol_sim in lockstep flown by evtol_stub through a mission that
 // alternates hovers and 60 m/s cruise legs, a sensor fault set and cleared every 10 s, the
 // controller killed and replaced every 40 s (the replacement joins in the air, in the first
-// steady hover or cruise after that), the sim reset
-// to the ground every 45 s (lockstep runs about 15 times faster than real time: 45 s is some
-// 11 minutes of flight, within the pack's charge; the stub flies its mission again). The sim's
-// resident memory, open descriptors and threads are sampled every 5 s: after the first 20 s
+// steady hover or cruise after that), the sim reset to the ground after every 10 minutes of
+// flight (the sim's time: within the pack's charge; the stub flies its mission again). The
+// sim's resident memory, open descriptors and threads are sampled every 5 s: after the first 20 s
 // they stay flat (memory within 4 MiB, descriptors and threads within 2 of where they were),
 // no frame meets the timeout policy, and every replacement resumes the mission.
 // EVTOL_SOAK_S sets the length (default 120 s; tools/soak/soak.sh runs it for an hour).
@@ -13,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -116,7 +116,12 @@ TEST(Soak, LockstepFlightWithFaultsAndReplacedControllersStaysFlat) {
   std::vector<Usage> samples;
   const auto t0 = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  double next_sample = 0.0, next_fault = 10.0, next_replace = 40.0, next_reset = 45.0;
+  double next_sample = 0.0, next_fault = 10.0, next_replace = 40.0;
+  // Reset after 10 minutes of flight (the sim's time, not the wall's: lockstep's speed
+  // changes with the model's cost), within the pack's charge.
+  constexpr std::int64_t kFlightPerReset_ns = 600'000'000'000;
+  std::int64_t reset_requested_at_ns = 0;   // the sim time when the last reset was asked for
+  bool reset_pending = false;               // asked for, its frame 0 not yet seen
   int resets = 0;
   bool fault_on = false;
   while (elapsed() < duration_s) {
@@ -130,16 +135,20 @@ TEST(Soak, LockstepFlightWithFaultsAndReplacedControllersStaysFlat) {
       fault_on = !fault_on;
       next_fault += 10.0;
     }
-    if (t >= next_reset) {
-      send(msg::SIM_COMMAND_RESET);
-      ++resets;
-      next_reset += 45.0;
+    if (const auto st = status.last()) {
+      if (reset_pending && st->sim_time_ns() < reset_requested_at_ns) reset_pending = false;
+      if (!reset_pending && st->sim_time_ns() >= kFlightPerReset_ns) {
+        send(msg::SIM_COMMAND_RESET);
+        reset_requested_at_ns = st->sim_time_ns();
+        reset_pending = true;
+        ++resets;
+      }
     }
     // The replacement joins in a steady leg: in a hover (under 2 m/s) or at the cruise's
-    // 60 m/s, not while the aircraft accelerates through a transition. A controller that
-    // joins there levels its attitude estimate from a specific force that holds the
-    // acceleration too (estimator.h: it assumes a steady first sample), and may abort to a
-    // hover (seen: 30 deg of pitch 2 s after joining a back transition at 34 m/s).
+    // 60 m/s, not while the aircraft accelerates through a transition, where a joining
+    // controller levels its attitude estimate from a specific force that holds the
+    // acceleration too (estimator.h assumes a steady first sample; seen once: an abort at 30
+    // deg of pitch 2 s after joining a back transition at 34 m/s, docs/hardening.md).
     const auto v = state.last();
     const double speed = v ? std::hypot(v->vel_ned_mps().x(), v->vel_ned_mps().y()) : 0.0;
     const bool steady = v && (speed < 2.0 || std::abs(speed - 60.0) < 2.0) && std::abs(v->accel_ned_mps2().x()) < 0.5 &&
