@@ -33,6 +33,18 @@ void add_columns_avx2(const double* a, long ld, int rows, std::span<const int> c
 void subtract_product_6_avx2(const double* a, long lda, int rows, int k, const double* z, long ldz, double* out,
                              long ldo) noexcept;
 
+// The wing's ground image (VortexLattice::ground_image_velocities): at each of `targets`
+// points (tx, ty, tz; read in blocks of four, so the arrays hold a multiple of four), the
+// velocity of `lines` semi-infinite vortex lines from (px, py, pz)_i along the unit (ux, uy, uz)
+// with circulation strength_i,
+//   v = sum_i strength_i (u x r) / (4 pi |r| (|r| - u . r)),  r = target - p_i,
+// a line's term zero where |r| (|r| - u . r) < core2 (on the line or its extension; a NaN
+// stays, as in the scalar semi_infinite). Writes v to (vx, vy, vz), also in blocks of four.
+// The lines' terms are summed in order, each with other roundings than the scalar loop's.
+void semi_infinite_lines_avx2(const double* tx, const double* ty, const double* tz, int targets, const double* px,
+                              const double* py, const double* pz, const double* strength, int lines, double ux,
+                              double uy, double uz, double core2, double* vx, double* vy, double* vz) noexcept;
+
 // The deflection update's capacitance matrix, C = diag(cos d) + diag(sin d) G (k x k, k the
 // control panels; vortex_lattice.h): LU with partial pivoting, P C = L U, right-looking
 // (column by column: the pivot of largest magnitude, the first of equals as in Eigen's

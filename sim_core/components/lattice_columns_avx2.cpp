@@ -19,6 +19,9 @@ void add_lattice_columns_avx2(const double*, const double*, long, int, std::span
 void subtract_product_6_avx2(const double*, long, int, int, const double*, long, double*, long) noexcept {}
 void add_columns_avx2(const double*, long, int, std::span<const int>, const double*, double*) noexcept {}
 bool lu_factor_avx2(double*, long, int, int*) noexcept { return false; }
+void semi_infinite_lines_avx2(const double*, const double*, const double*, int, const double*, const double*,
+                              const double*, const double*, int, double, double, double, double, double*, double*,
+                              double*) noexcept {}
 void lu_solve_avx2(const double*, long, int, const int*, double*, long, int) noexcept {}
 #else
 
@@ -203,6 +206,35 @@ void lu_solve_avx2(const double* lu, long ldlu, int k, const int* pivots, double
       x[j] /= uj[j];
       axpy_minus(x, uj, x[j], j);
     }
+  }
+}
+
+void semi_infinite_lines_avx2(const double* tx, const double* ty, const double* tz, int targets, const double* px,
+                              const double* py, const double* pz, const double* strength, int lines, double ux,
+                              double uy, double uz, double core2, double* vx, double* vy, double* vz) noexcept {
+  const __m256d u_x = _mm256_set1_pd(ux), u_y = _mm256_set1_pd(uy), u_z = _mm256_set1_pd(uz);
+  const __m256d core = _mm256_set1_pd(core2);
+  constexpr double kInv4Pi = 0.25 / 3.14159265358979323846;
+  for (int t = 0; t < targets; t += 4) {
+    const __m256d qx = _mm256_loadu_pd(tx + t), qy = _mm256_loadu_pd(ty + t), qz = _mm256_loadu_pd(tz + t);
+    __m256d sx = _mm256_setzero_pd(), sy = _mm256_setzero_pd(), sz = _mm256_setzero_pd();
+    for (int i = 0; i < lines; ++i) {
+      const __m256d rx = _mm256_sub_pd(qx, _mm256_broadcast_sd(px + i));
+      const __m256d ry = _mm256_sub_pd(qy, _mm256_broadcast_sd(py + i));
+      const __m256d rz = _mm256_sub_pd(qz, _mm256_broadcast_sd(pz + i));
+      const __m256d n = _mm256_sqrt_pd(_mm256_fmadd_pd(rx, rx, _mm256_fmadd_pd(ry, ry, _mm256_mul_pd(rz, rz))));
+      const __m256d ur = _mm256_fmadd_pd(u_x, rx, _mm256_fmadd_pd(u_y, ry, _mm256_mul_pd(u_z, rz)));
+      const __m256d den = _mm256_mul_pd(n, _mm256_sub_pd(n, ur));
+      // Not below the core (a NaN passes, as the scalar test lets it).
+      const __m256d keep = _mm256_cmp_pd(den, core, _CMP_NLT_UQ);
+      const __m256d f = _mm256_and_pd(keep, _mm256_div_pd(_mm256_set1_pd(strength[i] * kInv4Pi), den));
+      sx = _mm256_fmadd_pd(f, _mm256_fmsub_pd(u_y, rz, _mm256_mul_pd(u_z, ry)), sx);
+      sy = _mm256_fmadd_pd(f, _mm256_fmsub_pd(u_z, rx, _mm256_mul_pd(u_x, rz)), sy);
+      sz = _mm256_fmadd_pd(f, _mm256_fmsub_pd(u_x, ry, _mm256_mul_pd(u_y, rx)), sz);
+    }
+    _mm256_storeu_pd(vx + t, sx);
+    _mm256_storeu_pd(vy + t, sy);
+    _mm256_storeu_pd(vz + t, sz);
   }
 }
 

@@ -210,6 +210,16 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
     }
   }
 
+  const std::size_t padded_strips = (strips_.size() + 3) / 4 * 4;
+  image_x_.assign(padded_strips, 0.0);
+  image_y_.assign(padded_strips, 0.0);
+  image_z_.assign(padded_strips, 0.0);
+  for (std::size_t si = 0; si < strips_.size(); ++si) {
+    image_x_[si] = strip_image_point_[si].x();
+    image_y_[si] = strip_image_point_[si].y();
+    image_z_[si] = strip_image_point_[si].z();
+  }
+
   const int n = panel_count();
   Eigen::MatrixXd a0(n, n), b(n, n);
   w_n_.resize(n, n);
@@ -286,15 +296,41 @@ void VortexLattice::ground_image_velocities(const Eigen::VectorXd& gamma, const 
     for (int q = 0; q < st.panel_count; ++q) g += gamma[st.first_panel + q];
     return g;
   };
+  // A trailing node's image line: the net trailing circulation leaving the point, reversed in
+  // the image, from the mirrored point; false where there is none.
+  auto image_line = [&](const TrailingNode& node, Vec3& p, double& strength) {
+    double g = 0.0;
+    for (int c = 0; c < node.count; ++c) g += node.sign[c] * strip_gamma(node.strip[c]);
+    if (g == 0.0) return false;
+    p = node.point + (2.0 * (height_m - n.dot(node.point))) * n;
+    strength = -weight * g;
+    return true;
+  };
   for (const VortexStrip& t : strips_) out[static_cast<std::size_t>(t.first_panel)] = Vec3::Zero();
-  if (weight != 0.0) {
+  // In AVX2 four strips at a time (lattice_columns.h), the lines gathered on the stack: up to
+  // kImageLines of them and as many strips (the paper's lattice: 84 lines, 80 strips).
+  constexpr std::size_t kImageLines = 256;
+  if (weight != 0.0 && avx2_products_ && trailing_nodes_.size() <= kImageLines && image_x_.size() <= kImageLines) {
+    alignas(32) double px[kImageLines], py[kImageLines], pz[kImageLines], strength[kImageLines];
+    int lines = 0;
     for (const TrailingNode& node : trailing_nodes_) {
-      // The net trailing circulation leaving this point, reversed in the image.
-      double g = 0.0;
-      for (int c = 0; c < node.count; ++c) g += node.sign[c] * strip_gamma(node.strip[c]);
-      if (g == 0.0) continue;
-      const Vec3 p = node.point + (2.0 * (height_m - n.dot(node.point))) * n;
-      const double strength = -weight * g;
+      Vec3 p;
+      if (!image_line(node, p, strength[lines])) continue;
+      px[lines] = p.x();
+      py[lines] = p.y();
+      pz[lines++] = p.z();
+    }
+    alignas(32) double vx[kImageLines], vy[kImageLines], vz[kImageLines];
+    semi_infinite_lines_avx2(image_x_.data(), image_y_.data(), image_z_.data(), static_cast<int>(image_x_.size()), px,
+                             py, pz, strength, lines, leg.x(), leg.y(), leg.z(), kCore_m * kCore_m, vx, vy, vz);
+    for (std::size_t t = 0; t < strips_.size(); ++t) {
+      out[static_cast<std::size_t>(strips_[t].first_panel)] = Vec3(vx[t], vy[t], vz[t]);
+    }
+  } else if (weight != 0.0) {
+    for (const TrailingNode& node : trailing_nodes_) {
+      Vec3 p;
+      double strength = 0.0;
+      if (!image_line(node, p, strength)) continue;
       for (std::size_t t = 0; t < strips_.size(); ++t) {
         out[static_cast<std::size_t>(strips_[t].first_panel)] += strength * semi_infinite(p, leg, strip_image_point_[t]);
       }

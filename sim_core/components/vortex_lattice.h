@@ -209,10 +209,11 @@ class VortexLattice {
   // allocation (checked in tests/unit/no_allocation_test.cpp).
   void evaluate(const VortexLatticeInput& in, Workspace& ws, VortexLatticeOutput& out) const;
 
-  // The stalled-strip correction's products and the deflection update's (its products and
-  // the capacitance's LU and solves): AVX2
-  // (lattice_columns.h; the default where the CPU has AVX2 and FMA) or Eigen's (the
-  // reference; the benchmarks and tests compare them).
+  // The lattice's dense work: the stalled-strip correction's products, the deflection
+  // update's (its products and the capacitance's LU and solves), the external field's part,
+  // the q-parts and the ground image's lines: AVX2 (lattice_columns.h; the default where the
+  // CPU has AVX2 and FMA) or Eigen's products and the scalar loops (the reference; the
+  // benchmarks and tests compare them).
   // Asking for AVX2 where the CPU lacks it throws std::invalid_argument.
   void use_avx2_products(bool on);
   bool avx2_products() const { return avx2_products_; }
@@ -248,6 +249,7 @@ class VortexLattice {
   std::vector<VortexPanel> panels_;
   std::vector<VortexStrip> strips_;
   std::vector<Vec3> strip_image_point_;  // where the ground image is read: each strip's first bound midpoint
+  std::vector<double> image_x_, image_y_, image_z_;  // the same by component, padded to a multiple of four
   struct TrailingNode {  // a trailing leg's start, shared by at most two strips' horseshoes
     Vec3 point;
     int strip[2];

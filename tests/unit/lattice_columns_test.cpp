@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/LU>
@@ -261,6 +262,42 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
   }
   // The states do exercise the products.
   EXPECT_EQ(stalled_states, 4);
+}
+
+TEST(LatticeColumns, TheGroundImageMatchesTheScalarLinesWithinRounding) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  VortexLattice avx2(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
+  VortexLattice scalar = avx2;
+  avx2.use_avx2_products(true);
+  scalar.use_avx2_products(false);
+  const int n = avx2.panel_count();
+  VortexLatticeInput in;
+  in.vel_air_body_mps = Vec3(-30.0, 1.0, -3.0);
+  in.density_kgpm3 = 1.225;
+  const std::vector<double> deflection_rad = {0.1, -0.1, 0.05, 0.0};
+  in.deflection_rad = deflection_rad;
+  auto ws = avx2.make_workspace();
+  auto out = avx2.make_output();
+  avx2.evaluate(in, ws, out);
+  // Level, pitched and banked, from the gear's height to a span above the ground; weights as
+  // the aircraft's blend gives them.
+  for (const auto& [n_down, height, weight] :
+       {std::tuple{Vec3(0.0, 0.0, 1.0), 2.0, 1.0}, std::tuple{Vec3(0.0, 0.0, 1.0), 0.9, 1.0},
+        std::tuple{Vec3(-std::sin(0.2), 0.0, std::cos(0.2)), 3.0, 0.8},
+        std::tuple{Vec3(0.0, std::sin(0.3), std::cos(0.3)), 6.0, 0.3}}) {
+    std::vector<Vec3> a(static_cast<std::size_t>(n)), b(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n));
+    avx2.ground_image_velocities(out.gamma, n_down, height, weight, a);
+    scalar.ground_image_velocities(out.gamma, n_down, height, weight, b);
+    avx2.ground_image_velocities(out.gamma, n_down, height, weight, c);
+    double biggest = 0.0, diff = 0.0;
+    for (int i = 0; i < n; ++i) {
+      biggest = std::max(biggest, b[static_cast<std::size_t>(i)].norm());
+      diff = std::max(diff, (a[static_cast<std::size_t>(i)] - b[static_cast<std::size_t>(i)]).norm());
+      EXPECT_EQ(a[static_cast<std::size_t>(i)], c[static_cast<std::size_t>(i)]) << "repeatable, panel " << i;
+    }
+    EXPECT_GT(biggest, 0.01) << "the image induces (m/s), height " << height;
+    EXPECT_LE(diff, 1e-13 * biggest) << height;
+  }
 }
 
 TEST(LatticeColumns, AskingForAvx2WithoutItIsRefused) {
