@@ -1,5 +1,6 @@
 #pragma once
-// The lattice's dense products in AVX2 (VortexLattice::evaluate, vortex_lattice.h).
+// The lattice's dense work in AVX2 (VortexLattice::evaluate and ground_image_velocities,
+// vortex_lattice.h): column products, the capacitance's LU, the ground image's lines.
 //
 // The stalled-strip correction: what the circulations the section correction scaled change in
 // the two induced-velocity components at a run of panels,

@@ -28,58 +28,6 @@ void lu_solve_avx2(const double*, long, int, const int*, double*, long, int) noe
 #pragma GCC push_options
 #pragma GCC target("avx2,fma")
 
-void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int rows, std::span<const int> columns,
-                              const double* dgamma, double* v_n, double* v_m) noexcept {
-  int i = 0;
-  // Sixteen rows of both components in registers over all the columns, then the next sixteen.
-  for (; i + 16 <= rows; i += 16) {
-    __m256d n0 = _mm256_loadu_pd(v_n + i), n1 = _mm256_loadu_pd(v_n + i + 4);
-    __m256d n2 = _mm256_loadu_pd(v_n + i + 8), n3 = _mm256_loadu_pd(v_n + i + 12);
-    __m256d m0 = _mm256_loadu_pd(v_m + i), m1 = _mm256_loadu_pd(v_m + i + 4);
-    __m256d m2 = _mm256_loadu_pd(v_m + i + 8), m3 = _mm256_loadu_pd(v_m + i + 12);
-    for (const int j : columns) {
-      const __m256d d = _mm256_broadcast_sd(dgamma + j);
-      const double* cn = w_n + static_cast<long>(j) * ld + i;
-      const double* cm = w_m + static_cast<long>(j) * ld + i;
-      n0 = _mm256_fmadd_pd(_mm256_loadu_pd(cn), d, n0);
-      n1 = _mm256_fmadd_pd(_mm256_loadu_pd(cn + 4), d, n1);
-      n2 = _mm256_fmadd_pd(_mm256_loadu_pd(cn + 8), d, n2);
-      n3 = _mm256_fmadd_pd(_mm256_loadu_pd(cn + 12), d, n3);
-      m0 = _mm256_fmadd_pd(_mm256_loadu_pd(cm), d, m0);
-      m1 = _mm256_fmadd_pd(_mm256_loadu_pd(cm + 4), d, m1);
-      m2 = _mm256_fmadd_pd(_mm256_loadu_pd(cm + 8), d, m2);
-      m3 = _mm256_fmadd_pd(_mm256_loadu_pd(cm + 12), d, m3);
-    }
-    _mm256_storeu_pd(v_n + i, n0);
-    _mm256_storeu_pd(v_n + i + 4, n1);
-    _mm256_storeu_pd(v_n + i + 8, n2);
-    _mm256_storeu_pd(v_n + i + 12, n3);
-    _mm256_storeu_pd(v_m + i, m0);
-    _mm256_storeu_pd(v_m + i + 4, m1);
-    _mm256_storeu_pd(v_m + i + 8, m2);
-    _mm256_storeu_pd(v_m + i + 12, m3);
-  }
-  for (; i + 4 <= rows; i += 4) {
-    __m256d n = _mm256_loadu_pd(v_n + i), m = _mm256_loadu_pd(v_m + i);
-    for (const int j : columns) {
-      const __m256d d = _mm256_broadcast_sd(dgamma + j);
-      n = _mm256_fmadd_pd(_mm256_loadu_pd(w_n + static_cast<long>(j) * ld + i), d, n);
-      m = _mm256_fmadd_pd(_mm256_loadu_pd(w_m + static_cast<long>(j) * ld + i), d, m);
-    }
-    _mm256_storeu_pd(v_n + i, n);
-    _mm256_storeu_pd(v_m + i, m);
-  }
-  for (; i < rows; ++i) {
-    double n = v_n[i], m = v_m[i];
-    for (const int j : columns) {
-      n = __builtin_fma(w_n[static_cast<long>(j) * ld + i], dgamma[j], n);
-      m = __builtin_fma(w_m[static_cast<long>(j) * ld + i], dgamma[j], m);
-    }
-    v_n[i] = n;
-    v_m[i] = m;
-  }
-}
-
 void add_columns_avx2(const double* a, long ld, int rows, std::span<const int> columns, const double* x,
                       double* y) noexcept {
   int i = 0;
@@ -111,6 +59,14 @@ void add_columns_avx2(const double* a, long ld, int rows, std::span<const int> c
     for (const int j : columns) v = __builtin_fma(a[static_cast<long>(j) * ld + i], x[j], v);
     y[i] = v;
   }
+}
+
+// Each component through the one-matrix form: the same sums, in the same order, as one pass
+// over both would form.
+void add_lattice_columns_avx2(const double* w_n, const double* w_m, long ld, int rows, std::span<const int> columns,
+                              const double* dgamma, double* v_n, double* v_m) noexcept {
+  add_columns_avx2(w_n, ld, rows, columns, dgamma, v_n);
+  add_columns_avx2(w_m, ld, rows, columns, dgamma, v_m);
 }
 
 void subtract_product_6_avx2(const double* a, long lda, int rows, int k, const double* z, long ldz, double* out,
