@@ -193,9 +193,18 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   // The ground image's trailing legs (ground_image_velocities): each strip's lumped
   // horseshoe leaves legs at its first bound vortex's ends, +Gamma at b and -Gamma at a;
   // where neighbouring strips share an end the two legs are one line of the net strength.
+  // Where the image is read: each strip's first bound midpoint, by component (padded to a
+  // multiple of four for the AVX2 kernel).
+  const std::size_t padded_strips = (strips_.size() + 3) / 4 * 4;
+  image_x_.assign(padded_strips, 0.0);
+  image_y_.assign(padded_strips, 0.0);
+  image_z_.assign(padded_strips, 0.0);
   for (std::size_t si = 0; si < strips_.size(); ++si) {
     const VortexPanel& p0 = panels_[static_cast<std::size_t>(strips_[si].first_panel)];
-    strip_image_point_.push_back(0.5 * (p0.a + p0.b));
+    const Vec3 mid = 0.5 * (p0.a + p0.b);
+    image_x_[si] = mid.x();
+    image_y_[si] = mid.y();
+    image_z_[si] = mid.z();
     for (const auto& [point, sign] : {std::pair{p0.a, -1.0}, std::pair{p0.b, 1.0}}) {
       auto it = std::find_if(trailing_nodes_.begin(), trailing_nodes_.end(), [&](const TrailingNode& t) {
         return t.count < 2 && (t.point - point).norm() < 1e-9;
@@ -208,16 +217,6 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
         it->count = 2;
       }
     }
-  }
-
-  const std::size_t padded_strips = (strips_.size() + 3) / 4 * 4;
-  image_x_.assign(padded_strips, 0.0);
-  image_y_.assign(padded_strips, 0.0);
-  image_z_.assign(padded_strips, 0.0);
-  for (std::size_t si = 0; si < strips_.size(); ++si) {
-    image_x_[si] = strip_image_point_[si].x();
-    image_y_[si] = strip_image_point_[si].y();
-    image_z_[si] = strip_image_point_[si].z();
   }
 
   const int n = panel_count();
@@ -332,7 +331,8 @@ void VortexLattice::ground_image_velocities(const Eigen::VectorXd& gamma, const 
       double strength = 0.0;
       if (!image_line(node, p, strength)) continue;
       for (std::size_t t = 0; t < strips_.size(); ++t) {
-        out[static_cast<std::size_t>(strips_[t].first_panel)] += strength * semi_infinite(p, leg, strip_image_point_[t]);
+        const Vec3 q(image_x_[t], image_y_[t], image_z_[t]);
+        out[static_cast<std::size_t>(strips_[t].first_panel)] += strength * semi_infinite(p, leg, q);
       }
     }
   }
@@ -655,7 +655,6 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   // With AVX2 (lattice_columns.h) the scaled columns only, sixteen rows at a time, fused:
   // the same sums rounded differently.
   if (scaled > 0 && active > 0) {
-    const bool many = 8 * scaled > n;
     const std::span<const int> columns(ws.scaled_panels.data(), static_cast<std::size_t>(scaled));
     for (std::size_t si = 0; si < strips_.size();) {
       if (ws.strip_flow[si].weight >= 1.0) {
@@ -671,7 +670,7 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
       if (avx2_products_) {
         add_lattice_columns_avx2(w_n_.data() + r0, w_m_.data() + r0, w_n_.outerStride(), rows, columns,
                                  ws.dgamma.data(), ws.v_n.data() + r0, ws.v_m.data() + r0);
-      } else if (many) {
+      } else if (8 * scaled > n) {  // many scaled: one product
         ws.v_n.segment(r0, rows).noalias() += w_n_.middleRows(r0, rows) * ws.dgamma;
         ws.v_m.segment(r0, rows).noalias() += w_m_.middleRows(r0, rows) * ws.dgamma;
       } else {

@@ -248,8 +248,9 @@ class VortexLattice {
 
   std::vector<VortexPanel> panels_;
   std::vector<VortexStrip> strips_;
-  std::vector<Vec3> strip_image_point_;  // where the ground image is read: each strip's first bound midpoint
-  std::vector<double> image_x_, image_y_, image_z_;  // the same by component, padded to a multiple of four
+  // Where the ground image is read: each strip's first bound midpoint, by component, padded
+  // to a multiple of four.
+  std::vector<double> image_x_, image_y_, image_z_;
   struct TrailingNode {  // a trailing leg's start, shared by at most two strips' horseshoes
     Vec3 point;
     int strip[2];

@@ -36,12 +36,12 @@ class CsvRow {
   // time from a 64-bit nanosecond count 21, a 64-bit integer 20; with the comma.
   static constexpr std::size_t kRoom = 64;
 
-  template <class... Format>
-  void put(Format... f) {
+  template <class... ToCharsArgs>  // the value, then to_chars' format and precision if any
+  void put(ToCharsArgs... args) {
     make_room();
     if (started_) buf_[used_++] = ',';
     started_ = true;
-    used_ = static_cast<std::size_t>(std::to_chars(buf_ + used_, buf_ + sizeof buf_, f...).ptr - buf_);
+    used_ = static_cast<std::size_t>(std::to_chars(buf_ + used_, buf_ + sizeof buf_, args...).ptr - buf_);
   }
   void make_room() {
     if (used_ + kRoom > sizeof buf_) flush();

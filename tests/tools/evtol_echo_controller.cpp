@@ -18,6 +18,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -79,7 +80,7 @@ class Echo : public DataReaderListener {
       msg::ActuatorCommand c = evtol::to_msg(controls_, o_.vehicle, s.frame(), s.sim_time_ns(), true, o_.name);
       w_->write(&c);
       ++answers_;
-      if (answers_ == 1 || s.frame() != last_frame_) ++frames_answered_;
+      if (s.frame() != last_frame_) ++frames_answered_;
       last_frame_ = s.frame();
       if (o_.exit_after >= 0 && answers_ >= o_.exit_after) {
         std::cerr << o_.name << ": crashing on purpose after " << answers_ << " answers\n";
@@ -95,7 +96,7 @@ class Echo : public DataReaderListener {
   std::mutex mutex_;
   long answers_ = 0;
   long frames_answered_ = 0;
-  std::uint64_t last_frame_ = 0;
+  std::uint64_t last_frame_ = std::numeric_limits<std::uint64_t>::max();  // none answered yet
   bool have_ref_ = false;
   double h_ref_ = 0.0;
 };

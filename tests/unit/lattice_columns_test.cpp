@@ -170,6 +170,13 @@ TEST(LatticeColumns, TheCapacitancesLuSolvesAsEigensWithinItsRounding) {
   EXPECT_FALSE(lu_factor_avx2(singular.data(), 2, 2, pivots.data()));
 }
 
+// The paper's wing and V-tail, on the AVX2 path or Eigen's and the scalar loops.
+VortexLattice columns_test_paper_lattice(bool avx2) {
+  VortexLattice vl(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
+  vl.use_avx2_products(avx2);
+  return vl;
+}
+
 struct WingState {
   const char* name;
   Vec3 air_mps, omega_radps;
@@ -191,10 +198,7 @@ const WingState kStates[] = {
 
 TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
   if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
-  VortexLattice avx2(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
-  VortexLattice eigen = avx2;
-  avx2.use_avx2_products(true);
-  eigen.use_avx2_products(false);
+  const VortexLattice avx2 = columns_test_paper_lattice(true), eigen = columns_test_paper_lattice(false);
   ASSERT_EQ(avx2.control_count(), 4);
   const int n = avx2.panel_count();
   std::vector<Vec3> external(static_cast<std::size_t>(n), Vec3::Zero());
@@ -266,10 +270,7 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
 
 TEST(LatticeColumns, TheGroundImageMatchesTheScalarLinesWithinRounding) {
   if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
-  VortexLattice avx2(load_lifting_surfaces_file(std::string(EVTOL_SOURCE_DIR) + "/config/wings/paper_wing_vtail.yaml"));
-  VortexLattice scalar = avx2;
-  avx2.use_avx2_products(true);
-  scalar.use_avx2_products(false);
+  const VortexLattice avx2 = columns_test_paper_lattice(true), scalar = columns_test_paper_lattice(false);
   const int n = avx2.panel_count();
   VortexLatticeInput in;
   in.vel_air_body_mps = Vec3(-30.0, 1.0, -3.0);
