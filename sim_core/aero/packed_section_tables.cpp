@@ -32,15 +32,14 @@ PackedSectionTables::PackedSectionTables(const std::vector<const AirfoilTable*>&
   for (std::size_t m = 1; m < machs_.size(); ++m) inv_dmach_.push_back(1.0 / (machs_[m] - machs_[m - 1]));
   for (double re : reynolds_) inv_sqrt_re_.push_back(1.0 / std::sqrt(re));
   for (std::size_t r = 1; r < reynolds_.size(); ++r) inv_ds_.push_back(1.0 / (inv_sqrt_re_[r] - inv_sqrt_re_[r - 1]));
-  data_.reserve(static_cast<std::size_t>(3 * table_stride() * table_count_ + 1));
+  data_.reserve(static_cast<std::size_t>(kNodeDoubles * table_stride() * table_count_ + 1));
   for (const AirfoilTable* t : tables) {
     for (double re : reynolds_) {
       for (double mach : machs_) {
         for (int i = 0; i < n_alpha_; ++i) {
           const SectionCoefficients c = t->at_grid_angle(i, mach, re);
-          data_.push_back(c.cl);
-          data_.push_back(c.cd);
-          data_.push_back(c.cm);
+          const SectionCoefficients next = i + 1 < n_alpha_ ? t->at_grid_angle(i + 1, mach, re) : c;
+          data_.insert(data_.end(), {c.cl, c.cd, c.cm, next.cl - c.cl, next.cd - c.cd, next.cm - c.cm});
         }
       }
     }

@@ -7,9 +7,11 @@
 // is common to all). Each table's lookup is piecewise (tri)linear on its own grid with its
 // ends clamped, so its values at the union's nodes, interpolated on the union grid, are the
 // same function: the packed lookup equals AirfoilTable::lookup to rounding
-// (tests/unit/blade_row_test.cpp). Storage: cl, cd, cm per node, three doubles, [table]
-// [reynolds][mach][alpha], one spare double at the end so that four doubles may be loaded
-// from the last node.
+// (tests/unit/blade_row_test.cpp). Storage: per node cl, cd, cm and their differences to the
+// next alpha node (zero at the last), six doubles, [table][reynolds][mach][alpha], one spare
+// double at the end so that four doubles may be loaded from the last node's differences.
+// With the differences stored, the interpolation along alpha is one fused multiply-add,
+// v + t d, the same double as a + t (b - a) computed at the lookup.
 
 #include <cstddef>
 #include <memory>
@@ -32,10 +34,11 @@ class PackedSectionTables {
   const std::vector<double>& reynolds() const { return reynolds_; }
   const std::vector<double>& inv_sqrt_re() const { return inv_sqrt_re_; }  // Re^-1/2 per level
   const std::vector<double>& inv_ds() const { return inv_ds_; }  // 1 / (s[r+1] - s[r])
-  // Nodes (cl, cd, cm triples) from one table's start to the next.
+  // Nodes from one table's start to the next.
   std::ptrdiff_t table_stride() const { return static_cast<std::ptrdiff_t>(reynolds_.size() * machs_.size()) * n_alpha_; }
-  // The first double of node n (cl, then cd, cm).
-  const double* node(std::ptrdiff_t n) const { return data_.data() + 3 * n; }
+  static constexpr int kNodeDoubles = 6;
+  // The first double of node n (cl, cd, cm, then their differences dcl, dcd, dcm).
+  const double* node(std::ptrdiff_t n) const { return data_.data() + kNodeDoubles * n; }
 
  private:
   int table_count_ = 0;

@@ -72,40 +72,34 @@ Rotor::Rotor(RotorParams params) : params_(std::move(params)) {
     if (it == distinct.end()) distinct.push_back(t.get());
   }
   packed_tables_ = PackedSectionTables(distinct);
+  row_grid_ = blade_row_grid(packed_tables_);
   const int ne = element_count();
-  row_.count = ne;
   row_.padded = (ne + kBladeRowLanes - 1) / kBladeRowLanes * kBladeRowLanes;
-  for (auto* a : {&row_.r_m, &row_.chord_m, &row_.dr_m, &row_.pitch_rad, &row_.tip_exponent, &row_.annulus_area,
-                  &row_.lane_real}) {
-    a->resize(row_.padded);
-  }
-  row_.table_node.resize(row_.padded);
+  row_.blocks.assign(static_cast<std::size_t>(row_.padded / kBladeRowLanes), BladeRowBlock{});
   for (int j = 0; j < ne; ++j) {
     const BladeElement& el = params_.elements[static_cast<std::size_t>(j)];
-    row_.r_m[j] = el.r_m;
-    row_.chord_m[j] = el.chord_m;
-    row_.dr_m[j] = el.dr_m;
-    row_.pitch_rad[j] = el.pitch_rad;
-    row_.tip_exponent[j] = tip_exponent_[static_cast<std::size_t>(j)];
-    row_.annulus_area[j] = annulus_area_[static_cast<std::size_t>(j)];
-    row_.lane_real[j] = 1.0;
-    row_.table_node[j] = table_of_element[static_cast<std::size_t>(j)] * packed_tables_.table_stride();
+    BladeRowBlock& blk = row_.blocks[static_cast<std::size_t>(j / kBladeRowLanes)];
+    const int l = j % kBladeRowLanes;
+    blk.r_m[l] = el.r_m;
+    blk.chord_m[l] = el.chord_m;
+    blk.dr_m[l] = el.dr_m;
+    blk.pitch_rad[l] = el.pitch_rad;
+    blk.tip_exponent[l] = tip_exponent_[static_cast<std::size_t>(j)];
+    blk.annulus_area[l] = annulus_area_[static_cast<std::size_t>(j)];
+    blk.lane_real[l] = 1.0;
+    blk.table_node[l] = table_of_element[static_cast<std::size_t>(j)] * packed_tables_.table_stride();
   }
   blade_loop_ = blade_row_avx2_available() ? BladeLoop::kAvx2 : BladeLoop::kScalar;
 }
 
 bool Rotor::blade_row_avx2_available() const {
-  return blade_row_avx2_supported() && params_.hinges.states_per_blade() == 0 &&
-         packed_tables_.machs().size() <= kBladeRowMaxLevels &&
-         packed_tables_.reynolds().size() <= kBladeRowMaxLevels;
+  return blade_row_avx2_supported() && params_.hinges.states_per_blade() == 0;
 }
 
 void Rotor::use_blade_loop(BladeLoop loop) {
   if (loop == BladeLoop::kAvx2 && !blade_row_avx2_available()) {
     throw std::invalid_argument("rotor '" + params_.name +
-                                "': no vectorised blade loop: the CPU has no AVX2 and FMA, the blades are hinged, or the "
-                                "sections have more than " +
-                                std::to_string(kBladeRowMaxLevels) + " Mach or Reynolds levels");
+                                "': no vectorised blade loop: the CPU has no AVX2 and FMA, or the blades are hinged");
   }
   blade_loop_ = loop;
 }
@@ -159,29 +153,55 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
   const double rho_over_mu = in.density_kgpm3 / in.viscosity_pas;
   const double half_rho = 0.5 * in.density_kgpm3;
   const bool annular = ann.up_extra != nullptr;
-  for (int k = 0; k < params_.blades; ++k) {
+  // Blade k's frame and its velocity's parts along e_t and z_hub (U_T = ut0 + r ut1, ...).
+  struct BladeFrame {
+    Vec3 e_r, e_t;
+    double ut0, ut1, up0, up1;
+  };
+  const auto frame_of = [&](int k) {
     const double cpsi = cpsi0 * cos_blade_[static_cast<std::size_t>(k)] - spsi0 * sin_blade_[static_cast<std::size_t>(k)];
     const double spsi = spsi0 * cos_blade_[static_cast<std::size_t>(k)] + cpsi0 * sin_blade_[static_cast<std::size_t>(k)];
     const Vec3 e_r(cpsi, -s * spsi, 0.0);
     const Vec3 e_t(-spsi, -s * cpsi, 0.0);
     const Vec3 u1 = -omega_t.cross(e_r) + (own * (st.inflow.lx * e_r.x() + st.inflow.ly * e_r.y()) / R * tip_speed) * z_hub;
-    const double ut0 = -u0.dot(e_t), ut1 = -u1.dot(e_t);
-    const double up0 = u0.z(), up1 = u1.z();
-    double sum_ft = 0.0, sum_fn = 0.0, sum_rft = 0.0, sum_rfn = 0.0, sum_m = 0.0;
-    if (blade_loop_ == BladeLoop::kAvx2) {
-      // The same row, four elements per instruction (blade_row.h).
-      alignas(32) double ext_t[kMaxElements], ext_z[kMaxElements];
-      BladeRowInput row{ut0, ut1, up0, up1};
+    return BladeFrame{e_r, e_t, -u0.dot(e_t), -u1.dot(e_t), u0.z(), u1.z()};
+  };
+  // A blade's sums onto the hub.
+  const auto add_blade = [&](const BladeFrame& f, double sum_ft, double sum_fn, double sum_rft, double sum_rfn,
+                             double sum_m) {
+    force += sum_ft * f.e_t + sum_fn * z_hub;
+    moment += sum_rft * f.e_r.cross(f.e_t) + sum_rfn * f.e_r.cross(z_hub) + sum_m * z_hub.cross(f.e_t);
+    thrust -= sum_fn;
+    c1x -= sum_rfn * f.e_r.x();
+    c1y -= sum_rfn * f.e_r.y();
+  };
+  if (blade_loop_ == BladeLoop::kAvx2) {
+    // The same loop, four elements per instruction, up to kBladeRowMaxBlades blades a call
+    // (blade_row.h).
+    for (int k0 = 0; k0 < params_.blades; k0 += kBladeRowMaxBlades) {
+      const int nb = std::min(kBladeRowMaxBlades, params_.blades - k0);
+      BladeFrame frames[kBladeRowMaxBlades];
+      alignas(32) double ext_t[kBladeRowMaxBlades * kMaxElements], ext_z[kBladeRowMaxBlades * kMaxElements];
+      BladeRowInput row;
+      row.blades = nb;
+      for (int i = 0; i < nb; ++i) {
+        const int k = k0 + i;
+        const BladeFrame& f = frames[i] = frame_of(k);
+        row.ut0[i] = f.ut0;
+        row.ut1[i] = f.ut1;
+        row.up0[i] = f.up0;
+        row.up1[i] = f.up1;
+        for (int j = 0; has_ext && j < row_.padded; ++j) {
+          const Vec3 e = j < ne ? in.vel_external_hub_mps[static_cast<std::size_t>(k * ne + j)] : Vec3::Zero();
+          ext_t[i * row_.padded + j] = e.x() * f.e_t.x() + e.y() * f.e_t.y();
+          ext_z[i * row_.padded + j] = e.z();
+        }
+      }
       if (annular) {
         row.up_extra = ann.up_extra;
         row.ut_extra = ann.ut_extra;
       }
       if (has_ext) {
-        for (int j = 0; j < row_.padded; ++j) {
-          const Vec3 e = j < ne ? in.vel_external_hub_mps[static_cast<std::size_t>(k * ne + j)] : Vec3::Zero();
-          ext_t[j] = e.x() * e_t.x() + e.y() * e_t.y();
-          ext_z[j] = e.z();
-        }
         row.ext_t = ext_t;
         row.ext_z = ext_z;
       }
@@ -192,16 +212,21 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
       row.inv_blades = 1.0 / b;
       row.prandtl = params_.tip_loss == TipLossModel::kPrandtl;
       const AnnulusRow ann_row = annular ? AnnulusRow{ann.thrust, ann.torque, ann.tip} : AnnulusRow{};
-      BladeRowSums sums;
-      blade_row_avx2(row_, packed_tables_, row, ann_row, sums);
-      sum_ft = sums.ft;
-      sum_fn = sums.fn;
-      sum_rft = sums.rft;
-      sum_rfn = sums.rfn;
-      sum_m = sums.m;
-      area_fraction += sums.area;
+      BladeRowSums sums[kBladeRowMaxBlades];
+      blade_row_avx2(row_, packed_tables_, row_grid_, row, ann_row, sums);
+      for (int i = 0; i < nb; ++i) {
+        area_fraction += sums[i].area;
+        add_blade(frames[i], sums[i].ft, sums[i].fn, sums[i].rft, sums[i].rfn, sums[i].m);
+      }
     }
-    for (int j = 0; j < ne && blade_loop_ == BladeLoop::kScalar; ++j) {
+    return;
+  }
+  for (int k = 0; k < params_.blades; ++k) {
+    const BladeFrame f = frame_of(k);
+    const Vec3& e_t = f.e_t;
+    const double ut0 = f.ut0, ut1 = f.ut1, up0 = f.up0, up1 = f.up1;
+    double sum_ft = 0.0, sum_fn = 0.0, sum_rft = 0.0, sum_rfn = 0.0, sum_m = 0.0;
+    for (int j = 0; j < ne; ++j) {
       const std::size_t ju = static_cast<std::size_t>(j);
       const BladeElement& el = params_.elements[ju];
       double ut = ut0 + el.r_m * ut1, up = up0 + el.r_m * up1;
@@ -243,11 +268,7 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
       sum_rfn += el.r_m * fn;
       sum_m += q_dr * el.chord_m * c.cm;
     }
-    force += sum_ft * e_t + sum_fn * z_hub;
-    moment += sum_rft * e_r.cross(e_t) + sum_rfn * e_r.cross(z_hub) + sum_m * z_hub.cross(e_t);
-    thrust -= sum_fn;
-    c1x -= sum_rfn * e_r.x();
-    c1y -= sum_rfn * e_r.y();
+    add_blade(f, sum_ft, sum_fn, sum_rft, sum_rfn, sum_m);
   }
 }
 

@@ -222,9 +222,8 @@ class Rotor {
   void evaluate(const RotorInput& in, const double* x, RotorOutput& out, double* xdot) const;
 
   BladeLoop blade_loop() const { return blade_loop_; }
-  // Throws std::invalid_argument for kAvx2 on a CPU without AVX2 and FMA, for hinged blades
-  // (they run the scalar loop) or sections with more than kBladeRowMaxLevels Mach or
-  // Reynolds levels.
+  // Throws std::invalid_argument for kAvx2 on a CPU without AVX2 and FMA or for hinged
+  // blades (they run the scalar loop).
   void use_blade_loop(BladeLoop loop);
   bool blade_row_avx2_available() const;
 
@@ -272,6 +271,7 @@ class Rotor {
   // The vectorised row's element arrays and the rotor's sections on one grid.
   BladeRowElements row_;
   PackedSectionTables packed_tables_;
+  BladeRowGrid row_grid_;
   BladeLoop blade_loop_ = BladeLoop::kScalar;
 };
 

@@ -146,6 +146,16 @@ TEST(BladeRow, ElementCountsThatAreNoMultipleOfFourArePadded) {
   }
 }
 
+// The row takes up to kBladeRowMaxBlades blades a call; more blades take more calls.
+TEST(BladeRow, BladeCountsAboveOneCallsAreSplit) {
+  if (!blade_row_avx2_supported()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  const auto vr7 = load_airfoil(test::source_path("config/airfoils/vr7.yaml"));
+  for (int b : {1, 2, kBladeRowMaxBlades, kBladeRowMaxBlades + 1, 2 * kBladeRowMaxBlades + 3}) {
+    expect_rows_agree(Rotor(test::uniform_rotor(b, 1.5, 0.2, 0.12, 13, deg_to_rad(-10.0), vr7)),
+                      std::to_string(b) + " blades");
+  }
+}
+
 TEST(BladeRow, RunsAreBitForBitRepeatable) {
   const Rotor rotor(load_rotor_file(test::source_path("config/rotors/paper_rotor.yaml")));
   for (RowCase& c : cases(rotor)) {
@@ -189,26 +199,29 @@ TEST(BladeRow, AHingedRotorRunsTheScalarLoop) {
   EXPECT_THROW(rotor.use_blade_loop(BladeLoop::kAvx2), std::invalid_argument);
 }
 
-// More Mach levels than the row holds: the rotor keeps the scalar loop.
-TEST(BladeRow, SectionsWithMoreLevelsThanTheRowHoldsRunTheScalarLoop) {
-  PolarData base;
-  for (int i = -20; i <= 20; ++i) {
-    base.alpha_rad.push_back(deg_to_rad(i));
-    base.cl.push_back(0.1 * i);
-    base.cd.push_back(0.01);
-    base.cm.push_back(0.0);
-  }
+// Many Mach and Reynolds levels (the row's grid arrays have no fixed size): the rotor runs the
+// row, and it agrees with the scalar loop.
+TEST(BladeRow, SectionsWithManyLevelsRunTheRow) {
   std::vector<PolarData> polars;
-  for (int m = 0; m <= kBladeRowMaxLevels; ++m) {
-    PolarData p = base;
-    p.mach = 0.02 * m;
-    p.reynolds = 1e6;
-    polars.push_back(p);
+  for (int r = 0; r < 12; ++r) {
+    for (int m = 0; m < 40; ++m) {
+      PolarData p;
+      p.mach = 0.02 * m;
+      p.reynolds = 1e5 * (r + 1);
+      for (int i = -20; i <= 20; ++i) {
+        p.alpha_rad.push_back(deg_to_rad(i));
+        p.cl.push_back(0.1 * i * (1.0 + 0.01 * m) + 0.002 * r);
+        p.cd.push_back(0.01 + 0.0004 * i * i + 0.003 / (r + 1) + 0.001 * m);
+        p.cm.push_back(-0.002 * i - 0.0005 * m);
+      }
+      polars.push_back(p);
+    }
   }
-  auto table = std::make_shared<const AirfoilTable>("many Machs", polars, PostStallParams{6.0});
+  auto table = std::make_shared<const AirfoilTable>("many levels", polars, PostStallParams{6.0});
   Rotor rotor(test::uniform_rotor(3, 1.0, 0.2, 0.1, 12, 0.0, table));
-  EXPECT_EQ(rotor.blade_loop(), BladeLoop::kScalar);
-  EXPECT_THROW(rotor.use_blade_loop(BladeLoop::kAvx2), std::invalid_argument);
+  if (!blade_row_avx2_supported()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  EXPECT_EQ(rotor.blade_loop(), BladeLoop::kAvx2);
+  expect_rows_agree(rotor, "many levels");
 }
 
 }  // namespace
