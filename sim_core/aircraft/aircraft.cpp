@@ -76,6 +76,7 @@ Aircraft::Workspace Aircraft::make_workspace() const {
   w.step_joints.resize(rotors_.size());
   for (const Rotor& r : rotors_) {
     w.rotor_grid.emplace_back(static_cast<std::size_t>(kGridRadii * kGridAzimuths), Vec3::Zero());
+    w.rotor_grid_at_elements.emplace_back(static_cast<std::size_t>(kGridAzimuths * r.element_count()), Vec3::Zero());
     std::vector<double> radii;
     const double r0 = r.params().hub_radius_m, r1 = r.params().radius_m;
     for (int n = 0; n < kGridRadii; ++n) radii.push_back(r0 + (n + 0.5) * (r1 - r0) / kGridRadii);
@@ -275,6 +276,19 @@ void Aircraft::prepare_step(const AircraftControls& c, const Environment& env, c
         }
       }
     }
+    // The grid's radial interpolation at each element's radius, once per step: the blades
+    // read it at every stage (derivative()) with their azimuth's weights only.
+    if (!ws.rotor_grid_used[i]) continue;
+    const int ne = r.element_count();
+    std::vector<Vec3>& at = ws.rotor_grid_at_elements[i];
+    for (int m = 0; m < kGridAzimuths; ++m) {
+      const Vec3* gm = &g[static_cast<std::size_t>(m * kGridRadii)];
+      for (int e = 0; e < ne; ++e) {
+        const int n0 = ws.grid_index[i][static_cast<std::size_t>(e)];
+        const double wn = ws.grid_weight[i][static_cast<std::size_t>(e)];
+        at[static_cast<std::size_t>(m * ne + e)] = (1.0 - wn) * gm[n0] + wn * gm[n0 + 1];
+      }
+    }
   }
   ws.step_field_valid = true;
 }
@@ -338,21 +352,17 @@ void Aircraft::derivative(const AircraftControls& c, const Environment& env, con
       bool any = false;
       if (stepped) {
         if (ws.rotor_grid_used[i]) {  // read the step's grid at each element
-          const std::vector<Vec3>& g = ws.rotor_grid[i];
+          const std::vector<Vec3>& at = ws.rotor_grid_at_elements[i];
           for (int b = 0; b < nb; ++b) {
             double u = std::fmod(azimuth + 2.0 * std::numbers::pi * b / nb, 2.0 * std::numbers::pi);
             if (u < 0.0) u += 2.0 * std::numbers::pi;
             u *= kGridAzimuths / (2.0 * std::numbers::pi);
             const int m0 = static_cast<int>(u) % kGridAzimuths, m1 = (m0 + 1) % kGridAzimuths;
             const double wm = u - std::floor(u);
-            const Vec3* g0 = &g[static_cast<std::size_t>(m0 * kGridRadii)];
-            const Vec3* g1 = &g[static_cast<std::size_t>(m1 * kGridRadii)];
-            for (int e = 0; e < ne; ++e) {
-              const int n0 = ws.grid_index[i][static_cast<std::size_t>(e)];
-              const double wn = ws.grid_weight[i][static_cast<std::size_t>(e)];
-              ext[static_cast<std::size_t>(b * ne + e)] =
-                  (1.0 - wm) * ((1.0 - wn) * g0[n0] + wn * g0[n0 + 1]) + wm * ((1.0 - wn) * g1[n0] + wn * g1[n0 + 1]);
-            }
+            // Between the two grid azimuths, each already at the element's radius.
+            const Vec3* a0 = &at[static_cast<std::size_t>(m0 * ne)];
+            const Vec3* a1 = &at[static_cast<std::size_t>(m1 * ne)];
+            for (int e = 0; e < ne; ++e) ext[static_cast<std::size_t>(b * ne + e)] = (1.0 - wm) * a0[e] + wm * a1[e];
           }
           any = true;
         }

@@ -175,6 +175,8 @@ class Aircraft {
     std::vector<std::vector<double>> grid_radius;
     std::vector<std::vector<int>> grid_index;      // per rotor, per element: grid radius below it
     std::vector<std::vector<double>> grid_weight;  // and the weight of the one above
+    // per rotor, [azimuth][element]: the grid at each element's radius (rotor_grid_used only)
+    std::vector<std::vector<Vec3>> rotor_grid_at_elements;
     std::vector<bool> rotor_grid_used;
     // The powertrain (when the aircraft has one): see "Rotor speed" above.
     bool ideal_governor = true;
