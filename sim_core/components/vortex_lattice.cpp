@@ -251,6 +251,10 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
   }
   column_index_.resize(static_cast<std::size_t>(std::max(n, 6)));
   for (std::size_t j = 0; j < column_index_.size(); ++j) column_index_[j] = static_cast<int>(j);
+  for (const VortexPanel& p : panels_) {
+    bound_mid_.push_back(0.5 * (p.a + p.b));
+    bound_vector_.push_back(p.b - p.a);
+  }
   const int k = static_cast<int>(control_rows_.size());
   b_s_.resize(k, n);
   h_.resize(n, k);
@@ -606,9 +610,9 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   int active = 0;
   for (std::size_t si = 0; si < strips_.size(); ++si) {
     const VortexStrip& st = strips_[si];
-    const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
     StripFlow& sf = ws.strip_flow[si];
-    sf = strip_flow(st, onset(0.5 * (p0.a + p0.b), st.first_panel), in.speed_of_sound_mps);
+    sf = strip_flow(st, onset(bound_mid_[static_cast<std::size_t>(st.first_panel)], st.first_panel),
+                    in.speed_of_sound_mps);
     if (sf.weight < 1.0) active += st.panel_count;
   }
 
@@ -695,9 +699,9 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
       out.panel_force_body_n[static_cast<std::size_t>(i)].setZero();
       continue;
     }
-    const Vec3 mid = 0.5 * (p.a + p.b);
+    const Vec3& mid = bound_mid_[static_cast<std::size_t>(i)];
     const Vec3 v = onset(mid, i) + ws.v_n[i] * p.normal + ws.v_m[i] * p.normal_rate;
-    const Vec3 f = (in.density_kgpm3 * out.gamma[i]) * v.cross(p.b - p.a);
+    const Vec3 f = (in.density_kgpm3 * out.gamma[i]) * v.cross(bound_vector_[static_cast<std::size_t>(i)]);
     out.panel_force_body_n[static_cast<std::size_t>(i)] = f;
     out.force_body_n += f;
     out.moment_body_nm += mid.cross(f);
@@ -708,8 +712,7 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
     const VortexStrip& st = strips_[si];
     const AirfoilTable* af = airfoils_[static_cast<std::size_t>(st.surface)].get();
     if (af == nullptr) continue;
-    const VortexPanel& p0 = panels_[static_cast<std::size_t>(st.first_panel)];
-    const Vec3 mid = 0.5 * (p0.a + p0.b);
+    const Vec3& mid = bound_mid_[static_cast<std::size_t>(st.first_panel)];
     const StripFlow& sf = ws.strip_flow[si];
     const Vec3& u_full = sf.u_full;
     const double a0 = alpha0_[static_cast<std::size_t>(st.surface)];

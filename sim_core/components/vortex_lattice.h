@@ -247,6 +247,8 @@ class VortexLattice {
                const Eigen::VectorXd& v_n_ext, const Eigen::VectorXd& v_m_ext, Workspace& ws) const;
 
   std::vector<VortexPanel> panels_;
+  // Per panel: its bound vortex's midpoint (a + b) / 2 and vector b - a.
+  std::vector<Vec3> bound_mid_, bound_vector_;
   std::vector<VortexStrip> strips_;
   // Where the ground image is read: each strip's first bound midpoint, by component, padded
   // to a multiple of four.
