@@ -48,10 +48,13 @@
 
 namespace evtol {
 
+// An aggregate without defaults, set whole ({c_j, q_j, F_j}): the rotor keeps an array of
+// kMaxElements on the stack per evaluation and writes only its annuli's entries (default
+// values cost 3 kB of stores a call).
 struct AnnulusLoads {
-  double load = 0.0;        // c_j, above
-  double torque = 0.0;      // q_j, above
-  double tip_factor = 1.0;  // F_j, blade average, > 0
+  double load;        // c_j, above
+  double torque;      // q_j, above
+  double tip_factor;  // F_j, blade average, > 0
 };
 
 class AnnularInflow {
