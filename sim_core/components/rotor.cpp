@@ -191,10 +191,16 @@ void Rotor::rigid_blade_loads(const RotorInput& in, const RotorState& st, double
         row.ut1[i] = f.ut1;
         row.up0[i] = f.up0;
         row.up1[i] = f.up1;
-        for (int j = 0; has_ext && j < row_.padded; ++j) {
-          const Vec3 e = j < ne ? in.vel_external_hub_mps[static_cast<std::size_t>(k * ne + j)] : Vec3::Zero();
-          ext_t[i * row_.padded + j] = e.x() * f.e_t.x() + e.y() * f.e_t.y();
-          ext_z[i * row_.padded + j] = e.z();
+        if (has_ext) {
+          const Vec3* e = &in.vel_external_hub_mps[static_cast<std::size_t>(k * ne)];
+          double* t = ext_t + i * row_.padded;
+          double* z = ext_z + i * row_.padded;
+          const double etx = f.e_t.x(), ety = f.e_t.y();
+          for (int j = 0; j < ne; ++j) {
+            t[j] = e[j].x() * etx + e[j].y() * ety;
+            z[j] = e[j].z();
+          }
+          for (int j = ne; j < row_.padded; ++j) t[j] = z[j] = 0.0;
         }
       }
       if (annular) {
