@@ -1,6 +1,7 @@
 #pragma once
 // The lattice's dense work in AVX2 (VortexLattice::evaluate and ground_image_velocities,
-// vortex_lattice.h): column products, the capacitance's LU, the ground image's lines.
+// vortex_lattice.h): column products, the capacitance's LU, the ground image's lines, the
+// Kutta-Joukowski loads.
 //
 // The stalled-strip correction: what the circulations the section correction scaled change in
 // the two induced-velocity components at a run of panels,
@@ -62,5 +63,24 @@ bool lu_factor_avx2(double* c, long ldc, int k, int* pivots) noexcept;
 // lu_factor_avx2's factors: the row swaps, then L y = P b forward and U x = y backward, each
 // column by column with fused multiply-adds.
 void lu_solve_avx2(const double* lu, long ldlu, int k, const int* pivots, double* b, long ldb, int m) noexcept;
+
+// The panels' bound vortices by component, each array padded to a multiple of four (the
+// padding zero; any alignment): midpoints m, vectors l = b - a, normals n and their rates d
+// (vortex_lattice.h).
+struct BoundVortexArrays {
+  const double *mx, *my, *mz, *lx, *ly, *lz, *nx, *ny, *nz, *dx, *dy, *dz;
+};
+
+// The Kutta-Joukowski loads (VortexLattice::evaluate), four panels at a time: at panel i with
+// live[i] != 0,
+//   v = (u0 - omega x m) + u_ext + v_n n + v_m d,   f = (rho gamma) (v x l),
+// u_ext the external velocity (x, y, z per panel, as Vec3s are stored; or null); f written to
+// panel_force (x, y, z per panel; zero where live[i] is 0), summed into force and, as m x f,
+// into moment (force and moment are set, not added to). gamma, v_n, v_m and live hold n
+// values. The scalar loop's terms, in other roundings (fused multiply-adds, the sums four
+// ways, then across).
+void kutta_joukowski_avx2(const BoundVortexArrays& b, int n, const double* u0, const double* omega, double rho,
+                          const double* gamma, const double* v_n, const double* v_m, const double* live,
+                          const double* u_ext, double* panel_force, double* force, double* moment) noexcept;
 
 }  // namespace evtol

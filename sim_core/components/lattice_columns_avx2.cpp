@@ -23,6 +23,9 @@ void semi_infinite_lines_avx2(const double*, const double*, const double*, int, 
                               const double*, const double*, int, double, double, double, double, double*, double*,
                               double*) noexcept {}
 void lu_solve_avx2(const double*, long, int, const int*, double*, long, int) noexcept {}
+void kutta_joukowski_avx2(const BoundVortexArrays&, int, const double*, const double*, double, const double*,
+                          const double*, const double*, const double*, const double*, double*, double*,
+                          double*) noexcept {}
 #else
 
 #pragma GCC push_options
@@ -192,6 +195,99 @@ void semi_infinite_lines_avx2(const double* tx, const double* ty, const double* 
     _mm256_storeu_pd(vy + t, sy);
     _mm256_storeu_pd(vz + t, sz);
   }
+}
+
+namespace {
+
+// Four Vec3s as stored (x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3) to their components.
+inline void vec3s_to_components(const double* p, __m256d& x, __m256d& y, __m256d& z) {
+  const __m256d l0 = _mm256_loadu_pd(p), l1 = _mm256_loadu_pd(p + 4), l2 = _mm256_loadu_pd(p + 8);
+  x = _mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(l0, l1, 0b0100), l2, 0b0010), 0x6C);
+  y = _mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(l0, l1, 0b1001), l2, 0b0100), 0xB1);
+  z = _mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(l0, l1, 0b0010), l2, 0b1001), 0xC6);
+}
+
+// The inverse: components to four Vec3s as stored.
+inline void components_to_vec3s(__m256d x, __m256d y, __m256d z, double* p) {
+  const __m256d bx = _mm256_permute4x64_pd(x, 0x6C), dy = _mm256_permute4x64_pd(y, 0xB1);
+  const __m256d fz = _mm256_permute4x64_pd(z, 0xC6);
+  _mm256_storeu_pd(p, _mm256_blend_pd(_mm256_blend_pd(bx, dy, 0b0010), fz, 0b0100));
+  _mm256_storeu_pd(p + 4, _mm256_blend_pd(_mm256_blend_pd(dy, fz, 0b0010), bx, 0b0100));
+  _mm256_storeu_pd(p + 8, _mm256_blend_pd(_mm256_blend_pd(fz, bx, 0b0010), dy, 0b0100));
+}
+
+inline double sum_lanes(__m256d v) {
+  const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+}
+
+}  // namespace
+
+void kutta_joukowski_avx2(const BoundVortexArrays& b, int n, const double* u0, const double* omega, double rho,
+                          const double* gamma, const double* v_n, const double* v_m, const double* live,
+                          const double* u_ext, double* panel_force, double* force, double* moment) noexcept {
+  const __m256d u0x = _mm256_set1_pd(u0[0]), u0y = _mm256_set1_pd(u0[1]), u0z = _mm256_set1_pd(u0[2]);
+  const __m256d wx = _mm256_set1_pd(omega[0]), wy = _mm256_set1_pd(omega[1]), wz = _mm256_set1_pd(omega[2]);
+  const __m256d rho_v = _mm256_set1_pd(rho), zero = _mm256_setzero_pd();
+  __m256d sfx = zero, sfy = zero, sfz = zero, smx = zero, smy = zero, smz = zero;
+  // Four panels from i: their per-panel values from g, vn, vm, lv, ext (n values each, or
+  // stack copies for the last, part-filled four), the force to out.
+  const auto four = [&](int i, const double* g, const double* vn, const double* vm, const double* lv,
+                        const double* ext, double* out) {
+    const __m256d mx = _mm256_loadu_pd(b.mx + i), my = _mm256_loadu_pd(b.my + i), mz = _mm256_loadu_pd(b.mz + i);
+    // u0 - omega x m
+    __m256d vx = _mm256_sub_pd(u0x, _mm256_fmsub_pd(wy, mz, _mm256_mul_pd(wz, my)));
+    __m256d vy = _mm256_sub_pd(u0y, _mm256_fmsub_pd(wz, mx, _mm256_mul_pd(wx, mz)));
+    __m256d vz = _mm256_sub_pd(u0z, _mm256_fmsub_pd(wx, my, _mm256_mul_pd(wy, mx)));
+    if (ext != nullptr) {
+      __m256d ex, ey, ez;
+      vec3s_to_components(ext, ex, ey, ez);
+      vx = _mm256_add_pd(vx, ex);
+      vy = _mm256_add_pd(vy, ey);
+      vz = _mm256_add_pd(vz, ez);
+    }
+    const __m256d an = _mm256_loadu_pd(vn), am = _mm256_loadu_pd(vm);
+    vx = _mm256_fmadd_pd(am, _mm256_loadu_pd(b.dx + i), _mm256_fmadd_pd(an, _mm256_loadu_pd(b.nx + i), vx));
+    vy = _mm256_fmadd_pd(am, _mm256_loadu_pd(b.dy + i), _mm256_fmadd_pd(an, _mm256_loadu_pd(b.ny + i), vy));
+    vz = _mm256_fmadd_pd(am, _mm256_loadu_pd(b.dz + i), _mm256_fmadd_pd(an, _mm256_loadu_pd(b.nz + i), vz));
+    const __m256d lx = _mm256_loadu_pd(b.lx + i), ly = _mm256_loadu_pd(b.ly + i), lz = _mm256_loadu_pd(b.lz + i);
+    // (rho gamma) (v x l), exactly zero where the panel's strip is out of the lattice
+    const __m256d on = _mm256_cmp_pd(_mm256_loadu_pd(lv), zero, _CMP_NEQ_UQ);
+    const __m256d s = _mm256_mul_pd(rho_v, _mm256_loadu_pd(g));
+    const __m256d fx = _mm256_and_pd(on, _mm256_mul_pd(s, _mm256_fmsub_pd(vy, lz, _mm256_mul_pd(vz, ly))));
+    const __m256d fy = _mm256_and_pd(on, _mm256_mul_pd(s, _mm256_fmsub_pd(vz, lx, _mm256_mul_pd(vx, lz))));
+    const __m256d fz = _mm256_and_pd(on, _mm256_mul_pd(s, _mm256_fmsub_pd(vx, ly, _mm256_mul_pd(vy, lx))));
+    components_to_vec3s(fx, fy, fz, out);
+    sfx = _mm256_add_pd(sfx, fx);
+    sfy = _mm256_add_pd(sfy, fy);
+    sfz = _mm256_add_pd(sfz, fz);
+    smx = _mm256_add_pd(smx, _mm256_fmsub_pd(my, fz, _mm256_mul_pd(mz, fy)));
+    smy = _mm256_add_pd(smy, _mm256_fmsub_pd(mz, fx, _mm256_mul_pd(mx, fz)));
+    smz = _mm256_add_pd(smz, _mm256_fmsub_pd(mx, fy, _mm256_mul_pd(my, fx)));
+  };
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    four(i, gamma + i, v_n + i, v_m + i, live + i, u_ext != nullptr ? u_ext + 3 * i : nullptr, panel_force + 3 * i);
+  }
+  if (i < n) {  // the last panels, through zero-padded copies
+    const int rest = n - i;
+    alignas(32) double g[4] = {}, vn[4] = {}, vm[4] = {}, lv[4] = {}, ext[12] = {}, out[12];
+    for (int r = 0; r < rest; ++r) {
+      g[r] = gamma[i + r];
+      vn[r] = v_n[i + r];
+      vm[r] = v_m[i + r];
+      lv[r] = live[i + r];
+      for (int c = 0; c < 3 && u_ext != nullptr; ++c) ext[3 * r + c] = u_ext[3 * (i + r) + c];
+    }
+    four(i, g, vn, vm, lv, u_ext != nullptr ? ext : nullptr, out);
+    for (int r = 0; r < 3 * rest; ++r) panel_force[3 * i + r] = out[r];
+  }
+  force[0] = sum_lanes(sfx);
+  force[1] = sum_lanes(sfy);
+  force[2] = sum_lanes(sfz);
+  moment[0] = sum_lanes(smx);
+  moment[1] = sum_lanes(smy);
+  moment[2] = sum_lanes(smz);
 }
 
 #pragma GCC pop_options

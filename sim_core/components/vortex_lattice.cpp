@@ -255,6 +255,13 @@ VortexLattice::VortexLattice(const std::vector<LiftingSurfaceParams>& surfaces) 
     bound_mid_.push_back(0.5 * (p.a + p.b));
     bound_vector_.push_back(p.b - p.a);
   }
+  for (auto& c : bound_components_) c.assign(static_cast<std::size_t>((n + 3) / 4 * 4), 0.0);
+  for (std::size_t i = 0; i < panels_.size(); ++i) {
+    const Vec3* parts[4] = {&bound_mid_[i], &bound_vector_[i], &panels_[i].normal, &panels_[i].normal_rate};
+    for (int v = 0; v < 4; ++v) {
+      for (int c = 0; c < 3; ++c) bound_components_[3 * v + c][i] = (*parts[v])[c];
+    }
+  }
   const int k = static_cast<int>(control_rows_.size());
   b_s_.resize(k, n);
   h_.resize(n, k);
@@ -386,6 +393,8 @@ VortexLattice::Workspace VortexLattice::make_workspace() const {
   w.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(k);
   w.lu_pivots.assign(static_cast<std::size_t>(k), 0);
   w.external_columns = Eigen::VectorXi::Zero(n);
+  w.kj_live.assign(static_cast<std::size_t>(n), 0.0);
+  w.kj_external.assign(static_cast<std::size_t>(n), Vec3::Zero());
   return w;
 }
 
@@ -693,7 +702,29 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   out.force_body_n.setZero();
   out.moment_body_nm.setZero();
   out.profile_force_body_n.setZero();
-  for (int i = 0; i < n; ++i) {
+  if (avx2_products_) {
+    for (int i = 0; i < n; ++i) {
+      ws.kj_live[static_cast<std::size_t>(i)] =
+          ws.strip_flow[static_cast<std::size_t>(panels_[static_cast<std::size_t>(i)].strip)].weight < 1.0 ? 1.0 : 0.0;
+    }
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3s are read as consecutive doubles");
+    const double* u_ext = ext ? in.vel_external_body_mps.data()->data() : nullptr;
+    if (graded) {  // the gradient's part with the external velocity (onset above)
+      for (int i = 0; i < n; ++i) {
+        const auto iu = static_cast<std::size_t>(i);
+        ws.kj_external[iu] = (ext ? in.vel_external_body_mps[iu] : Vec3::Zero()) + G * panels_[iu].control_point;
+      }
+      u_ext = ws.kj_external.data()->data();
+    }
+    const BoundVortexArrays b{bound_components_[0].data(), bound_components_[1].data(), bound_components_[2].data(),
+                              bound_components_[3].data(), bound_components_[4].data(), bound_components_[5].data(),
+                              bound_components_[6].data(), bound_components_[7].data(), bound_components_[8].data(),
+                              bound_components_[9].data(), bound_components_[10].data(), bound_components_[11].data()};
+    kutta_joukowski_avx2(b, n, in.vel_air_body_mps.data(), in.omega_body_radps.data(), in.density_kgpm3,
+                         out.gamma.data(), ws.v_n.data(), ws.v_m.data(), ws.kj_live.data(), u_ext,
+                         out.panel_force_body_n.data()->data(), out.force_body_n.data(), out.moment_body_nm.data());
+  }
+  for (int i = 0; i < n && !avx2_products_; ++i) {
     const VortexPanel& p = panels_[static_cast<std::size_t>(i)];
     if (ws.strip_flow[static_cast<std::size_t>(p.strip)].weight >= 1.0) {
       out.panel_force_body_n[static_cast<std::size_t>(i)].setZero();

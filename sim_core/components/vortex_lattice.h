@@ -202,6 +202,10 @@ class VortexLattice {
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // the capacitance's factors on Eigen's path
     std::vector<int> lu_pivots;               // on the AVX2 path (factored in `capacitance`)
     bool capacitance_avx2 = false;            // which path factored it
+    // The AVX2 Kutta-Joukowski loop's per-panel input: 1 where the panel's strip is (partly)
+    // in the lattice, else 0; the external velocity with the gradient's part (graded only).
+    std::vector<double> kj_live;
+    std::vector<Vec3> kj_external;
   };
   Workspace make_workspace() const;
 
@@ -247,8 +251,10 @@ class VortexLattice {
                const Eigen::VectorXd& v_n_ext, const Eigen::VectorXd& v_m_ext, Workspace& ws) const;
 
   std::vector<VortexPanel> panels_;
-  // Per panel: its bound vortex's midpoint (a + b) / 2 and vector b - a.
+  // Per panel: its bound vortex's midpoint (a + b) / 2 and vector b - a; and by component
+  // (kutta_joukowski_avx2's arrays, padded to a multiple of four): m, l, the normal, its rate.
   std::vector<Vec3> bound_mid_, bound_vector_;
+  std::vector<double> bound_components_[12];
   std::vector<VortexStrip> strips_;
   // Where the ground image is read: each strip's first bound midpoint, by component, padded
   // to a multiple of four.

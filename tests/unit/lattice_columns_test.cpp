@@ -1,6 +1,6 @@
 // The lattice's products in AVX2 (sim_core/components/lattice_columns.h: the stalled-strip
-// correction's and the deflection update's, and the capacitance's LU) against Eigen's (the
-// scalar path): each product alone against a long-double sum, the LU against Eigen's, and the paper's wing and V-tail in stalled states with
+// correction's and the deflection update's, the capacitance's LU, the Kutta-Joukowski loads)
+// against Eigen's (the scalar path): each product alone against a long-double sum, the LU against Eigen's, and the paper's wing and V-tail in stalled states with
 // controls deflected, loads within 1e-12 of their scale, and bit for bit the same from run to
 // run.
 
@@ -266,6 +266,68 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
   }
   // The states do exercise the products.
   EXPECT_EQ(stalled_states, 4);
+}
+
+// The Kutta-Joukowski loads, four panels at a time, against the scalar loop: attached and
+// stalled wings (strips past the blend in plain strip theory: zero lattice force), rotating, with an external field and a wind gradient, and a lattice whose
+// panel count is no multiple of four (the last panels through padded copies).
+TEST(LatticeColumns, TheKuttaJoukowskiLoadsMatchTheScalarLoop) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  LiftingSurfaceParams odd;
+  odd.name = "odd";
+  odd.root_chord_m = 1.2;
+  odd.span_m = 7.0;
+  odd.panels_spanwise = 7;
+  odd.panels_chordwise = 3;
+  // (The odd lattice has no section tables: its strips stay in the lattice.)
+  const bool paper[] = {true, false};
+  for (const bool is_paper : paper) {
+    const VortexLattice base = is_paper ? columns_test_paper_lattice(true) : VortexLattice({odd});
+    VortexLattice avx2 = base, scalar = base;
+    avx2.use_avx2_products(true);
+    scalar.use_avx2_products(false);
+    const int n = base.panel_count();
+    std::vector<Vec3> external(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const Vec3& p = base.panels()[static_cast<std::size_t>(i)].control_point;
+      external[static_cast<std::size_t>(i)] = Vec3(-6.0 * std::cos(p.y()), 0.3 * p.y(), 1.5 * std::sin(2.0 * p.y()));
+    }
+    std::vector<double> deflections(static_cast<std::size_t>(base.control_count()), 0.05);
+    int total_zero = 0;  // panels of strips out of the lattice (in plain strip theory)
+    for (const double alpha : {0.05, 0.2, 0.5}) {
+      for (int variant = 0; variant < 4; ++variant) {
+        VortexLatticeInput in;
+        in.vel_air_body_mps = -40.0 * Vec3(std::cos(alpha), 0.02, std::sin(alpha));
+        in.omega_body_radps = variant > 0 ? Vec3(0.3, -0.1, 0.2) : Vec3::Zero();
+        in.density_kgpm3 = 1.1;
+        in.deflection_rad = deflections;
+        if (variant >= 2) in.vel_external_body_mps = external;
+        if (variant == 3) in.wind_gradient_body_per_s << 0.01, 0.2, 0.0, -0.05, 0.0, 0.1, 0.0, 0.3, -0.02;
+        auto ws_a = avx2.make_workspace(), ws_s = scalar.make_workspace();
+        auto out_a = avx2.make_output(), out_s = scalar.make_output();
+        avx2.evaluate(in, ws_a, out_a);
+        scalar.evaluate(in, ws_s, out_s);
+        const double scale = std::max(1.0, out_s.force_body_n.norm());
+        const std::string what = std::to_string(n) + " panels, alpha " + std::to_string(alpha) + ", variant " +
+                                 std::to_string(variant);
+        EXPECT_LT((out_a.force_body_n - out_s.force_body_n).norm(), 1e-12 * scale) << what;
+        EXPECT_LT((out_a.moment_body_nm - out_s.moment_body_nm).norm(), 1e-11 * scale) << what;
+        int zero_panels = 0;
+        for (int i = 0; i < n; ++i) {
+          const auto iu = static_cast<std::size_t>(i);
+          EXPECT_LT((out_a.panel_force_body_n[iu] - out_s.panel_force_body_n[iu]).norm(), 1e-12 * scale) << what << i;
+          if (out_s.panel_force_body_n[iu] == Vec3::Zero()) {
+            ++zero_panels;
+            EXPECT_EQ(out_a.panel_force_body_n[iu], Vec3::Zero()) << what << i;
+          }
+        }
+        total_zero += zero_panels;
+      }
+    }
+    if (is_paper) {
+      EXPECT_GT(total_zero, 0) << "no state put a strip out of the lattice";
+    }
+  }
 }
 
 TEST(LatticeColumns, TheGroundImageMatchesTheScalarLinesWithinRounding) {
