@@ -1,14 +1,14 @@
 // A minimal DDS controller for tests and latency measurements: it answers every
 // SensorSample at once with an ActuatorCommand for that frame. Its law is a pure
 // function of the sample (so a repeated sample gets the same answer and lockstep
-// runs stay deterministic): all rotors at one speed and one collective,
+// runs stay deterministic): all rotors at one speed (or one throttle) and one collective,
 //   collective = base + kp (target - h) - kd * climb_rate,
 // with h the pressure altitude above the first sample's and the climb rate from
 // GNSS; without --climb-to, collective = base. Test hooks: --exit-after N answers
 // and crash (_exit, no clean-up), --silent-after N frames answered and stay connected.
 //
 //   evtol_echo_controller --aircraft FILE [--domain N] [--name NAME] [--rotor-speed RADPS]
-//       [--collective-deg DEG] [--climb-to M] [--exit-after N] [--silent-after N] [--wall-s S]
+//       [--throttle X] [--collective-deg DEG] [--climb-to M] [--exit-after N] [--silent-after N] [--wall-s S]
 //   (evtol_echo_controller --help says what each means)
 
 #include <unistd.h>
@@ -48,6 +48,7 @@ struct Options {
   int domain = 0;
   std::uint32_t vehicle = 1;
   double rotor_speed = 100.0, collective_deg = 0.0, climb_to = std::nan("");
+  double throttle = std::nan("");  // the rotors' throttle (an aircraft whose powertrain takes it), else speed
   long exit_after = -1, silent_after = -1;
   double wall_s = 0.0;
 };
@@ -75,7 +76,9 @@ class Echo : public DataReaderListener {
         const double climb = -s.gnss_vel_ned_mps().z();
         coll += std::clamp(0.02 * (o_.climb_to - h) - 0.03 * climb, -0.05, 0.05);
       }
-      std::fill(controls_.rotor_speed_radps.begin(), controls_.rotor_speed_radps.end(), o_.rotor_speed);
+      const bool by_throttle = !std::isnan(o_.throttle);
+      std::fill(controls_.rotor_speed_radps.begin(), controls_.rotor_speed_radps.end(), by_throttle ? 0.0 : o_.rotor_speed);
+      if (by_throttle) std::fill(controls_.rotor_throttle.begin(), controls_.rotor_throttle.end(), o_.throttle);
       std::fill(controls_.rotor_collective_rad.begin(), controls_.rotor_collective_rad.end(), coll);
       msg::ActuatorCommand c = evtol::to_msg(controls_, o_.vehicle, s.frame(), s.sim_time_ns(), true, o_.name);
       w_->write(&c);
@@ -123,6 +126,9 @@ int main(int argc, char** argv) {
   app.add_option("--rotor-speed", o.rotor_speed, "every rotor's speed in rad/s (default 100)")
       ->transform(cli::number())
       ->type_name("RADPS");
+  app.add_option("--throttle", o.throttle,
+                 "every rotor's throttle 0..1 instead of a speed (an aircraft whose powertrain takes throttle)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--collective-deg", o.collective_deg, "the base collective in degrees (default 0)")
       ->transform(cli::number())
       ->type_name("DEG");
