@@ -215,9 +215,9 @@ class VortexLattice {
 
   // The lattice's dense work: the stalled-strip correction's products, the deflection
   // update's (its products and the capacitance's LU and solves), the external field's part,
-  // the q-parts and the ground image's lines: AVX2 (lattice_columns.h; the default where the
-  // CPU has AVX2 and FMA) or Eigen's products and the scalar loops (the reference; the
-  // benchmarks and tests compare them).
+  // the q-parts, the ground image's lines and the Kutta-Joukowski loads: AVX2
+  // (lattice_columns.h; the default where the CPU has AVX2 and FMA) or Eigen's products and
+  // the scalar loops (the reference; the benchmarks and tests compare them).
   // Asking for AVX2 where the CPU lacks it throws std::invalid_argument.
   void use_avx2_products(bool on);
   bool avx2_products() const { return avx2_products_; }
