@@ -44,7 +44,7 @@ BladeRowGrid blade_row_grid(const PackedSectionTables& tables) {
 #if !defined(__x86_64__)
 bool blade_row_avx2_supported() noexcept { return false; }
 void blade_row_avx2(const BladeRowElements&, const PackedSectionTables&, const BladeRowGrid&, const BladeRowInput&,
-                    const AnnulusRow&, BladeRowSums&) noexcept {}
+                    const AnnulusRow&, BladeRowSums*) noexcept {}
 #else
 
 bool blade_row_avx2_supported() noexcept { return cpu_has_avx2_fma(); }

@@ -268,7 +268,8 @@ class Rotor {
   std::vector<double> annulus_area_;    // a_j
   std::vector<double> annulus_x_;       // r_j / R
   double pitch_ref_rad_ = 0.0;                 // built-in pitch at 0.75 R
-  // The vectorised row's element arrays and the rotor's sections on one grid.
+  // The vectorised row's element blocks, the rotor's sections on one grid and that grid's
+  // levels as the row reads them (blade_row.h).
   BladeRowElements row_;
   PackedSectionTables packed_tables_;
   BladeRowGrid row_grid_;

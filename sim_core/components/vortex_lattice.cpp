@@ -702,10 +702,10 @@ void VortexLattice::evaluate(const VortexLatticeInput& in, Workspace& ws,
   out.force_body_n.setZero();
   out.moment_body_nm.setZero();
   out.profile_force_body_n.setZero();
-  if (avx2_products_) {
-    for (int i = 0; i < n; ++i) {
-      ws.kj_live[static_cast<std::size_t>(i)] =
-          ws.strip_flow[static_cast<std::size_t>(panels_[static_cast<std::size_t>(i)].strip)].weight < 1.0 ? 1.0 : 0.0;
+  if (avx2_products_ && n > 0) {
+    for (int i = 0; i < n; ++i) {  // live where the scalar loop below does not skip
+      const double w = ws.strip_flow[static_cast<std::size_t>(panels_[static_cast<std::size_t>(i)].strip)].weight;
+      ws.kj_live[static_cast<std::size_t>(i)] = w >= 1.0 ? 0.0 : 1.0;
     }
     static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3s are read as consecutive doubles");
     const double* u_ext = ext ? in.vel_external_body_mps.data()->data() : nullptr;

@@ -151,8 +151,10 @@ TEST(BladeRow, BladeCountsAboveOneCallsAreSplit) {
   if (!blade_row_avx2_supported()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
   const auto vr7 = load_airfoil(test::source_path("config/airfoils/vr7.yaml"));
   for (int b : {1, 2, kBladeRowMaxBlades, kBladeRowMaxBlades + 1, 2 * kBladeRowMaxBlades + 3}) {
-    expect_rows_agree(Rotor(test::uniform_rotor(b, 1.5, 0.2, 0.12, 13, deg_to_rad(-10.0), vr7)),
-                      std::to_string(b) + " blades");
+    for (const TipLossModel tip : {TipLossModel::kNone, TipLossModel::kPrandtl}) {
+      expect_rows_agree(Rotor(test::uniform_rotor(b, 1.5, 0.2, 0.12, 13, deg_to_rad(-10.0), vr7, tip)),
+                        std::to_string(b) + " blades" + (tip == TipLossModel::kPrandtl ? ", Prandtl" : ""));
+    }
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <tuple>
@@ -266,6 +267,77 @@ TEST(LatticeColumns, ThePaperWingsLoadsMatchTheEigenProductsInStalledStates) {
   }
   // The states do exercise the products.
   EXPECT_EQ(stalled_states, 4);
+}
+
+// The kernel alone against the formula in long double, n = 0 to 9 (every tail), random
+// panels, some not live with NaNs in their inputs (their force exactly zero), with and
+// without an external velocity.
+TEST(LatticeColumns, TheKuttaJoukowskiKernelIsTheFormulaAtEveryTail) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int n = 0; n <= 9; ++n) {
+    for (const bool with_ext : {false, true}) {
+      const int padded = (n + 3) / 4 * 4;
+      std::vector<double> comp[12];
+      for (auto& c : comp) {
+        c.assign(static_cast<std::size_t>(padded), 0.0);
+        for (int i = 0; i < n; ++i) c[static_cast<std::size_t>(i)] = 2.0 * u(rng);
+      }
+      std::vector<double> gamma(n), v_n(n), v_m(n), live(n), ext(3 * static_cast<std::size_t>(n)), force(3 * n);
+      for (int i = 0; i < n; ++i) {
+        const auto iu = static_cast<std::size_t>(i);
+        live[iu] = u(rng) > -0.3 ? 1.0 : 0.0;
+        gamma[iu] = live[iu] != 0.0 ? 5.0 * u(rng) : nan;
+        v_n[iu] = live[iu] != 0.0 ? 3.0 * u(rng) : nan;
+        v_m[iu] = 3.0 * u(rng);
+        for (int c = 0; c < 3; ++c) ext[3 * iu + c] = live[iu] != 0.0 ? 4.0 * u(rng) : nan;
+      }
+      const double u0[3] = {-30.0, 1.5, -2.0}, omega[3] = {0.2, -0.3, 0.1}, rho = 1.2;
+      const BoundVortexArrays b{comp[0].data(), comp[1].data(), comp[2].data(),  comp[3].data(),
+                                comp[4].data(), comp[5].data(), comp[6].data(),  comp[7].data(),
+                                comp[8].data(), comp[9].data(), comp[10].data(), comp[11].data()};
+      double f_sum[3], m_sum[3];
+      kutta_joukowski_avx2(b, n, u0, omega, rho, gamma.data(), v_n.data(), v_m.data(), live.data(),
+                           with_ext ? ext.data() : nullptr, force.data(), f_sum, m_sum);
+      long double fs[3] = {}, ms[3] = {};
+      for (int i = 0; i < n; ++i) {
+        const auto iu = static_cast<std::size_t>(i);
+        const std::string what = std::to_string(n) + " panels, panel " + std::to_string(i);
+        if (live[iu] == 0.0) {
+          for (int c = 0; c < 3; ++c) EXPECT_EQ(force[3 * iu + c], 0.0) << what;
+          continue;
+        }
+        long double m[3], l[3], nn[3], d[3], v[3];
+        for (int c = 0; c < 3; ++c) {
+          m[c] = comp[c][iu];
+          l[c] = comp[3 + c][iu];
+          nn[c] = comp[6 + c][iu];
+          d[c] = comp[9 + c][iu];
+        }
+        // u0 - omega x m + ext + v_n n + v_m d
+        const long double wxm[3] = {omega[1] * m[2] - omega[2] * m[1], omega[2] * m[0] - omega[0] * m[2],
+                                    omega[0] * m[1] - omega[1] * m[0]};
+        for (int c = 0; c < 3; ++c) {
+          v[c] = u0[c] - wxm[c] + (with_ext ? ext[3 * iu + c] : 0.0) + v_n[iu] * nn[c] + v_m[iu] * d[c];
+        }
+        const long double s = static_cast<long double>(rho) * gamma[iu];
+        const long double f[3] = {s * (v[1] * l[2] - v[2] * l[1]), s * (v[2] * l[0] - v[0] * l[2]),
+                                  s * (v[0] * l[1] - v[1] * l[0])};
+        const long double mf[3] = {m[1] * f[2] - m[2] * f[1], m[2] * f[0] - m[0] * f[2], m[0] * f[1] - m[1] * f[0]};
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_NEAR(force[3 * iu + c], static_cast<double>(f[c]), 1e-12 * 1e4) << what << " component " << c;
+          fs[c] += f[c];
+          ms[c] += mf[c];
+        }
+      }
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(f_sum[c], static_cast<double>(fs[c]), 1e-11 * 1e4) << n << " panels, force " << c;
+        EXPECT_NEAR(m_sum[c], static_cast<double>(ms[c]), 1e-11 * 1e4) << n << " panels, moment " << c;
+      }
+    }
+  }
 }
 
 // The Kutta-Joukowski loads, four panels at a time, against the scalar loop: attached and
