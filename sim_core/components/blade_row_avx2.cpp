@@ -161,8 +161,9 @@ void blade_row_avx2(const BladeRowElements& el, const PackedSectionTables& table
   for (int k_blade = 0; k_blade < in.blades; ++k_blade) {
     const V ut0 = splat(in.ut0[k_blade]), ut1 = splat(in.ut1[k_blade]);
     const V up0 = splat(in.up0[k_blade]), up1 = splat(in.up1[k_blade]);
-    const double* const ext_t = in.ext_t != nullptr ? in.ext_t + static_cast<std::ptrdiff_t>(k_blade) * padded : nullptr;
-    const double* const ext_z = in.ext_z != nullptr ? in.ext_z + static_cast<std::ptrdiff_t>(k_blade) * padded : nullptr;
+    const std::ptrdiff_t blade_start = static_cast<std::ptrdiff_t>(k_blade) * padded;
+    const double* const ext_t = in.ext_t != nullptr ? in.ext_t + blade_start : nullptr;
+    const double* const ext_z = in.ext_z != nullptr ? in.ext_z + blade_start : nullptr;
     V s_ft = zero, s_fn = zero, s_rft = zero, s_rfn = zero, s_m = zero, s_area = zero;
     for (int j = 0; j < padded; j += kBladeRowLanes) {
       const BladeRowBlock& blk = blocks[j / kBladeRowLanes];
@@ -240,9 +241,10 @@ void blade_row_avx2(const BladeRowElements& el, const PackedSectionTables& table
       if (prandtl) {
         const V num = _mm256_mul_pd(_mm256_load_pd(blk.tip_exponent), w);
         const V den = _mm256_max_pd(abs_v(up), _mm256_mul_pd(splat(1e-3), w));
-        const V inside = _mm256_and_pd(live, _mm256_cmp_pd(num, _mm256_mul_pd(splat(PrandtlTipLoss::kFMax), den), _CMP_LT_OQ));
-        const V s = _mm256_and_pd(inside, _mm256_mul_pd(_mm256_sqrt_pd(_mm256_div_pd(num, _mm256_max_pd(den, splat(1e-300)))),
-                                                         splat(PrandtlTipLoss::kInvStep)));
+        const V inside =
+            _mm256_and_pd(live, _mm256_cmp_pd(num, _mm256_mul_pd(splat(PrandtlTipLoss::kFMax), den), _CMP_LT_OQ));
+        const V root_f = _mm256_sqrt_pd(_mm256_div_pd(num, _mm256_max_pd(den, splat(1e-300))));
+        const V s = _mm256_and_pd(inside, _mm256_mul_pd(root_f, splat(PrandtlTipLoss::kInvStep)));
         const V si = _mm256_min_pd(_mm256_floor_pd(s), splat(PrandtlTipLoss::kIntervals - 1.0));
         _mm256_store_si256(reinterpret_cast<__m256i*>(tip_i), _mm256_cvtepi32_epi64(_mm256_cvttpd_epi32(si)));
         V g_a, sl_a, g_b, sl_b;
@@ -250,7 +252,8 @@ void blade_row_avx2(const BladeRowElements& el, const PackedSectionTables& table
                    _mm256_loadu_pd(nodes + 2 * tip_i[2]), _mm256_loadu_pd(nodes + 2 * tip_i[3]), g_a, sl_a, g_b, sl_b);
         const V t = _mm256_sub_pd(s, si);
         const V t2 = _mm256_mul_pd(t, t), t3 = _mm256_mul_pd(t2, t);
-        const V c2 = _mm256_sub_pd(_mm256_fmsub_pd(splat(3.0), _mm256_sub_pd(g_b, g_a), _mm256_add_pd(sl_a, sl_a)), sl_b);
+        const V c2 =
+            _mm256_sub_pd(_mm256_fmsub_pd(splat(3.0), _mm256_sub_pd(g_b, g_a), _mm256_add_pd(sl_a, sl_a)), sl_b);
         const V c3 = _mm256_add_pd(_mm256_fmadd_pd(splat(2.0), _mm256_sub_pd(g_a, g_b), sl_a), sl_b);
         const V f = _mm256_fmadd_pd(c3, t3, _mm256_fmadd_pd(c2, t2, _mm256_fmadd_pd(sl_a, t, g_a)));
         tip = _mm256_blendv_pd(one, f, inside);

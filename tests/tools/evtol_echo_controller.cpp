@@ -77,7 +77,8 @@ class Echo : public DataReaderListener {
         coll += std::clamp(0.02 * (o_.climb_to - h) - 0.03 * climb, -0.05, 0.05);
       }
       const bool by_throttle = !std::isnan(o_.throttle);
-      std::fill(controls_.rotor_speed_radps.begin(), controls_.rotor_speed_radps.end(), by_throttle ? 0.0 : o_.rotor_speed);
+      const double speed = by_throttle ? 0.0 : o_.rotor_speed;
+      std::fill(controls_.rotor_speed_radps.begin(), controls_.rotor_speed_radps.end(), speed);
       if (by_throttle) std::fill(controls_.rotor_throttle.begin(), controls_.rotor_throttle.end(), o_.throttle);
       std::fill(controls_.rotor_collective_rad.begin(), controls_.rotor_collective_rad.end(), coll);
       msg::ActuatorCommand c = evtol::to_msg(controls_, o_.vehicle, s.frame(), s.sim_time_ns(), true, o_.name);

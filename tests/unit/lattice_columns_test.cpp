@@ -1,8 +1,8 @@
 // The lattice's products in AVX2 (sim_core/components/lattice_columns.h: the stalled-strip
 // correction's and the deflection update's, the capacitance's LU, the Kutta-Joukowski loads)
-// against Eigen's (the scalar path): each product alone against a long-double sum, the LU against Eigen's, and the paper's wing and V-tail in stalled states with
-// controls deflected, loads within 1e-12 of their scale, and bit for bit the same from run to
-// run.
+// against Eigen's (the scalar path): each product alone against a long-double sum, the LU
+// against Eigen's, and the paper's wing and V-tail in stalled states with controls deflected,
+// loads within 1e-12 of their scale, and bit for bit the same from run to run.
 
 #include "sim_core/components/lattice_columns.h"
 
@@ -341,8 +341,9 @@ TEST(LatticeColumns, TheKuttaJoukowskiKernelIsTheFormulaAtEveryTail) {
 }
 
 // The Kutta-Joukowski loads, four panels at a time, against the scalar loop: attached and
-// stalled wings (strips past the blend in plain strip theory: zero lattice force), rotating, with an external field and a wind gradient, and a lattice whose
-// panel count is no multiple of four (the last panels through padded copies).
+// stalled wings (strips past the blend in plain strip theory: zero lattice force), rotating,
+// with an external field and a wind gradient, and a lattice whose panel count is no multiple
+// of four (the last panels through padded copies).
 TEST(LatticeColumns, TheKuttaJoukowskiLoadsMatchTheScalarLoop) {
   if (!cpu_has_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 and FMA";
   LiftingSurfaceParams odd;
